@@ -1,0 +1,11 @@
+# GoogleTest and GoogleMock (Debian googletest / libgtest-dev / libgmock-dev).
+if(TARGET GTest::gtest_main)
+  return()
+endif()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+if(NOT TARGET GTest::gmock)
+  find_library(GMOCK_LIB gmock REQUIRED)
+  add_library(GTest::gmock INTERFACE IMPORTED GLOBAL)
+  target_link_libraries(GTest::gmock INTERFACE ${GMOCK_LIB} GTest::gtest)
+endif()

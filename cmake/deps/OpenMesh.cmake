@@ -1,0 +1,11 @@
+# OpenMesh (Debian libopenmesh-dev): OBJ/STL/PLY/OFF readers and the quadric decimater.
+if(TARGET openmesh::openmesh)
+  return()
+endif()
+find_path(OPENMESH_INCLUDE_DIR OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh REQUIRED)
+find_library(OPENMESH_CORE_LIB OpenMeshCore REQUIRED)
+find_library(OPENMESH_TOOLS_LIB OpenMeshTools REQUIRED)
+add_library(openmesh::openmesh INTERFACE IMPORTED GLOBAL)
+target_include_directories(openmesh::openmesh SYSTEM INTERFACE ${OPENMESH_INCLUDE_DIR})
+target_link_libraries(openmesh::openmesh INTERFACE ${OPENMESH_TOOLS_LIB} ${OPENMESH_CORE_LIB})
+target_compile_definitions(openmesh::openmesh INTERFACE _USE_MATH_DEFINES OM_STATIC_BUILD=0)

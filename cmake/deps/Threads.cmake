@@ -1,0 +1,4 @@
+if(TARGET Threads::Threads)
+  return()
+endif()
+find_package(Threads REQUIRED)

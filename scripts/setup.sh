@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Install the Debian 12 packages the project needs (idempotent; apt-get as root), then configure
+# and build. Usage: scripts/setup.sh [BUILD_DIR] [extra cmake arguments...]
+# Nothing is downloaded at build or run time beyond these Debian packages.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${1:-"$here/build"}
+shift || true
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
+  # pipeline: meshes, offscreen GL, images, PDF, recipes, CLI
+  libopenmesh-dev libosmesa6-dev libopencv-dev libhpdf-dev zlib1g-dev libpng-dev
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libeigen3-dev
+  # lights: transports
+  libhidapi-dev libusb-1.0-0-dev libmodbus-dev
+  # tests and third-party peers for interoperability tests
+  libgtest-dev libgmock-dev googletest python3-pymodbus mbpoll socat
+  # the built-in example: a head CT with bone and skin surfaces
+  invesalius-examples
+  # tools the tests and docs use to look at outputs
+  poppler-utils
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup: run as root (or install these packages yourself): ${missing[*]}" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all Debian packages present"
+fi
+
+jobs=$(nproc)
+cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+cmake --build "$build_dir" -j "$jobs"
+echo "setup: built in $build_dir"
