@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "sim/optics/ink_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace ae::optics {
+
+namespace {
+
+constexpr std::array<double, 3> kRec709 = {0.2126, 0.7152, 0.0722};
+
+double clamp01(float v) { return std::clamp(static_cast<double>(v), 0.0, 1.0); }
+
+Status check_print(const cv::Mat& cmy) {
+  if (cmy.empty()) return fail("print is empty");
+  if (cmy.type() != CV_32FC3)
+    return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got type {} with {} channels", cmy.depth(),
+                            cmy.channels()));
+  if (!cv::checkRange(cmy)) return fail("print contains NaN or infinite ink amounts");
+  return ok();
+}
+
+// Measured-model primaries per channel for the white-light preview.
+std::array<Primaries, 3> block_primaries() {
+  std::array<Primaries, 3> out{};
+  const std::array<const char*, 3> names = {"red", "green", "blue"};
+  for (std::size_t i = 0; i < 3; ++i) out[i] = light_by_name(names[i]).value().primaries;
+  return out;
+}
+
+}  // namespace
+
+double srgb_encode(double linear) {
+  const double v = std::clamp(linear, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+double luminance(double c, double m, double y, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  c = std::clamp(c, 0.0, 1.0);
+  m = std::clamp(m, 0.0, 1.0);
+  y = std::clamp(y, 0.0, 1.0);
+  if (kind == InkModelKind::measured) return neugebauer_mix(light.primaries, c, m, y, options.yule_nielsen_n);
+  if (light.reveals == "red") return 1.0 - c;
+  if (light.reveals == "green") return 1.0 - m;
+  if (light.reveals == "blue") return 1.0 - y;
+  return kRec709[0] * (1.0 - c) + kRec709[1] * (1.0 - m) + kRec709[2] * (1.0 - y);
+}
+
+Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to reveal under {}", light.name));
+  cv::Mat out(cmy.size(), CV_32FC1);
+  for (int r = 0; r < cmy.rows; ++r) {
+    const auto* in = cmy.ptr<cv::Vec3f>(r);
+    auto* dst = out.ptr<float>(r);
+    for (int col = 0; col < cmy.cols; ++col)
+      dst[col] = static_cast<float>(
+          luminance(clamp01(in[col][0]), clamp01(in[col][1]), clamp01(in[col][2]), light, kind, options));
+  }
+  return out;
+}
+
+Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to preview under {}", light.name));
+  cv::Mat out(cmy.size(), CV_32FC3);
+  const bool white = light.reveals == "white";
+  const auto blocks = white && kind == InkModelKind::measured ? block_primaries() : std::array<Primaries, 3>{};
+  for (int r = 0; r < cmy.rows; ++r) {
+    const auto* in = cmy.ptr<cv::Vec3f>(r);
+    auto* dst = out.ptr<cv::Vec3f>(r);
+    for (int col = 0; col < cmy.cols; ++col) {
+      const double c = clamp01(in[col][0]), m = clamp01(in[col][1]), y = clamp01(in[col][2]);
+      std::array<double, 3> rgb{};
+      if (white && kind == InkModelKind::ideal) {
+        rgb = {1.0 - c, 1.0 - m, 1.0 - y};
+      } else if (white) {
+        for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks[i], c, m, y, options.yule_nielsen_n);
+      } else {
+        const double l = luminance(c, m, y, light, kind, options);
+        for (std::size_t i = 0; i < 3; ++i) rgb[i] = l * light.tint[i];
+      }
+      for (int i = 0; i < 3; ++i)
+        dst[col][i] = static_cast<float>(srgb_encode(rgb[static_cast<std::size_t>(i)]));
+    }
+  }
+  return out;
+}
+
+}  // namespace ae::optics

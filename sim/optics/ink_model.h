@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// How a CMY print looks under a light. Two models (see README.md):
+//  - ideal block dyes: each ink absorbs its third of the spectrum completely and nothing else;
+//  - measured cross-talk: the light's eight Neugebauer primaries (color.md §2, or integrated
+//    from spectra) mixed with Demichel weights, optionally with a Yule–Nielsen n.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "firmware_iface/core/result.h"
+#include "sim/optics/light.h"
+
+namespace ae::optics {
+
+struct ModelOptions {
+  /// Yule–Nielsen n for the measured model: 1 = plain Neugebauer (Murray–Davies per primary).
+  double yule_nielsen_n = 1.0;
+};
+
+/// Relative luminance (paper = 1) of one pixel with ink amounts c, m, y in [0, 1] (clamped).
+/// ideal: red → 1−c, green → 1−m, blue → 1−y, white → 0.2126(1−c) + 0.7152(1−m) + 0.0722(1−y)
+/// (Rec. 709 luminance of the linear RGB (1−c, 1−m, 1−y)); measured: Neugebauer mix of light.primaries.
+[[nodiscard]] double luminance(double c, double m, double y, const Light& light, InkModelKind kind,
+                               const ModelOptions& options = {});
+
+/// The sheet as a luminance image under a light.
+/// @param[in] cmy    CV_32FC3, channels (C, M, Y) = ink amounts in [0, 1] (clamped), row 0 = top
+/// @param[in] light  the light (its `reveals` for the ideal model, its `primaries` for measured)
+/// @return CV_32FC1 relative luminance, paper = 1; error for an empty or non-CV_32FC3 input or NaN
+[[nodiscard]] Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind,
+                                     const ModelOptions& options = {});
+
+/// How the sheet looks to the eye under the light, for preview-<light>.png.
+/// A coloured light gives its tint × luminance (a red light is black to red); white light gives
+/// the colours of the print: ideal (1−C, 1−M, 1−Y), measured the luminance under the ideal red,
+/// green and blue block lights' measured primaries, per channel.
+/// @return CV_32FC3 in R, G, B order, sRGB-encoded (IEC 61966-2-1) in [0, 1]: × 255 for an 8-bit PNG
+///         (OpenCV's imwrite wants B, G, R: convert with cv::COLOR_RGB2BGR)
+[[nodiscard]] Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind,
+                                          const ModelOptions& options = {});
+
+/// sRGB encoding of a linear value in [0, 1].
+[[nodiscard]] double srgb_encode(double linear);
+
+}  // namespace ae::optics
