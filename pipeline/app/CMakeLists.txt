@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The jobs behind the `edutainer` commands: plumbing between the modules, no algorithms of its own.
+ae_add_module(app
+  SOURCES
+    layer_loader.cpp
+    print2d.cpp
+    progress.cpp
+    report.cpp
+    verify_dir.cpp
+  DEPS ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/app/layer_loader.h"
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "pipeline/mesh/decimate.h"
+#include "pipeline/mesh/layer_files.h"
+#include "pipeline/mesh/load_meshes.h"
+#include "pipeline/mesh/read_vtp.h"
+#include "pipeline/mesh/remove_degenerate.h"
+#include "pipeline/mesh/weld.h"
+#include "pipeline/volume/airways.h"
+#include "pipeline/volume/inv3.h"
+#include "pipeline/volume/patient_frame.h"
+
+namespace ae::app {
+
+std::size_t LoadedLayer::triangle_count() const {
+  std::size_t n = 0;
+  for (const mesh::TriMesh& m : meshes) n += m.triangles.size();
+  return n;
+}
+
+namespace {
+
+// Several layers usually come from one project (bone, skin and airways of one head): read the
+// archive once.
+class Inv3Cache {
+ public:
+  Result<const volume::Inv3Project*> get(const std::filesystem::path& file) {
+    const std::string key = file.lexically_normal().string();
+    if (auto it = projects_.find(key); it != projects_.end()) return &it->second;
+    auto project = volume::read_inv3(file);
+    if (!project) return project.error();
+    return &projects_.emplace(key, std::move(project).value()).first->second;
+  }
+
+ private:
+  std::map<std::string, volume::Inv3Project> projects_;
+};
+
+Result<mesh::TriMesh> load_inv3_mesh(const scene::Inv3Source& source, Inv3Cache& cache) {
+  auto project = cache.get(source.file);
+  if (!project) return project.error();
+  const volume::Inv3Project& p = **project;
+  const auto frame = volume::patient_from_inv3(p);
+  if (source.surface) {
+    const int index = *source.surface;
+    if (index < 0 || std::size_t(index) >= p.surface_vtp.size())
+      return fail(fmt::format("\"{}\" has no surface {} (it has {})", source.file.string(), index, p.surface_vtp.size()));
+    auto surface = mesh::read_vtp_buffer(p.surface_vtp[std::size_t(index)],
+                                         fmt::format("{}#surface_{}.vtp", source.file.string(), index));
+    if (!surface) return surface.error();
+    return volume::to_patient_frame(mesh::weld(*surface), frame);
+  }
+  auto airways = volume::extract_airways(p.ct, volume::AirwayOptions{});
+  if (!airways) return airways.error().context(fmt::format("failed to extract the airways from \"{}\"", source.file.string()));
+  return volume::to_patient_frame(std::move(airways).value(), frame);
+}
+
+}  // namespace
+
+Result<std::vector<LoadedLayer>> load_layers(const scene::Recipe& recipe, Progress& progress) {
+  std::vector<LoadedLayer> layers;
+  Inv3Cache inv3;
+  for (const scene::LayerRecipe& layer_recipe : recipe.layers) {
+    const std::string context = fmt::format("failed to load layer \"{}\"", layer_recipe.name);
+    progress.begin(fmt::format("loading {}", layer_recipe.name));
+    LoadedLayer layer;
+    layer.recipe = &layer_recipe;
+    if (layer_recipe.inv3) {
+      auto m = load_inv3_mesh(*layer_recipe.inv3, inv3);
+      if (!m) return m.error().context(context);
+      layer.meshes.push_back(std::move(m).value());
+      layer.sources.push_back(layer_recipe.inv3->file.filename().string() +
+                              (layer_recipe.inv3->surface ? fmt::format("#surface_{}", *layer_recipe.inv3->surface)
+                                                          : "#" + layer_recipe.inv3->extract.value_or("")));
+    } else {
+      auto files = mesh::expand_layer_files(layer_recipe.files, recipe.base_dir);
+      if (!files) return files.error().context(context);
+      auto meshes = mesh::load_meshes(*files, mesh::LoadOptions{});
+      if (!meshes) return meshes.error().context(context);
+      layer.meshes = std::move(meshes).value();
+      for (const auto& f : *files) layer.sources.push_back(f.string());
+    }
+    const auto& decimate = layer_recipe.decimate ? layer_recipe.decimate : recipe.decimate;
+    for (std::size_t i = 0; i < layer.meshes.size(); ++i) {
+      progress.update(double(i) / double(layer.meshes.size()));
+      if (decimate) {
+        auto reduced = mesh::decimate(layer.meshes[i], *decimate);
+        if (!reduced) return reduced.error().context(fmt::format("{}: failed to decimate \"{}\"", context, layer.sources[i]));
+        layer.meshes[i] = std::move(reduced).value();
+      }
+      layer.reports.push_back(mesh::check(layer.meshes[i]));
+      if (!layer.reports.back().closed)
+        progress.warn(fmt::format("layer \"{}\": \"{}\" is not closed ({}); it still prints, but its inside and outside are ambiguous",
+                                  layer_recipe.name, layer.sources[i], mesh::describe(layer.reports.back())));
+    }
+    if (layer.triangle_count() == 0) return fail(fmt::format("{}: layer \"{}\" is empty: no triangles", context, layer_recipe.name));
+    progress.end();
+    layers.push_back(std::move(layer));
+  }
+  return layers;
+}
+
+}  // namespace ae::app

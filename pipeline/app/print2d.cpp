@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/app/print2d.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <opencv2/core.hpp>
+
+#include "pipeline/app/layer_loader.h"
+#include "pipeline/app/report.h"
+#include "pipeline/print/output_set.h"
+#include "pipeline/print/write_cmyk_pdf.h"
+#include "pipeline/print/write_png.h"
+#include "pipeline/render/brighten.h"
+#include "pipeline/render/composite.h"
+#include "pipeline/render/render_layers.h"
+#include "pipeline/scene/camera.h"
+#include "sim/optics/ink_model.h"
+#include "sim/optics/light.h"
+
+namespace ae::app {
+namespace {
+
+constexpr const char* kPreviewLights[3][2] = {{"red", "red-led"}, {"green", "green-led"}, {"blue", "blue-led"}};
+
+// The image area's pixels placed into a white page.
+cv::Mat place_on_page(const cv::Mat& area_image, const print::PageLayout& layout, const cv::Scalar& background) {
+  cv::Mat page(layout.height_px, layout.width_px, area_image.type(), background);
+  area_image.copyTo(page(layout.image_area_px));
+  return page;
+}
+
+std::string light_words(optics::Ink ink) {
+  switch (ink) {
+    case optics::Ink::cyan: return "red light or red filter";
+    case optics::Ink::magenta: return "green light or green filter";
+    case optics::Ink::yellow: return "blue light or blue filter";
+    case optics::Ink::blue: return "red and green light (both)";
+    case optics::Ink::red: return "green and blue light (both)";
+    case optics::Ink::green: return "red and blue light (both)";
+  }
+  return "";
+}
+
+print::Legend make_legend(const scene::Recipe& recipe, const scene::Camera& camera, const print::PageLayout& layout) {
+  print::Legend legend;
+  legend.title = recipe.title;
+  legend.attribution = recipe.attribution;
+  for (const scene::LayerRecipe& layer : recipe.layers) {
+    const auto c = optics::process_components(layer.ink);
+    legend.entries.push_back({light_words(layer.ink), fmt::format("{} ({})", layer.name, optics::name(layer.ink)), c});
+  }
+  legend.notes = recipe.warnings;
+  if (recipe.view.projection == scene::Projection::orthographic) {
+    const double model_mm_per_px = camera.mm_per_pixel(layout.image_area_px.height);
+    const double page_mm_per_px = 25.4 / double(recipe.page.dpi);
+    legend.mm_per_pixel_of_model = model_mm_per_px / page_mm_per_px;  // model mm per page mm
+  }
+  return legend;
+}
+
+}  // namespace
+
+Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesystem::path& out_dir,
+                                  Progress& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  for (const std::string& w : recipe.warnings) progress.warn(w);
+
+  auto layout = print::layout_page(recipe.page);
+  if (!layout) return layout.error().context("failed to lay out the page");
+
+  auto layers = load_layers(recipe, progress);
+  if (!layers) return layers.error();
+
+  mesh::Box3 box;
+  std::vector<std::vector<const mesh::TriMesh*>> geometry;
+  for (const LoadedLayer& layer : *layers) {
+    geometry.emplace_back();
+    for (const mesh::TriMesh& m : layer.meshes) {
+      box.add(mesh::bounds(m));
+      geometry.back().push_back(&m);
+    }
+  }
+  const cv::Rect area = layout->image_area_px;
+  auto camera = scene::fit_camera(recipe.view, box, double(area.width) / double(area.height));
+  if (!camera) return camera.error().context("failed to place the camera");
+
+  progress.begin(fmt::format("rendering {} layers at {} x {}", geometry.size(), area.width, area.height));
+  render::RenderOptions options = recipe.render;
+  options.width = area.width;
+  options.height = area.height;
+  auto rendered = render::render_layers(geometry, *camera, options);
+  if (!rendered) return rendered.error().context("failed to render");
+  progress.end();
+
+  progress.begin("compositing");
+  std::vector<cv::Mat> coverage;
+  for (const render::LayerImage& image : *rendered) coverage.push_back(render::brighten(image, recipe.brighten));
+  std::vector<render::InkedCoverage> inked;
+  for (std::size_t i = 0; i < coverage.size(); ++i) inked.push_back({&coverage[i], recipe.layers[i].ink});
+  const cv::Mat cmy = place_on_page(render::composite_cmy(inked), *layout, cv::Scalar::all(0));
+  std::vector<cv::Mat> masks;
+  for (const render::LayerImage& image : *rendered) masks.push_back(place_on_page(image.mask, *layout, cv::Scalar::all(0)));
+  progress.end();
+
+  progress.begin("verifying under simulated light");
+  std::vector<optics::LayerSpec> specs;
+  for (std::size_t i = 0; i < masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, masks[i]});
+  const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
+  auto verdicts = verify_both_models(cmy, specs, thresholds);
+  if (!verdicts) return verdicts.error().context("failed to verify the print");
+  progress.end();
+
+  progress.begin("writing outputs");
+  auto outputs = print::OutputSet::open(out_dir);
+  if (!outputs) return outputs.error();
+  std::vector<std::string> files;
+  const auto stage = [&](const std::string& name) {
+    files.push_back(name);
+    return outputs->stage(name);
+  };
+  const print::Legend legend = make_legend(recipe, *camera, *layout);
+  AE_TRY(print::write_cmyk_pdf(stage("print.pdf"), cmy, *layout, recipe.page, legend), "failed to write print.pdf");
+  AE_TRY(print::write_png_rgb(stage("print.png"), render::cmy_to_rgb(cmy), recipe.page.dpi), "failed to write print.png");
+  for (const auto& [primary, light_name] : kPreviewLights) {
+    auto light = optics::light_by_name(light_name);
+    if (!light) return light.error();
+    const std::string name = fmt::format("preview-{}.png", primary);
+    AE_TRY(print::write_png_rgb(stage(name), optics::preview_rgb(cmy, *light, optics::InkModelKind::measured), recipe.page.dpi),
+           "failed to write " + name);
+  }
+  for (std::size_t i = 0; i < masks.size(); ++i) {
+    const std::string name = fmt::format("mask-{}.png", recipe.layers[i].name);
+    AE_TRY(print::write_png_gray(stage(name), masks[i]), "failed to write " + name);
+  }
+  Print2dResult result;
+  result.out_dir = out_dir;
+  result.verdict = recipe.verify.model == optics::InkModelKind::ideal ? verdicts->ideal : verdicts->measured;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const nlohmann::json report = make_report(recipe, *layers, *camera, *layout, *verdicts, result.seconds);
+  AE_TRY(write_text_file(stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
+  AE_TRY(outputs->commit(), "failed to publish the outputs in " + out_dir.string());
+  progress.end();
+  result.files = files;
+  return result;
+}
+
+}  // namespace ae::app

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `edutainer print2d`: recipe in, a complete print set out. The data flow:
+//   layers -> meshes -> camera fitted to all -> each layer rendered (every nested surface) ->
+//   brightened to one pure ink tone -> multiplied -> page image (C, M, Y) -> PDF (DeviceCMYK,
+//   K = 0) + PNG + per-filter previews + masks -> optical verification -> report.json,
+// all staged under temporary names and renamed together at the end.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "firmware_iface/core/result.h"
+#include "pipeline/app/progress.h"
+#include "pipeline/scene/recipe.h"
+#include "sim/optics/verify.h"
+
+namespace ae::app {
+
+struct Print2dResult {
+  std::filesystem::path out_dir;
+  std::vector<std::string> files;     // names written in out_dir
+  optics::Verdict verdict;            // judged with the recipe's model and thresholds
+  double seconds = 0;
+};
+
+/// Make the print set of `recipe` in `out_dir` (created if missing). On failure nothing in
+/// out_dir is changed: earlier outputs stay as they were, no partial file is left.
+[[nodiscard]] Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesystem::path& out_dir,
+                                                Progress& progress);
+
+}  // namespace ae::app

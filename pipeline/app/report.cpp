@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/app/report.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "sim/optics/light.h"
+
+namespace ae::app {
+
+Result<std::map<std::string, optics::Light>> lights_for_layers(const std::vector<optics::LayerSpec>& layers,
+                                                               optics::InkModelKind model) {
+  std::map<std::string, optics::Light> lights;
+  for (const optics::LayerSpec& layer : layers) {
+    std::string primary{optics::revealing_primary(layer.ink)};
+    if (primary.empty()) continue;  // mixed inks: verify_print checks both of their lights itself
+    const std::string name = model == optics::InkModelKind::ideal ? primary : primary + "-led";
+    auto light = optics::light_by_name(name);
+    if (!light) return light.error();
+    lights.emplace(layer.name, std::move(light).value());
+  }
+  return lights;
+}
+
+Result<Verdicts> verify_both_models(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
+                                    const optics::Thresholds& thresholds) {
+  Verdicts out;
+  for (const optics::InkModelKind model : {optics::InkModelKind::ideal, optics::InkModelKind::measured}) {
+    auto lights = lights_for_layers(layers, model);
+    if (!lights) return lights.error();
+    auto verdict = optics::verify_print(cmy, layers, *lights, model, thresholds);
+    if (!verdict) return verdict.error();
+    (model == optics::InkModelKind::ideal ? out.ideal : out.measured) = std::move(verdict).value();
+  }
+  return out;
+}
+
+nlohmann::json make_report(const scene::Recipe& recipe, const std::vector<LoadedLayer>& layers,
+                           const scene::Camera& camera, const print::PageLayout& layout, const Verdicts& verdicts,
+                           double seconds) {
+  using nlohmann::json;
+  json report;
+  report["format"] = "anatomical-edutainer-report/1";
+  report["title"] = recipe.title;
+  report["attribution"] = recipe.attribution;
+  report["page"] = {{"width_mm", layout.width_mm},
+                    {"height_mm", layout.height_mm},
+                    {"width_px", layout.width_px},
+                    {"height_px", layout.height_px},
+                    {"dpi", recipe.page.dpi},
+                    {"image_area_px", {layout.image_area_px.x, layout.image_area_px.y, layout.image_area_px.width, layout.image_area_px.height}}};
+  report["camera"] = {{"projection", recipe.view.projection == scene::Projection::orthographic ? "orthographic" : "perspective"},
+                      {"eye", camera.eye},
+                      {"target", camera.target},
+                      {"up", camera.up}};
+  if (recipe.view.projection == scene::Projection::orthographic)
+    report["camera"]["model_mm_per_pixel"] = camera.mm_per_pixel(layout.image_area_px.height);
+  json layer_list = json::array();
+  for (const LoadedLayer& layer : layers) {
+    json meshes = json::array();
+    for (std::size_t i = 0; i < layer.meshes.size(); ++i) {
+      const mesh::MeshReport& r = layer.reports[i];
+      meshes.push_back({{"source", layer.sources[i]},
+                        {"vertices", r.vertices},
+                        {"triangles", r.triangles},
+                        {"closed", r.closed},
+                        {"manifold", r.manifold},
+                        {"oriented", r.oriented},
+                        {"boundary_edges", r.boundary_edges},
+                        {"nonmanifold_edges", r.nonmanifold_edges}});
+    }
+    layer_list.push_back({{"name", layer.recipe->name},
+                          {"ink", optics::name(layer.recipe->ink)},
+                          {"mask", fmt::format("mask-{}.png", layer.recipe->name)},
+                          {"triangles", layer.triangle_count()},
+                          {"meshes", meshes}});
+  }
+  report["layers"] = layer_list;
+  report["verification"] = {{"judged_by", recipe.verify.model == optics::InkModelKind::ideal ? "ideal" : "measured"},
+                            {"min_iou", recipe.verify.min_iou},
+                            {"max_leak", recipe.verify.max_leak},
+                            {"ideal", optics::to_json(verdicts.ideal)},
+                            {"measured", optics::to_json(verdicts.measured)}};
+  report["warnings"] = recipe.warnings;
+  report["seconds"] = seconds;
+  return report;
+}
+
+Status write_text_file(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) return fail(fmt::format("failed to create \"{}\"", file.string()));
+  out << text;
+  out.flush();
+  if (!out) return fail(fmt::format("failed to write \"{}\"", file.string()));
+  return ok();
+}
+
+}  // namespace ae::app
