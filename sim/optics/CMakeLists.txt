@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Optical reveal simulator and print verification: images and spectra only (no pipeline).
+ae_add_module(optics
+  SOURCES
+    spectrum.cpp
+    cie_tables.cpp
+    neugebauer.cpp
+    spectra.cpp
+    light.cpp
+    ink_model.cpp
+    verify.cpp
+    verify_json.cpp
+  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface fmt::fmt)

@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "sim/optics/verify.h"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/quality/qualityssim.hpp>
+
+namespace ae::optics {
+
+namespace {
+
+const cv::Mat& tolerance_kernel() {
+  static const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});  // ±1 px, diagonals included
+  return k;
+}
+
+cv::Mat dilated(const cv::Mat& mask) {
+  cv::Mat out;
+  cv::dilate(mask, out, tolerance_kernel());
+  return out;
+}
+
+cv::Mat binary(const cv::Mat& mask) {
+  cv::Mat out;
+  cv::compare(mask, 0, out, cv::CMP_GT);
+  return out;
+}
+
+// Median of a CV_32FC1 channel over the non-zero pixels of a mask (0 for an empty mask).
+double median_in(const cv::Mat& channel, const cv::Mat& mask) {
+  std::vector<float> values;
+  for (int r = 0; r < channel.rows; ++r) {
+    const auto* v = channel.ptr<float>(r);
+    const auto* m = mask.ptr<std::uint8_t>(r);
+    for (int c = 0; c < channel.cols; ++c)
+      if (m[c] != 0) values.push_back(std::clamp(v[c], 0.0F, 1.0F));
+  }
+  if (values.empty()) return 0.0;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+std::size_t channel_of(const std::string& primary) { return primary == "red" ? 0 : (primary == "green" ? 1 : 2); }
+
+std::string join(const std::vector<std::string>& items, std::string_view sep) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : std::string(sep)) + s;
+  return out;
+}
+
+Status check_inputs(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
+                    const std::map<std::string, Light>& lights) {
+  if (cmy.empty()) return fail("print is empty");
+  if (cmy.type() != CV_32FC3)
+    return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got depth {} with {} channels", cmy.depth(),
+                            cmy.channels()));
+  std::set<std::string> names;
+  for (const auto& layer : layers) {
+    if (layer.name.empty()) return fail("a layer has no name");
+    if (!names.insert(layer.name).second) return fail(fmt::format("layer \"{}\" given twice", layer.name));
+    const std::string where = fmt::format("layer \"{}\"", layer.name);
+    if (layer.mask.empty()) return fail(where + ": mask is empty");
+    if (layer.mask.type() != CV_8UC1)
+      return fail(fmt::format("{}: mask must be CV_8UC1, got depth {} with {} channels", where, layer.mask.depth(),
+                              layer.mask.channels()));
+    if (layer.mask.size() != cmy.size())
+      return fail(fmt::format("{}: mask is {}x{} but the print is {}x{}", where, layer.mask.cols, layer.mask.rows,
+                              cmy.cols, cmy.rows));
+    for (const auto& primary : revealing_primaries(layer.ink)) {
+      if (lights.count(primary) == 0) {
+        std::vector<std::string> have;
+        for (const auto& [key, light] : lights) have.push_back(key);
+        return fail(fmt::format("{} ({}) needs a {} light (have: {})", where, name(layer.ink), primary,
+                                have.empty() ? "none" : join(have, ", ")));
+      }
+    }
+  }
+  for (const auto& [key, light] : lights)
+    if (light.reveals != key)
+      return fail(fmt::format("light \"{}\" is given as the {} light but reveals {}", light.name, key, light.reveals));
+  return ok();
+}
+
+// Ghost contrast of each layer not meant to show under a light (README.md, "Leak").
+std::map<std::string, double> ghosts_under(const std::string& primary, const cv::Mat& revealed,
+                                           const std::vector<LayerSpec>& layers, const std::vector<cv::Mat>& masks) {
+  cv::Mat shown = cv::Mat::zeros(revealed.size(), CV_8UC1);
+  cv::Mat any = shown.clone();
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const cv::Mat wide = dilated(masks[i]);
+    any |= wide;
+    const auto ps = revealing_primaries(layers[i].ink);
+    if (std::find(ps.begin(), ps.end(), primary) != ps.end()) shown |= wide;
+  }
+  const cv::Mat background = ~any;
+  const double paper = cv::countNonZero(background) > 0 ? cv::mean(revealed, background)[0] : 1.0;
+  std::map<std::string, double> out;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto ps = revealing_primaries(layers[i].ink);
+    if (std::find(ps.begin(), ps.end(), primary) != ps.end()) continue;
+    const cv::Mat inside = masks[i] & ~shown;
+    double ghost = 0.0;
+    if (cv::countNonZero(inside) > 0 && paper > 0.0)
+      ghost = std::clamp(1.0 - cv::mean(revealed, inside)[0] / paper, 0.0, 1.0);
+    out[layers[i].name] = ghost;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> revealing_primaries(Ink ink) {
+  const auto comps = process_components(ink);
+  std::vector<std::string> out;
+  constexpr std::array<const char*, 3> primary = {"red", "green", "blue"};  // C, M, Y absorb these
+  for (std::size_t i = 0; i < 3; ++i)
+    if (comps[i] > 0) out.emplace_back(primary[i]);
+  return out;
+}
+
+Overlap tolerant_overlap(const cv::Mat& a, const cv::Mat& b) {
+  const cv::Mat ab = binary(a), bb = binary(b);
+  const int na = cv::countNonZero(ab), nb = cv::countNonZero(bb);
+  if (na + nb == 0) return {1.0, 1.0};
+  const int hits = cv::countNonZero(ab & dilated(bb)) + cv::countNonZero(bb & dilated(ab));
+  const double dice = static_cast<double>(hits) / (na + nb);
+  return {dice / (2.0 - dice), dice};
+}
+
+double ssim01(const cv::Mat& reference, const cv::Mat& image) {
+  cv::Mat ref, img;
+  reference.convertTo(ref, CV_32F, 255.0);
+  image.convertTo(img, CV_32F, 255.0);
+  return cv::quality::QualitySSIM::compute(ref, img, cv::noArray())[0];
+}
+
+Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
+                             const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
+                             const Thresholds& thresholds, const ModelOptions& options) {
+  if (auto s = check_inputs(cmy, layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
+
+  Verdict verdict;
+  verdict.model = std::string(name(kind));
+  verdict.thresholds = thresholds;
+  std::map<std::string, cv::Mat> by_primary;  // revealed image per primary
+  for (const auto& [primary, light] : light_for_primary) {
+    auto image = reveal(cmy, light, kind, options);
+    if (!image) return image.error().context("failed to verify print");
+    by_primary[primary] = *image;
+    verdict.revealed[light.name] = *image;
+  }
+
+  std::vector<cv::Mat> channels;
+  cv::split(cmy, channels);
+  std::vector<cv::Mat> masks;
+  for (const auto& layer : layers) masks.push_back(binary(layer.mask));
+
+  std::map<std::string, std::map<std::string, double>> ghosts;  // per primary
+  for (const auto& [primary, image] : by_primary) ghosts[primary] = ghosts_under(primary, image, layers, masks);
+
+  std::vector<std::string> failures;
+  std::set<std::string> seen;
+  const auto add_failure = [&](std::string message) {
+    if (seen.insert(message).second) failures.push_back(std::move(message));
+  };
+
+  for (std::size_t li = 0; li < layers.size(); ++li) {
+    const LayerSpec& layer = layers[li];
+    const cv::Mat& mask = masks[li];
+    const auto comps = process_components(layer.ink);
+    std::array<double, 3> cov{};  // typical C, M, Y of this layer's own inks inside its mask
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      if (comps[ch] > 0) cov[ch] = median_in(channels[ch], mask);
+
+    struct Row {
+      std::string primary;
+      const Light* light;
+      double ink_luminance, threshold;
+      cv::Mat dark;
+    };
+    std::vector<Row> rows;
+    for (const auto& primary : revealing_primaries(layer.ink)) {
+      const Light& light = light_for_primary.at(primary);
+      const double l_ink = luminance(cov[0], cov[1], cov[2], light, kind, options);
+      const double t = 0.5 * (1.0 + l_ink);
+      cv::Mat dark;
+      cv::compare(by_primary[primary], t, dark, cv::CMP_LT);
+      rows.push_back({primary, &light, l_ink, t, dark});
+    }
+
+    // The layer's rule: dark under every light its ink needs; a yellow layer must also stay
+    // bright under green (color.md §4), which tells it from magenta under a leaky blue.
+    cv::Mat region = rows.front().dark.clone();
+    std::vector<std::string> light_names;
+    for (const auto& row : rows) {
+      region &= row.dark;
+      light_names.push_back(row.light->name);
+    }
+    std::string rule = "dark under " + join(light_names, " and ");
+    if (layer.ink == Ink::yellow && light_for_primary.count("green") != 0) {
+      const Light& green = light_for_primary.at("green");
+      const double bright_t = 0.5 * (luminance(0, 0, cov[2], green, kind, options) +
+                                     luminance(0, cov[2], 0, green, kind, options));
+      cv::Mat bright;
+      cv::compare(by_primary["green"], bright_t, bright, cv::CMP_GE);
+      region &= bright;
+      rule += fmt::format(" and bright under {} (L >= {:.3f})", green.name, bright_t);
+    }
+    const Overlap rule_overlap = tolerant_overlap(region, mask);
+    const bool revealed = rule_overlap.iou >= thresholds.min_iou;
+    if (!revealed)
+      add_failure(fmt::format("{} not revealed under {}: IoU {:.2f} < {:.2f}", layer.name, join(light_names, " and "),
+                              rule_overlap.iou, thresholds.min_iou));
+
+    for (const auto& row : rows) {
+      LayerFigures f;
+      f.layer = layer.name;
+      f.light = row.light->name;
+      f.ink = std::string(name(layer.ink));
+      f.rule = rule;
+      f.coverage = cov[channel_of(row.primary)];
+      f.ink_luminance = row.ink_luminance;
+      f.threshold = row.threshold;
+      f.iou = rule_overlap.iou;
+      f.dice = rule_overlap.dice;
+      const Overlap single = tolerant_overlap(row.dark, mask);
+      f.iou_single = single.iou;
+      f.dice_single = single.dice;
+      cv::Mat expected(cmy.size(), CV_32FC1, cv::Scalar(1.0));
+      expected.setTo(row.ink_luminance, mask);
+      f.ssim = ssim01(expected, by_primary[row.primary]);
+      f.leak_by_layer = ghosts[row.primary];
+      f.revealed = revealed;
+      for (const auto& [other, ghost] : f.leak_by_layer) {
+        if (ghost > thresholds.max_leak) {
+          f.leak_ok = false;
+          add_failure(fmt::format("{} leaks under {}: {:.2f} > {:.2f}", other, row.light->name, ghost,
+                                  thresholds.max_leak));
+        }
+      }
+      verdict.layers.push_back(std::move(f));
+    }
+  }
+  verdict.failures = std::move(failures);
+  verdict.pass = verdict.failures.empty();
+  return verdict;
+}
+
+}  // namespace ae::optics
