@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Atomic outputs: every file of a run is written under a temporary name in the output folder and
+// renamed to its final name only when the whole run succeeded. A failed run therefore leaves no
+// half-written file, no stray temporary file, and the previous run's outputs untouched.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "firmware_iface/core/result.h"
+
+namespace ae::print {
+
+/// The files of one run in one folder.
+///   auto set = OutputSet::open(dir);                       // creates dir if needed
+///   AE_TRY(write_cmyk_pdf(set->stage("sheet.pdf"), ...), "failed to write the sheet");
+///   AE_TRY(write_file_atomically(set->stage("report.json"), json), "failed to write the report");
+///   AE_TRY(set->commit(), "failed to publish the outputs");
+/// Leaving scope without commit() (an error return, an exception) deletes the staged files.
+class OutputSet {
+ public:
+  /// Open (and create if missing) the output folder. Also removes stale temporary files that an
+  /// earlier run of this program left behind when it was killed: names of the form
+  /// ".<name>.tmp-<pid>-<n>" or ".<name>.bak-<pid>-<n>" whose process no longer exists.
+  /// @param[in] dir  the output folder
+  [[nodiscard]] static Result<OutputSet> open(const std::filesystem::path& dir);
+
+  OutputSet(OutputSet&& other) noexcept;
+  OutputSet& operator=(OutputSet&& other) noexcept;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  /// Removes every staged file that was not committed.
+  ~OutputSet();
+
+  /// A temporary path in the folder for the output `name`: "<dir>/.<name>.tmp-<pid>-<n>". The
+  /// caller writes the file there; commit() gives it its final name "<dir>/<name>". Staging the
+  /// same name twice returns the same path. `name` must be a plain file name (checked by commit).
+  [[nodiscard]] std::filesystem::path stage(const std::string& name);
+
+  /// fsync every staged file, then rename each to its final name and fsync the folder. Fails,
+  /// before renaming anything, when a staged file was never written or a name is not a plain file
+  /// name. If a rename fails midway, the files already renamed are rolled back to their previous
+  /// versions (kept as hard links meanwhile). On failure every staged file is removed.
+  [[nodiscard]] Status commit();
+
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+  /// The final path of `name`: dir() / name.
+  [[nodiscard]] std::filesystem::path final_path(const std::string& name) const { return dir_ / name; }
+
+ private:
+  struct Staged {
+    std::string name;
+    std::filesystem::path temp;
+  };
+
+  explicit OutputSet(std::filesystem::path dir) : dir_{std::move(dir)} {}
+  void discard() noexcept;
+
+  std::filesystem::path dir_;
+  std::vector<Staged> staged_;
+};
+
+/// Write one file atomically: to ".<name>.tmp-<pid>-<n>" beside it, fsync, rename over `file`,
+/// fsync the folder. On failure `file` keeps its previous content and the temporary is removed.
+/// @param[in] file   destination; its folder must exist
+/// @param[in] bytes  the whole content
+[[nodiscard]] Status write_file_atomically(const std::filesystem::path& file, std::string_view bytes);
+
+}  // namespace ae::print
