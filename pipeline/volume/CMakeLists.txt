@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# CT volumes and isosurfaces: the InVesalius .inv3 reader (gzip, tar, plist), crack-free
+# marching cubes, airway extraction, the patient frame and the built-in head example.
+ae_add_module(volume
+  SOURCES
+    gunzip.cpp
+    ustar.cpp
+    plist.cpp
+    inv3.cpp
+    isosurface.cpp
+  DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface Threads::Threads)
