@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Device addresses as users write them (CLI, show files):
+//   blink1[:SERIAL]  blinkstick[:SERIAL]  luxafor[:SERIAL]  kuando[:SERIAL]  blynclight[:SERIAL]
+//   delcom[:SERIAL]  hid:VID:PID[:SERIAL] (an Edutainer lamp)  udmx[:SERIAL]/CHANNEL
+//   modbus-tcp://HOST:PORT/UNIT?map=NAME
+//   modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME   (also data=8&stop=1)
+//   sim:NAME
+// Devices are matched by serial, never by a /dev path (which changes on replug).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "controller/transport/libmodbus_link.h"
+#include "controller/transport/usb_id.h"
+#include "firmware_iface/core/result.h"
+
+namespace ae::controller {
+
+struct DeviceAddress {
+  enum class Kind { hid_family, hid_lamp, udmx, modbus_tcp, modbus_rtu, sim };
+  Kind kind = Kind::hid_family;
+  std::string family;                  // "blink1", ... for hid_family; "edutainer_lamp", "udmx", "modbus", "sim"
+  std::optional<std::string> serial;   // hid_family, hid_lamp, udmx
+  std::optional<UsbId> usb_id;         // hid_lamp
+  int channel = 0;                     // udmx: first DMX channel 1..510 (R, G, B follow)
+  ModbusEndpoint modbus;               // modbus_tcp / modbus_rtu (unit included)
+  std::string map;                     // modbus: register map name (configs/devices/NAME.toml)
+  std::string sim_name;                // sim
+  std::string text;                    // the address as given, trimmed
+};
+
+/// The HID families an address may name (the catalogue holds their USB ids).
+[[nodiscard]] bool is_hid_family(std::string_view family);
+
+/// Parse an address. Errors say what is wrong and show the expected form, e.g.
+/// "failed to parse device address "udmx:1234": missing /CHANNEL (udmx[:SERIAL]/CHANNEL)".
+[[nodiscard]] Result<DeviceAddress> parse_address(std::string_view text);
+
+/// The name used in messages: "blink1 2000ab12", "blink1" (first found), "hid 1209:0001 AE0001",
+/// "udmx 0042/1", "modbus-tcp://127.0.0.1:1502/1", "modbus-rtu:///dev/ttyUSB0/1", "sim:desk".
+[[nodiscard]] std::string display_name(const DeviceAddress& address);
+
+}  // namespace ae::controller

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+ae_add_test(ctl_writer_test SOURCES ctl_writer_test.cpp DEPS ae::devices)
+ae_add_test(ctl_address_test SOURCES ctl_address_test.cpp DEPS ae::devices)
