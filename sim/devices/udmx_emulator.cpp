@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "sim/devices/udmx_emulator.h"
+
+#include <algorithm>
+
+namespace ae::sim {
+
+UdmxEmulator::UdmxEmulator(const Clock& clock, UdmxOptions options) : clock_{clock}, options_{std::move(options)} {
+  replug();
+}
+
+void UdmxEmulator::unplug() {
+  if (plug_.plugged()) unplugged_at_ = clock_.now();
+  plug_.unplug();
+}
+
+void UdmxEmulator::replug() {
+  plug_.replug();
+  universe_.fill(0);  // power-on: a dark universe
+  last_write_ = clock_.now();
+  unplugged_at_.reset();
+}
+
+Status UdmxEmulator::control_out(const ControlSetup& s, std::span<const std::uint8_t> data) {
+  AE_TRY(plug_.check(name(), "send control transfer"), "usb control out");
+  if (s.request_type != kRequestType)
+    return fail("failed to parse udmx control request: bmRequestType " + std::to_string(s.request_type) +
+                ", expected 0x40 (vendor, out, device)");
+  if (s.request == kSetSingleChannel) {
+    if (s.index >= kUniverse) return fail("failed to set udmx channel " + std::to_string(s.index) + ": universe has 512");
+    if (s.value > 255) return fail("failed to set udmx channel: value " + std::to_string(s.value) + " above 255");
+    if (!data.empty()) return fail("failed to parse udmx SetSingleChannel: unexpected data stage");
+    universe_[s.index] = static_cast<std::uint8_t>(s.value);
+  } else if (s.request == kSetChannelRange) {
+    if (s.value == 0 || data.size() != s.value)
+      return fail("failed to parse udmx SetChannelRange: wValue says " + std::to_string(s.value) + " channels, data has " +
+                  std::to_string(data.size()));
+    if (std::size_t{s.index} + s.value > kUniverse)
+      return fail("failed to set udmx channels " + std::to_string(s.index) + "+" + std::to_string(s.value) +
+                  ": past the 512-slot universe");
+    std::copy(data.begin(), data.end(), universe_.begin() + s.index);
+  } else {
+    return fail("failed to parse udmx control request: unknown bRequest " + std::to_string(s.request));
+  }
+  last_write_ = clock_.now();
+  return ok();
+}
+
+Result<Bytes> UdmxEmulator::control_in(const ControlSetup& s, std::uint16_t /*length*/) {
+  AE_TRY(plug_.check(name(), "send control transfer"), "usb control in");
+  return fail("failed to handle udmx control-in request " + std::to_string(s.request) + ": the udmx has no readable requests");
+}
+
+bool UdmxEmulator::signal_at(SimTime t) const {
+  SimTime last_packet = t;  // a retransmitting, plugged interface sends all the time
+  if (unplugged_at_) last_packet = *unplugged_at_;
+  else if (!options_.retransmits) last_packet = last_write_;
+  return t < last_packet + options_.loss_after;
+}
+
+LightState UdmxEmulator::fixture_light_at(std::size_t index, SimTime t) const {
+  const DmxFixture& f = options_.fixtures.at(index);
+  if (!signal_at(t) && f.on_loss == DmxFixture::OnLoss::blackout) return {};
+  LightState s;
+  double master = 1.0;
+  for (std::size_t i = 0; i < f.layout.size(); ++i) {
+    const std::size_t slot = f.address - 1U + i;
+    if (slot >= kUniverse) break;
+    const double v = level8(universe_[slot]);
+    switch (f.layout[i]) {
+      case 'R': s.r = v; break;
+      case 'G': s.g = v; break;
+      case 'B': s.b = v; break;
+      case 'W': s.w = v; break;
+      case 'D': master = v; break;
+      default: break;
+    }
+  }
+  return {s.r * master, s.g * master, s.b * master, s.w * master};
+}
+
+LightState UdmxEmulator::light_at(SimTime t) const {
+  if (options_.fixtures.empty()) return {};
+  LightState sum;
+  for (std::size_t i = 0; i < options_.fixtures.size(); ++i) {
+    const LightState f = fixture_light_at(i, t);
+    sum.r += f.r; sum.g += f.g; sum.b += f.b; sum.w += f.w;
+  }
+  const auto n = static_cast<double>(options_.fixtures.size());
+  return {sum.r / n, sum.g / n, sum.b / n, sum.w / n};
+}
+
+}  // namespace ae::sim
