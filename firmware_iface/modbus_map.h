@@ -52,6 +52,13 @@ struct LatchRegister {
   friend bool operator==(const LatchRegister&, const LatchRegister&) = default;
 };
 
+/// A register written with a fixed value in every colour update (e.g. "mode = external").
+struct ConstantRegister {
+  std::uint16_t address = 0;
+  std::uint16_t value = 0;
+  friend bool operator==(const ConstantRegister&, const ConstantRegister&) = default;
+};
+
 /// Identification text in input registers (WB-MRGB: 200.. one ASCII character per register).
 struct Signature {
   std::uint16_t address = 0;        ///< first input register
@@ -79,6 +86,7 @@ struct ModbusMap {
   std::uint32_t scale = 255;   ///< full-scale register value (255, 1000, 65535 ...)
   std::optional<FadeRegister> fade;
   std::optional<LatchRegister> latch;
+  std::vector<ConstantRegister> constants;
   WriteFunction write = WriteFunction::fc16;
   std::optional<Signature> signature;
   std::optional<SerialDefaults> serial;
@@ -103,8 +111,9 @@ struct RegisterWrite {
 [[nodiscard]] Status validate(const ModbusMap& map);
 
 /// The writes that show `colour` with a device fade of `fade`, in the order to send them:
-/// latch arm (if any), fade register (if any), channels, latch (if any). With FC16 contiguous
-/// registers share a frame (the latch only when `in_frame`); with FC06 every register is a frame.
+/// latch arm (if any), fade register (if any), constants and channels, latch (if any). With FC16
+/// contiguous registers share a frame (the one holding the fade register goes first; the latch
+/// joins the last frame only when `in_frame` and contiguous); with FC06 every register is a frame.
 /// Channel value = scale_level(level, scale); channels the map lacks are dropped (fold white first).
 /// @param[in] map     a valid map
 /// @param[in] colour  16-bit levels

@@ -97,7 +97,7 @@ struct FirmwareVersion {
 };
 
 /// Report 03 / input registers 0-11.
-struct Status {
+struct StatusReport {
   std::uint8_t protocol_major = kProtocolMajor;
   std::uint8_t protocol_minor = kProtocolMinor;
   FirmwareVersion firmware;
@@ -107,7 +107,7 @@ struct Status {
   std::uint16_t fault_bits = 0;
   Rgbw16 levels;                                   ///< what the LEDs show now (mid-fade included)
   std::chrono::milliseconds watchdog_remaining{0}; ///< 100 ms resolution; 0 when disarmed
-  friend bool operator==(const Status&, const Status&) = default;
+  friend bool operator==(const StatusReport&, const StatusReport&) = default;
 };
 
 // ---- HID --------------------------------------------------------------------------------------
@@ -121,14 +121,14 @@ inline constexpr std::size_t kStatusSize = 21;
 /// Feature report buffers, report id in byte 0.
 [[nodiscard]] std::array<std::uint8_t, kSetLevelsSize> encode(const SetLevels& cmd);
 [[nodiscard]] std::array<std::uint8_t, kWatchdogSize> encode(const Watchdog& cmd);
-[[nodiscard]] std::array<std::uint8_t, kStatusSize> encode(const Status& status);
+[[nodiscard]] std::array<std::uint8_t, kStatusSize> encode(const StatusReport& status);
 
 /// Exact size, id and mode checked.
 [[nodiscard]] Result<SetLevels> decode_set_levels(std::span<const std::uint8_t> report);
 [[nodiscard]] Result<Watchdog> decode_watchdog(std::span<const std::uint8_t> report);
 /// Accepts reports longer than 21 bytes (later minor versions append fields) and rejects a
 /// protocol major other than 1.
-[[nodiscard]] Result<Status> decode_status(std::span<const std::uint8_t> report);
+[[nodiscard]] Result<StatusReport> decode_status(std::span<const std::uint8_t> report);
 
 /// The HID report descriptor a lamp presents (vendor page FF00, usage 01, the three feature reports).
 [[nodiscard]] std::span<const std::uint8_t> report_descriptor();
@@ -173,14 +173,14 @@ struct HoldingWrite {
 /// Registers 7-12 in one FC16 frame: timeout, safe R, G, B, W, safe fade.
 [[nodiscard]] HoldingWrite modbus_encode(const Watchdog& cmd);
 /// Input registers 0-11 (for emulators).
-[[nodiscard]] std::vector<std::uint16_t> modbus_encode_status(const Status& status);
+[[nodiscard]] std::vector<std::uint16_t> modbus_encode_status(const StatusReport& status);
 
 /// Registers 0-6 as written (commit must be 1) -> the command.
 [[nodiscard]] Result<SetLevels> modbus_decode_set_levels(std::span<const std::uint16_t> registers);
 /// Registers 7-12 -> the command.
 [[nodiscard]] Result<Watchdog> modbus_decode_watchdog(std::span<const std::uint16_t> registers);
 /// Input registers 0-11 (or more) -> status; rejects protocol major != 1 and bad modes.
-[[nodiscard]] Result<Status> modbus_decode_status(std::span<const std::uint16_t> registers);
+[[nodiscard]] Result<StatusReport> modbus_decode_status(std::span<const std::uint16_t> registers);
 /// Input registers 100-102 must read "AELAMP".
 [[nodiscard]] Status modbus_check_signature(std::span<const std::uint16_t> registers);
 
