@@ -17,7 +17,7 @@ double clamp01(float v) { return std::clamp(static_cast<double>(v), 0.0, 1.0); }
 Status check_print(const cv::Mat& cmy) {
   if (cmy.empty()) return fail("print is empty");
   if (cmy.type() != CV_32FC3)
-    return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got type {} with {} channels", cmy.depth(),
+    return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got depth {} with {} channels", cmy.depth(),
                             cmy.channels()));
   if (!cv::checkRange(cmy)) return fail("print contains NaN or infinite ink amounts");
   return ok();

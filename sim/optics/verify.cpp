@@ -210,7 +210,21 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       region &= bright;
       rule += fmt::format(" and bright under {} (L >= {:.3f})", green.name, bright_t);
     }
-    const Overlap rule_overlap = tolerant_overlap(region, mask);
+    // Other layers meant to go dark under one of the same lights (a blue layer under red, beside
+    // a cyan one) are dark by design: their pixels, ±1 px, are left out of this layer's comparison.
+    cv::Mat dont_care = cv::Mat::zeros(mask.size(), CV_8UC1);
+    const auto own = revealing_primaries(layer.ink);
+    for (std::size_t oi = 0; oi < layers.size(); ++oi) {
+      if (oi == li) continue;
+      const auto theirs = revealing_primaries(layers[oi].ink);
+      const bool shares = std::any_of(own.begin(), own.end(), [&](const std::string& p) {
+        return std::find(theirs.begin(), theirs.end(), p) != theirs.end();
+      });
+      if (shares) dont_care |= dilated(masks[oi]);
+    }
+    dont_care &= ~mask;
+    const cv::Mat care = ~dont_care;
+    const Overlap rule_overlap = tolerant_overlap(region & care, mask);
     const bool revealed = rule_overlap.iou >= thresholds.min_iou;
     if (!revealed)
       add_failure(fmt::format("{} not revealed under {}: IoU {:.2f} < {:.2f}", layer.name, join(light_names, " and "),
@@ -227,7 +241,7 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       f.threshold = row.threshold;
       f.iou = rule_overlap.iou;
       f.dice = rule_overlap.dice;
-      const Overlap single = tolerant_overlap(row.dark, mask);
+      const Overlap single = tolerant_overlap(row.dark & care, mask);
       f.iou_single = single.iou;
       f.dice_single = single.dice;
       cv::Mat expected(cmy.size(), CV_32FC1, cv::Scalar(1.0));
