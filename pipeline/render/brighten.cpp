@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/render/brighten.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace ae::render {
+
+cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
+  const cv::Mat& d = layer.density;
+  const cv::Mat& m = layer.mask;
+  if (d.empty() || d.type() != CV_32FC1 || m.type() != CV_8UC1 || d.size() != m.size()) return {};
+
+  std::vector<float> inside;
+  for (int y = 0; y < d.rows; ++y) {
+    const float* dr = d.ptr<float>(y);
+    const std::uint8_t* mr = m.ptr<std::uint8_t>(y);
+    for (int x = 0; x < d.cols; ++x)
+      if (mr[x] != 0) inside.push_back(dr[x]);
+  }
+  double dp = 0;
+  if (!inside.empty()) {
+    const double q = std::clamp(options.normalise_percentile, 0.0, 1.0);
+    const auto k = static_cast<std::size_t>(std::llround(q * static_cast<double>(inside.size() - 1)));
+    std::nth_element(inside.begin(), inside.begin() + static_cast<std::ptrdiff_t>(k), inside.end());
+    dp = inside[k];
+  }
+
+  const float floor_ = static_cast<float>(std::clamp(options.floor, 0.0, 1.0));
+  const float gamma = static_cast<float>(options.gamma);
+  const float inv_dp = dp > 1e-12 ? static_cast<float>(1.0 / dp) : 0.0f;
+  cv::Mat out(d.size(), CV_32FC1, cv::Scalar(0));
+  for (int y = 0; y < d.rows; ++y) {
+    const float* dr = d.ptr<float>(y);
+    const std::uint8_t* mr = m.ptr<std::uint8_t>(y);
+    float* o = out.ptr<float>(y);
+    for (int x = 0; x < d.cols; ++x) {
+      if (mr[x] == 0) continue;
+      const float r = std::max(dr[x], 0.0f) * inv_dp;
+      const float v = floor_ + (1.0f - floor_) * std::pow(r, gamma);
+      o[x] = std::clamp(v, 0.0f, 1.0f);
+    }
+  }
+  return out;
+}
+
+}  // namespace ae::render

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Subtractive compositing of inked layers, and conversions between ink amounts and light images.
+// Channel orders: ink images are (C, M, Y); light images are (R, G, B). Never OpenCV's BGR.
+//
+// A layer with coverage c printed in an ink with process components (k_C, k_M, k_Y) ∈ {0,1}³
+// (optics::process_components) transmits 1 − c·k_k in channel k. Layers multiply:
+//   reflectance_k = Π_layers (1 − c · k_k),   amount_k = 1 − reflectance_k,
+// so with R,G,B = 1 − C,M,Y the light image is the product of the layers' filters, in float.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "sim/optics/ink.h"
+
+namespace ae::render {
+
+struct InkedCoverage {
+  const cv::Mat* coverage;  // CV_32FC1 in [0, 1]
+  optics::Ink ink;
+};
+
+/// @param[in] layers  coverages of equal size with their inks (null coverages are an error)
+/// @return CV_32FC3 (C, M, Y) ink amounts in [0, 1]; an empty Mat when `layers` is empty, a coverage
+///         is null, not CV_32FC1, or of a different size than the first
+[[nodiscard]] cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers);
+
+/// @param[in] cmy  CV_32FC3 (C, M, Y) in [0, 1]
+/// @return CV_32FC3 (R, G, B) = 1 − (C, M, Y); empty for another type
+[[nodiscard]] cv::Mat cmy_to_rgb(const cv::Mat& cmy);
+
+/// For the verifier that reads print.png back (convert OpenCV's BGR to RGB before calling).
+/// @param[in] rgb8_in_rgb_order  CV_8UC3 (R, G, B)
+/// @return CV_32FC3 (C, M, Y) = 1 − (R, G, B) / 255; empty for another type
+[[nodiscard]] cv::Mat rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order);
+
+}  // namespace ae::render

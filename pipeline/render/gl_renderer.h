@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Internal to ae_render: the OSMesa (llvmpipe) backend of render_layers. Compiled only when the
+// project is built with OSMesa (AE_HAVE_OSMESA). See README.md for the GL state and thread rules.
+#pragma once
+
+#include <vector>
+
+#include "firmware_iface/core/result.h"
+#include "pipeline/render/layer_geometry.h"
+#include "pipeline/render/render_layers.h"
+
+namespace ae::render::detail {
+
+/// Render layers with GL on the process-wide OSMesa context (created on first use; calls serialised).
+/// @param[in] layers   merged geometry, one per layer
+/// @param[in] camera   camera
+/// @param[in] options  validated options
+/// @return one image per layer, or an error (context creation, shader compilation, GL errors)
+[[nodiscard]] Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry>& layers,
+                                                               const scene::Camera& camera,
+                                                               const RenderOptions& options);
+
+}  // namespace ae::render::detail

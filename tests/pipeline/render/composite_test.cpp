@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Brightening and CMY compositing on small constant images with hand-computed values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pipeline/render/brighten.h"
+#include "pipeline/render/composite.h"
+
+namespace ae::render {
+namespace {
+
+cv::Mat constant(float v, int w = 4, int h = 3) { return cv::Mat(h, w, CV_32FC1, cv::Scalar(v)); }
+
+TEST(Composite, SingleCyanLayerPutsInkInCyanOnly) {
+  const cv::Mat c = constant(0.6f);
+  const cv::Mat out = composite_cmy({{&c, optics::Ink::cyan}});
+  ASSERT_EQ(out.type(), CV_32FC3);
+  const cv::Vec3f p = out.at<cv::Vec3f>(1, 2);
+  EXPECT_FLOAT_EQ(p[0], 0.6f);  // C
+  EXPECT_FLOAT_EQ(p[1], 0.0f);  // M
+  EXPECT_FLOAT_EQ(p[2], 0.0f);  // Y
+}
+
+TEST(Composite, OverlapsMultiplyReflectance) {
+  const cv::Mat a = constant(0.5f), b = constant(0.4f), c = constant(0.8f);
+  // cyan 0.5 + cyan 0.4: C = 1 − (1 − 0.5)(1 − 0.4) = 0.7; blue = cyan + magenta at 0.8;
+  // yellow untouched.
+  const cv::Mat out = composite_cmy({{&a, optics::Ink::cyan}, {&b, optics::Ink::cyan}, {&c, optics::Ink::blue}});
+  const cv::Vec3f p = out.at<cv::Vec3f>(0, 0);
+  EXPECT_NEAR(p[0], 1.0 - 0.5 * 0.6 * 0.2, 1e-6);  // C: (1 − .5)(1 − .4)(1 − .8) = 0.06
+  EXPECT_NEAR(p[1], 0.8, 1e-6);                    // M from blue
+  EXPECT_NEAR(p[2], 0.0, 1e-6);                    // Y
+}
+
+TEST(Composite, MixedInksUseTheirProcessComponents) {
+  const cv::Mat full = constant(1.0f);
+  const cv::Vec3f red = composite_cmy({{&full, optics::Ink::red}}).at<cv::Vec3f>(0, 0);
+  EXPECT_EQ(red, cv::Vec3f(0, 1, 1));
+  const cv::Vec3f green = composite_cmy({{&full, optics::Ink::green}}).at<cv::Vec3f>(0, 0);
+  EXPECT_EQ(green, cv::Vec3f(1, 0, 1));
+}
+
+TEST(Composite, MismatchedOrEmptyInputsGiveEmptyImage) {
+  const cv::Mat a = constant(0.5f), b = constant(0.5f, 5, 3);
+  EXPECT_TRUE(composite_cmy({}).empty());
+  EXPECT_TRUE(composite_cmy({{&a, optics::Ink::cyan}, {&b, optics::Ink::magenta}}).empty());
+  EXPECT_TRUE(composite_cmy({{nullptr, optics::Ink::cyan}}).empty());
+}
+
+TEST(Composite, CmyToRgbAndBack) {
+  const cv::Mat cmy(1, 1, CV_32FC3, cv::Scalar(0.2, 0.6, 1.0));  // C, M, Y
+  const cv::Vec3f rgb = cmy_to_rgb(cmy).at<cv::Vec3f>(0, 0);
+  EXPECT_NEAR(rgb[0], 0.8, 1e-6);  // R = 1 − C
+  EXPECT_NEAR(rgb[1], 0.4, 1e-6);  // G = 1 − M
+  EXPECT_NEAR(rgb[2], 0.0, 1e-6);  // B = 1 − Y
+  const cv::Mat rgb8(1, 1, CV_8UC3, cv::Scalar(255, 0, 51));  // R, G, B
+  const cv::Vec3f back = rgb8_to_cmy(rgb8).at<cv::Vec3f>(0, 0);
+  EXPECT_NEAR(back[0], 0.0, 1e-6);
+  EXPECT_NEAR(back[1], 1.0, 1e-6);
+  EXPECT_NEAR(back[2], 0.8, 1e-6);
+  EXPECT_TRUE(rgb8_to_cmy(cmy).empty());
+}
+
+TEST(Brighten, FloorGammaAndPercentile) {
+  LayerImage layer{cv::Mat(1, 5, CV_32FC1), cv::Mat(1, 5, CV_8UC1)};
+  const float d[5] = {0.0f, 0.1f, 0.2f, 0.4f, 0.9f};
+  const std::uint8_t m[5] = {0, 255, 255, 255, 255};
+  for (int i = 0; i < 5; ++i) layer.density.at<float>(0, i) = d[i], layer.mask.at<std::uint8_t>(0, i) = m[i];
+  BrightenOptions o;
+  o.floor = 0.5;
+  o.gamma = 1.0;
+  o.normalise_percentile = 2.0 / 3.0;  // of {0.1, 0.2, 0.4, 0.9}: index round(2/3 · 3) = 2 → 0.4
+  const cv::Mat out = brighten(layer, o);
+  ASSERT_EQ(out.type(), CV_32FC1);
+  EXPECT_FLOAT_EQ(out.at<float>(0, 0), 0.0f);            // outside the mask: paper
+  EXPECT_NEAR(out.at<float>(0, 1), 0.5 + 0.5 * 0.25, 1e-6);
+  EXPECT_NEAR(out.at<float>(0, 2), 0.5 + 0.5 * 0.5, 1e-6);
+  EXPECT_NEAR(out.at<float>(0, 3), 1.0, 1e-6);
+  EXPECT_NEAR(out.at<float>(0, 4), 1.0, 1e-6);           // clamped
+  o.gamma = 0.5;
+  EXPECT_NEAR(brighten(layer, o).at<float>(0, 1), 0.5 + 0.5 * std::sqrt(0.25), 1e-6);
+}
+
+TEST(Brighten, ZeroDensityInsideMaskGetsTheFloor) {
+  LayerImage layer{constant(0.0f), cv::Mat(3, 4, CV_8UC1, cv::Scalar(255))};
+  const cv::Mat out = brighten(layer, BrightenOptions{});
+  EXPECT_NEAR(out.at<float>(2, 3), 0.55, 1e-6);
+  EXPECT_TRUE(brighten(LayerImage{}, BrightenOptions{}).empty());
+}
+
+}  // namespace
+}  // namespace ae::render
