@@ -4,7 +4,15 @@ ae_add_module(devices
   SOURCES
     address.cpp
     backoff.cpp
+    catalogue.cpp
+    drivers_hid.cpp
+    drivers_other.cpp
+    light.cpp
+    recording_links.cpp
+    registry.cpp
+    system_links.cpp
+    udev_rules.cpp
     writer.cpp
     writer_thread.cpp
-    light.cpp
   DEPS ae::transport ae::firmware_iface Threads::Threads)
+target_compile_definitions(ae_devices PRIVATE AE_SOURCE_DEVICES_DIR="${PROJECT_SOURCE_DIR}/configs/devices")

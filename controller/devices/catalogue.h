@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The device catalogue loaded from configs/devices/catalogue.toml (parsed by firmware_iface's
+// strict parser, so the file has one schema and one set of line-numbered errors), with the
+// look-ups the drivers, `edutainerctl devices` and the udev generator need.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "controller/transport/usb_id.h"
+#include "firmware_iface/devices/config/catalogue.h"
+
+namespace ae::controller {
+
+struct Catalogue {
+  std::vector<fw::CatalogueEntry> entries;
+  std::filesystem::path source;
+
+  /// The USB ids a driver claims ("kuando" has six), in file order, without duplicates.
+  [[nodiscard]] std::vector<UsbId> ids_for(std::string_view driver) const;
+  /// Every id in the catalogue (the enumeration filter).
+  [[nodiscard]] std::vector<UsbId> all_ids() const;
+  /// The entry claiming an enumerated device, or nullptr.
+  [[nodiscard]] const fw::CatalogueEntry* match(const fw::UsbIdentity& id) const { return fw::match(entries, id); }
+  /// The first entry of a driver (its usage page and name), or nullptr.
+  [[nodiscard]] const fw::CatalogueEntry* first_of(std::string_view driver) const;
+};
+
+/// The folder of device configs: $EDUTAINER_DEVICES_DIR, else the build's source tree
+/// (configs/devices), else /etc/edutainer/devices.
+[[nodiscard]] std::filesystem::path default_devices_dir();
+
+/// Read and parse `dir`/catalogue.toml. Errors name the file (and line, from the parser).
+[[nodiscard]] Result<Catalogue> load_catalogue(const std::filesystem::path& dir);
+
+/// Read a whole text file; "failed to read PATH: REASON".
+[[nodiscard]] Result<std::string> read_text_file(const std::filesystem::path& path);
+
+/// The address family a catalogue driver is written as ("embrava" -> "blynclight").
+[[nodiscard]] std::string_view family_of_driver(std::string_view driver);
+/// The catalogue driver of an address family ("blynclight" -> "embrava").
+[[nodiscard]] std::string_view driver_of_family(std::string_view family);
+
+}  // namespace ae::controller
