@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/mesh/decimate.h"
+
+#include <fmt/format.h>
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+
+#include <cmath>
+
+#include "pipeline/mesh/parallel_for.h"
+
+namespace ae::mesh {
+namespace {
+
+// OpenMesh's TriConnectivity::is_collapse_ok lives in the shared library, which Debian builds
+// with assertions on: each property access there builds and compares a type-name string, and
+// that check dominated decimation time. The decimater is a template over the mesh type and
+// calls mesh_.is_collapse_ok(), so this type supplies the same test inline: edge and vertices
+// alive, no two boundary edges at vl/vr, vl != vr, the one-rings of v0 and v1 share only vl
+// and vr (link condition), no collapse of a tetrahedron, no interior edge between two boundary
+// vertices.
+struct OmMesh : OpenMesh::TriMesh_ArrayKernelT<> {
+  bool is_collapse_ok(HalfedgeHandle v0v1) {
+    if (status(edge_handle(v0v1)).deleted()) return false;
+    const HalfedgeHandle v1v0 = opposite_halfedge_handle(v0v1);
+    const VertexHandle v0 = to_vertex_handle(v1v0);
+    const VertexHandle v1 = to_vertex_handle(v0v1);
+    if (status(v0).deleted() || status(v1).deleted()) return false;
+    VertexHandle vl, vr;
+    if (!is_boundary(v0v1)) {
+      const HalfedgeHandle h1 = next_halfedge_handle(v0v1);
+      const HalfedgeHandle h2 = next_halfedge_handle(h1);
+      vl = to_vertex_handle(h1);
+      if (is_boundary(opposite_halfedge_handle(h1)) && is_boundary(opposite_halfedge_handle(h2))) return false;
+    }
+    if (!is_boundary(v1v0)) {
+      const HalfedgeHandle h1 = next_halfedge_handle(v1v0);
+      const HalfedgeHandle h2 = next_halfedge_handle(h1);
+      vr = to_vertex_handle(h1);
+      if (is_boundary(opposite_halfedge_handle(h1)) && is_boundary(opposite_halfedge_handle(h2))) return false;
+    }
+    if (vl == vr) return false;
+    constexpr int kMaxValence = 64;
+    VertexHandle ring1[kMaxValence];
+    int n1 = 0;
+    for (auto it = cvv_iter(v1); it.is_valid(); ++it) {
+      if (n1 == kMaxValence) return false;  // keep such rare vertices as they are
+      ring1[n1++] = *it;
+    }
+    int n0 = 0;
+    for (auto it = cvv_iter(v0); it.is_valid(); ++it) {
+      ++n0;
+      const VertexHandle w = *it;
+      if (w == vl || w == vr) continue;
+      for (int k = 0; k < n1; ++k)
+        if (ring1[k] == w) return false;
+    }
+    if (n0 == 3 && n1 == 3 && vl.is_valid() && vr.is_valid()) return false;  // a closed tetrahedron
+    if (is_boundary(v0) && is_boundary(v1) && !is_boundary(v0v1) && !is_boundary(v1v0)) return false;
+    return true;
+  }
+};
+
+Result<std::size_t> target_count(std::size_t n, const DecimateTarget& t) {
+  if (t.triangles && t.ratio) return fail("set either a triangle count or a ratio, not both");
+  if (t.triangles) {
+    if (*t.triangles == 0) return fail("target of 0 triangles");
+    return *t.triangles;
+  }
+  if (t.ratio) {
+    if (!(*t.ratio > 0.0 && *t.ratio <= 1.0)) return fail(fmt::format("ratio {} is not in (0, 1]", *t.ratio));
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(*t.ratio * static_cast<double>(n))));
+  }
+  return fail("no target (set a triangle count or a ratio)");
+}
+
+Result<TriMesh> decimate_impl(const TriMesh& mesh, const DecimateTarget& target) {
+  auto want = target_count(mesh.triangles.size(), target);
+  if (!want) return want.error();
+  if (*want >= mesh.triangles.size()) return mesh;
+
+  OmMesh om;
+  om.reserve(mesh.positions.size(), mesh.triangles.size() * 3 / 2, mesh.triangles.size());
+  std::vector<OmMesh::VertexHandle> vh;
+  vh.reserve(mesh.positions.size());
+  for (const Vec3f& p : mesh.positions) vh.push_back(om.add_vertex(OmMesh::Point(p[0], p[1], p[2])));
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    if (t[0] >= vh.size() || t[1] >= vh.size() || t[2] >= vh.size())
+      return fail(fmt::format("triangle {} has an index out of range", f));
+    if (!om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid())
+      return fail(fmt::format("triangle {} ({}, {}, {}) makes the mesh non-manifold or is degenerate "
+                              "(weld and remove degenerate triangles first)", f, t[0], t[1], t[2]));
+  }
+  bool closed = true;
+  for (const auto he : om.halfedges())
+    if (om.is_boundary(he)) {
+      closed = false;
+      break;
+    }
+  if (closed && *want < 4)
+    return fail(fmt::format("cannot reduce a closed mesh to {} triangles (a closed mesh needs at least 4)", *want));
+
+  om.request_face_normals();
+  om.update_face_normals();
+  OpenMesh::Decimater::DecimaterT<OmMesh> dec{om};
+  OpenMesh::Decimater::ModQuadricT<OmMesh>::Handle quadric;
+  OpenMesh::Decimater::ModNormalFlippingT<OmMesh>::Handle flipping;
+  dec.add(quadric);
+  dec.add(flipping);
+  dec.module(quadric).unset_max_err();
+  dec.module(flipping).set_max_normal_deviation(60.0);
+  if (!dec.initialize()) return fail("failed to initialise the OpenMesh decimater");
+  dec.decimate_to_faces(0, *want);
+  om.garbage_collection();
+
+  const std::size_t got = om.n_faces();
+  const auto slack = std::max<std::size_t>(1, *want / 100);
+  if (got > *want + slack || got + slack < *want)
+    return fail(fmt::format("could only reach {} triangles for a target of {}", got, *want));
+
+  TriMesh out;
+  out.source = mesh.source;
+  out.positions.reserve(om.n_vertices());
+  for (const auto v : om.vertices()) {
+    const auto& p = om.point(v);
+    out.positions.push_back({p[0], p[1], p[2]});
+  }
+  out.triangles.reserve(got);
+  for (const auto f : om.faces()) {
+    Triangle t{};
+    std::size_t k = 0;
+    for (const auto v : om.fv_range(f)) t[k++ % 3] = static_cast<std::uint32_t>(v.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<TriMesh> decimate(const TriMesh& mesh, const DecimateTarget& target) {
+  return decimate_impl(mesh, target).context(fmt::format("failed to decimate \"{}\"", mesh.source));
+}
+
+Result<std::vector<TriMesh>> decimate_all(const std::vector<TriMesh>& meshes, const DecimateTarget& target,
+                                          unsigned threads) {
+  std::vector<TriMesh> out(meshes.size());
+  Status st = detail::parallel_for(meshes.size(), threads, [&](std::size_t i) -> Status {
+    auto r = decimate(meshes[i], target);
+    if (!r) return r.error();
+    out[i] = std::move(r).value();
+    return ok();
+  });
+  if (!st) return st.error();
+  return out;
+}
+
+}  // namespace ae::mesh
