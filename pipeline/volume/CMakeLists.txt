@@ -8,4 +8,6 @@ ae_add_module(volume
     plist.cpp
     inv3.cpp
     isosurface.cpp
+    smooth_taubin.cpp
+    airways.cpp
   DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface Threads::Threads)

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <iterator>
 #include <utility>
 
 #include "pipeline/volume/gunzip.h"
@@ -17,10 +16,13 @@ namespace ae::volume {
 namespace {
 
 Result<std::string> read_whole_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) return fail("failed to open " + file.string());
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return fail("failed to read " + file.string());
+  const std::streamoff size = in.tellg();
+  if (size < 0) return fail("failed to read " + file.string());
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), size)) return fail("failed to read " + file.string());
   return bytes;
 }
 

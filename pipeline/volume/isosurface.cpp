@@ -319,29 +319,26 @@ class SlabWorker {
 
   void make_plane(int k, std::vector<std::uint32_t>& xs, std::vector<std::uint32_t>& ys) {
     const float iso = g_.iso;
-    for (int j = 0; j < g_.n[1]; ++j)
+    for (int j = 0; j < g_.n[1]; ++j) {
+      const float* row = &g_.v[g_.at(0, j, k)];
+      const float* up = j + 1 < g_.n[1] ? &g_.v[g_.at(0, j + 1, k)] : nullptr;
       for (int i = 0; i < g_.n[0]; ++i) {
-        const float v = g_.v[g_.at(i, j, k)];
+        const float v = row[i];
         const bool in = v >= iso;
-        if (i + 1 < g_.n[0]) {
-          const float w = g_.v[g_.at(i + 1, j, k)];
-          if (in != (w >= iso)) add_vertex(i, j, k, 0, v, w, xs);
-        }
-        if (j + 1 < g_.n[1]) {
-          const float w = g_.v[g_.at(i, j + 1, k)];
-          if (in != (w >= iso)) add_vertex(i, j, k, 1, v, w, ys);
-        }
+        if (i + 1 < g_.n[0] && in != (row[i + 1] >= iso)) add_vertex(i, j, k, 0, v, row[i + 1], xs);
+        if (up != nullptr && in != (up[i] >= iso)) add_vertex(i, j, k, 1, v, up[i], ys);
       }
+    }
   }
 
   void make_z_edges(int k) {
     const float iso = g_.iso;
-    for (int j = 0; j < g_.n[1]; ++j)
-      for (int i = 0; i < g_.n[0]; ++i) {
-        const float v = g_.v[g_.at(i, j, k)];
-        const float w = g_.v[g_.at(i, j, k + 1)];
-        if ((v >= iso) != (w >= iso)) add_vertex(i, j, k, 2, v, w, mid_z_);
-      }
+    for (int j = 0; j < g_.n[1]; ++j) {
+      const float* row = &g_.v[g_.at(0, j, k)];
+      const float* top = &g_.v[g_.at(0, j, k + 1)];
+      for (int i = 0; i < g_.n[0]; ++i)
+        if ((row[i] >= iso) != (top[i] >= iso)) add_vertex(i, j, k, 2, row[i], top[i], mid_z_);
+    }
   }
 
   [[nodiscard]] std::uint32_t edge_vertex(int e, int i, int j) const {
@@ -356,17 +353,28 @@ class SlabWorker {
     }
   }
 
+  // Corner bits of one grid column (x fixed): bit b = y + 2 z, spread to cube-corner bits 2 b.
+  static constexpr std::array<int, 16> kSpread = {0x00, 0x01, 0x04, 0x05, 0x10, 0x11, 0x14, 0x15,
+                                                  0x40, 0x41, 0x44, 0x45, 0x50, 0x51, 0x54, 0x55};
+
   void emit_layer(int k, const std::vector<CaseEntry>& table) {
     const float iso = g_.iso;
     std::array<float, 8> val{};
-    for (int j = 0; j + 1 < g_.n[1]; ++j)
+    for (int j = 0; j + 1 < g_.n[1]; ++j) {
+      // Rows of corners (y, z) = (0,0), (1,0), (0,1), (1,1): corner c = x + 2 (y + 2 z).
+      const std::array<const float*, 4> rows = {&g_.v[g_.at(0, j, k)], &g_.v[g_.at(0, j + 1, k)],
+                                                &g_.v[g_.at(0, j, k + 1)], &g_.v[g_.at(0, j + 1, k + 1)]};
+      const auto column = [&rows, iso](int i) {
+        return (rows[0][i] >= iso ? 1 : 0) | (rows[1][i] >= iso ? 2 : 0) | (rows[2][i] >= iso ? 4 : 0) |
+               (rows[3][i] >= iso ? 8 : 0);
+      };
+      int left = column(0);
       for (int i = 0; i + 1 < g_.n[0]; ++i) {
-        int cube_case = 0;
-        for (int c = 0; c < 8; ++c) {
-          val[static_cast<std::size_t>(c)] = g_.v[g_.at(i + corner_bit(c, 0), j + corner_bit(c, 1), k + corner_bit(c, 2))];
-          if (val[static_cast<std::size_t>(c)] >= iso) cube_case |= 1 << c;
-        }
+        const int right = column(i + 1);
+        const int cube_case = kSpread[static_cast<std::size_t>(left)] | (kSpread[static_cast<std::size_t>(right)] << 1);
+        left = right;
         if (cube_case == 0 || cube_case == 255) continue;
+        for (int c = 0; c < 8; ++c) val[static_cast<std::size_t>(c)] = rows[static_cast<std::size_t>(c >> 1)][i + (c & 1)];
         int join = 0;
         for (int f = 0; f < 6; ++f) {
           const auto& q = kFaces.canon[static_cast<std::size_t>(f)];
@@ -409,6 +417,7 @@ class SlabWorker {
           out_.triangles.push_back(tri);
         }
       }
+    }
   }
 };
 
