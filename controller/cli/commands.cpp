@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "controller/cli/commands.h"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <vector>
+
+#include "controller/devices/recording_links.h"
+#include "controller/devices/registry.h"
+#include "controller/devices/system_links.h"
+#include "controller/devices/udev_rules.h"
+#include "controller/transport/hidapi_link.h"
+#include "controller/transport/libusb_link.h"
+#include "firmware_iface/devices/blink1/blink1_protocol.h"
+
+namespace ae::controller::cli {
+
+namespace {
+
+constexpr const char* kFixHint =
+    "install the udev rule (edutainerctl udev-rules --output /etc/udev/rules.d/70-edutainer-lights.rules, "
+    "then sudo udevadm control --reload), add yourself to its group (sudo usermod -aG edutainer-lights $USER, "
+    "log in again) and replug the light";
+
+Result<fw::Rgbw16> parse_colour(const ColourArgs& a) {
+  std::vector<int> v;
+  std::string_view s = a.rgb;
+  while (true) {
+    const auto comma = s.find(',');
+    const std::string_view part = s.substr(0, comma);
+    int x = -1;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), x);
+    if (ec != std::errc{} || end != part.data() + part.size() || x < 0 || x > 255)
+      return fail("failed to parse --rgb \"" + a.rgb + "\": expected R,G,B with each 0-255");
+    v.push_back(x);
+    if (comma == std::string_view::npos) break;
+    s = s.substr(comma + 1);
+  }
+  if (v.size() != 3) return fail("failed to parse --rgb \"" + a.rgb + "\": expected three values R,G,B");
+  fw::Rgbw16 c = fw::to_rgbw16(fw::Rgb8{std::uint8_t(v[0]), std::uint8_t(v[1]), std::uint8_t(v[2])});
+  if (a.white) {
+    if (*a.white < 0 || *a.white > 255) return fail("failed to parse --white: expected 0-255");
+    c.w = fw::level_from_u8(std::uint8_t(*a.white));
+  }
+  if (a.fade_ms < 0 || a.fade_ms > 3600000) return fail("failed to parse --fade: expected 0-3600000 ms");
+  return c;
+}
+
+struct Built {
+  Catalogue catalogue;
+  std::unique_ptr<Driver> driver;
+};
+
+Result<Built> build(const Common& common, const std::string& address_text, LinkProvider& links,
+                    const DriverOptions& options = {}) {
+  auto address = parse_address(address_text);
+  if (!address) return address.error();
+  Built b;
+  if (address->kind == DeviceAddress::Kind::hid_family || address->kind == DeviceAddress::Kind::udmx ||
+      address->kind == DeviceAddress::Kind::hid_lamp) {
+    auto cat = load_catalogue(common.devices_dir);
+    if (!cat) return cat.error();
+    b.catalogue = std::move(*cat);
+  }
+  DriverContext ctx{links, b.catalogue, common.devices_dir, options};
+  auto driver = make_driver(default_registry(), *address, ctx);
+  if (!driver) return driver.error();
+  b.driver = std::move(*driver);
+  return b;
+}
+
+std::string rgb_text(fw::Rgbw16 c) {
+  char s[96];
+  std::snprintf(s, sizeof s, "rgb %u,%u,%u  white %u  (16-bit %u %u %u %u)", fw::u8_from_level(c.r),
+                fw::u8_from_level(c.g), fw::u8_from_level(c.b), fw::u8_from_level(c.w), c.r, c.g, c.b, c.w);
+  return s;
+}
+
+}  // namespace
+
+int run_devices(const Common& common, std::ostream& out, std::ostream& err) {
+  auto cat = load_catalogue(common.devices_dir);
+  if (!cat) {
+    err << "edutainerctl: " << cat.error().message() << "\n";
+    return 1;
+  }
+  const auto ids = cat->all_ids();
+  int found = 0;
+  int denied = 0;
+  auto hid = hid_enumerate_devices(ids);
+  if (!hid) {
+    err << "edutainerctl: " << hid.error().message() << "\n";
+    return 1;
+  }
+  for (const auto& d : *hid) {
+    const auto* entry = cat->match({d.id.vid, d.id.pid, d.usage_page, d.product, d.manufacturer});
+    if (entry == nullptr || entry->transport == fw::UsbTransport::usb_control) continue;
+    ++found;
+    const std::string family(family_of_driver(entry->driver));
+    const std::string address = entry->driver == "edutainer_lamp" ? "hid:" + to_string(d.id) : family;
+    out << address << (d.serial.empty() ? "" : ":" + d.serial) << "  " << entry->name << "  " << to_string(d.id)
+        << "  " << d.path << "  " << (d.accessible ? "ok" : "permission denied") << "\n";
+    if (!d.accessible) ++denied;
+  }
+  auto usb = UsbContext::create();
+  if (usb) {
+    auto list = (*usb)->enumerate(ids);
+    if (list) {
+      for (const auto& d : *list) {
+        const auto* entry = cat->match({d.id.vid, d.id.pid, std::nullopt, d.product, d.manufacturer});
+        if (entry == nullptr || entry->transport != fw::UsbTransport::usb_control) continue;
+        // Without access the strings of a shared V-USB id cannot be read: say so rather than guess.
+        ++found;
+        out << entry->driver << (d.serial.empty() ? "" : ":" + d.serial) << "/1  " << entry->name << "  "
+            << to_string(d.id) << "  usb bus " << int(d.bus) << " device " << int(d.address) << "  "
+            << (d.accessible ? "ok" : "permission denied") << "\n";
+        if (!d.accessible) ++denied;
+      }
+    }
+  }
+  if (found == 0) {
+    out << "no lights from " << cat->source.string() << " are connected.\n"
+        << "If one is plugged in: " << kFixHint << ".\n";
+    return 0;
+  }
+  if (denied > 0) {
+    err << "edutainerctl: " << denied << " light(s) found but not accessible (permission denied); to fix: " << kFixHint << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_set(const Common& common, const std::string& device, const ColourArgs& colour, std::ostream& out,
+            std::ostream& err) {
+  auto c = parse_colour(colour);
+  if (!c) {
+    err << "edutainerctl: " << c.error().message() << "\n";
+    return 2;
+  }
+  SystemLinks links;
+  auto built = build(common, device, links);
+  if (!built) {
+    err << "edutainerctl: " << built.error().message() << "\n";
+    return 1;
+  }
+  Driver& d = *built->driver;
+  Status s = d.open();
+  if (s) s = d.write({*c, Millis(colour.fade_ms)});
+  if (!s) {
+    const std::string msg = s.error().message();
+    err << "edutainerctl: " << msg << "\n";
+    if (msg.find("permission denied") != std::string::npos) err << "edutainerctl: to fix: " << kFixHint << "\n";
+    return 1;
+  }
+  out << d.name() << ": " << rgb_text(*c) << (colour.fade_ms > 0 ? "  fade " + std::to_string(colour.fade_ms) + " ms" : "")
+      << "\n";
+  d.close();
+  return 0;
+}
+
+int run_get(const Common& common, const std::string& device, std::ostream& out, std::ostream& err) {
+  SystemLinks links;
+  auto built = build(common, device, links);
+  if (!built) {
+    err << "edutainerctl: " << built.error().message() << "\n";
+    return 1;
+  }
+  Driver& d = *built->driver;
+  if (Status s = d.open(); !s) {
+    err << "edutainerctl: " << s.error().message() << "\n";
+    return 1;
+  }
+  auto c = d.read();
+  if (!c) {
+    err << "edutainerctl: " << c.error().message() << "\n";
+    return 1;
+  }
+  out << d.name() << ": " << rgb_text(*c) << "\n";
+  return 0;
+}
+
+int run_encode(const Common& common, const EncodeArgs& args, std::ostream& out, std::ostream& err) {
+  auto c = parse_colour(args.colour);
+  if (!c) {
+    err << "edutainerctl: " << c.error().message() << "\n";
+    return 2;
+  }
+  std::string kind = args.kind;
+  // Shorthand for map encodings: no host is contacted, so any endpoint will do.
+  if (kind.starts_with("modbus:")) kind = "modbus-tcp://localhost:502/1?map=" + kind.substr(7);
+  RecordingLinks links;
+  DriverOptions options;
+  options.blink1_tickle = Millis(args.tickle_ms);
+  options.modbus_check_signature = false;
+  auto built = build(common, kind, links, options);
+  if (!built) {
+    err << "edutainerctl: " << built.error().message() << "\n";
+    return 1;
+  }
+  Driver& d = *built->driver;
+  Status s = d.open();
+  if (s) s = d.write({*c, Millis(args.colour.fade_ms)});
+  if (s && args.keepalive) s = d.keep_alive();
+  if (!s) {
+    err << "edutainerctl: " << s.error().message() << "\n";
+    return 1;
+  }
+  if (args.read) (void)d.read();  // the request is recorded; there is no reply to decode
+  for (const auto& call : links.calls()) out << describe(call) << "\n";
+  if (args.version) {
+    if (driver_for(*parse_address(kind)) != "blink1") {
+      err << "edutainerctl: --version is a blink1 command\n";
+      return 2;
+    }
+    out << "feature " << to_hex(fw::blink1::encode(fw::blink1::GetVersion{})) << "\n";
+  }
+  return 0;
+}
+
+int run_udev_rules(const Common& common, const UdevArgs& args, std::ostream& out, std::ostream& err) {
+  auto cat = load_catalogue(common.devices_dir);
+  if (!cat) {
+    err << "edutainerctl: " << cat.error().message() << "\n";
+    return 1;
+  }
+  const std::string rules = generate_udev_rules(*cat, args.group);
+  if (args.check) {
+    auto text = read_text_file(*args.check);
+    if (!text) {
+      err << "edutainerctl: " << text.error().message() << "\n";
+      return 1;
+    }
+    if (*text != rules) {
+      err << "edutainerctl: " << args.check->string() << " is out of date with " << cat->source.string()
+          << "; regenerate it with edutainerctl udev-rules --output " << args.check->string() << "\n";
+      return 1;
+    }
+    out << args.check->string() << " is up to date\n";
+    return 0;
+  }
+  if (args.output) {
+    std::ofstream file{*args.output, std::ios::binary | std::ios::trunc};
+    file << rules;
+    if (!file) {
+      err << "edutainerctl: failed to write " << args.output->string() << "\n";
+      return 1;
+    }
+    return 0;
+  }
+  out << rules;
+  return 0;
+}
+
+}  // namespace ae::controller::cli
