@@ -106,6 +106,7 @@ class Parser {
       next();
     }
     if (auto st = end_of_line(); !st) return st.error();
+    const auto err_at = [&](const std::string& m) { return fail(source_ + ":" + std::to_string(line) + ": " + m); };
     Entry* e = find_entry(root, *name);
     if (array) {
       if (e == nullptr) {
@@ -113,11 +114,11 @@ class Parser {
         e = &root.back();
       }
       auto* arr = std::get_if<Array>(&e->value.data);
-      if (arr == nullptr) return err("\"" + *name + "\" is already defined and is not an array of tables");
+      if (arr == nullptr) return err_at("\"" + *name + "\" is already defined and is not an array of tables");
       arr->push_back(Value{Table{}, line});
       return &std::get<Table>(arr->back().data);
     }
-    if (e != nullptr) return err("table [" + *name + "] is defined twice");
+    if (e != nullptr) return err_at("table [" + *name + "] is defined twice");
     root.push_back({*name, Value{Table{}, line}});
     return &std::get<Table>(root.back().value.data);
   }
@@ -243,6 +244,7 @@ class Parser {
       if (!item) return item.error();
       items.push_back(std::move(*item));
       skip_blank_lines();
+      if (at_end()) return err("unterminated array");
       if (peek() == ',') {
         next();
       } else if (peek() != ']') {
