@@ -18,6 +18,7 @@ void ModbusDimmerEmulator::replug() {
   holding_.clear();
   input_.clear();
   for (const auto& [address, value] : options_.extra_holding) holding_[address] = value;
+  for (const auto& c : map_.constants) holding_[c.address] = 0;  // e.g. a mode register: plain storage
   for (const auto& c : map_.channels) holding_[c.address] = 0;
   if (map_.fade) holding_[map_.fade->address] = std::clamp(options_.fade_default.value_or(map_.fade->min), map_.fade->min, map_.fade->max);
   if (map_.latch) holding_[map_.latch->address] = map_.latch->arm.value_or(0);

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The light-state log: JSON lines `{"t": seconds, "r": .., "g": .., "b": .., "w": ..}` written on
+// every change and, while the light keeps changing (a fade), at most once per `interval`, so
+// tests and people can see what a light did over time.
+#pragma once
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "sim/devices/clock.h"
+#include "sim/devices/light_state.h"
+
+namespace ae::sim {
+
+/// One log line (no trailing newline), values with 6 decimals, t with 3.
+[[nodiscard]] std::string json_line(SimTime t, const LightState& s);
+
+class LightLogger {
+ public:
+  /// @param[in] out       open stream (not owned); nullptr = log nothing
+  /// @param[in] interval  minimum time between two lines while the light changes continuously
+  LightLogger(std::FILE* out, SimTime interval) : out_{out}, interval_{interval} {}
+
+  /// Record the light at `t`. Writes a line when it differs from the last line written and
+  /// either `interval` has passed since that line or the previous sample was unchanged (a new
+  /// change starts). `force` always writes (start and end of a run).
+  void sample(SimTime t, const LightState& s, bool force = false);
+  [[nodiscard]] int lines() const { return lines_; }
+
+ private:
+  std::FILE* out_;
+  SimTime interval_;
+  std::optional<LightState> last_written_;
+  std::optional<LightState> last_sample_;
+  SimTime last_time_{0};
+  int lines_ = 0;
+};
+
+}  // namespace ae::sim
