@@ -38,26 +38,34 @@ double srgb_encode(double linear) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
+Primaries model_primaries(const Light& light, InkModelKind kind) {
+  if (kind == InkModelKind::measured) return light.primaries;
+  // Block dyes as Neugebauer primaries (paper, C, M, Y, MY, CY, CM, CMY): an ink is black in its
+  // own third of the spectrum and clear elsewhere. Demichel interpolation of these corners gives
+  // exactly 1 − c (red) etc., and the Rec. 709 mix for white, since both are linear in c, m, y.
+  if (light.reveals == "red") return {1, 0, 1, 1, 1, 0, 0, 0};
+  if (light.reveals == "green") return {1, 1, 0, 1, 0, 1, 0, 0};
+  if (light.reveals == "blue") return {1, 1, 1, 0, 0, 0, 1, 0};
+  const auto [r, g, b] = kRec709;
+  return {1, g + b, r + b, r + g, r, g, b, 0};
+}
+
 double luminance(double c, double m, double y, const Light& light, InkModelKind kind, const ModelOptions& options) {
-  c = std::clamp(c, 0.0, 1.0);
-  m = std::clamp(m, 0.0, 1.0);
-  y = std::clamp(y, 0.0, 1.0);
-  if (kind == InkModelKind::measured) return neugebauer_mix(light.primaries, c, m, y, options.yule_nielsen_n);
-  if (light.reveals == "red") return 1.0 - c;
-  if (light.reveals == "green") return 1.0 - m;
-  if (light.reveals == "blue") return 1.0 - y;
-  return kRec709[0] * (1.0 - c) + kRec709[1] * (1.0 - m) + kRec709[2] * (1.0 - y);
+  const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
+  return neugebauer_mix(model_primaries(light, kind), std::clamp(c, 0.0, 1.0), std::clamp(m, 0.0, 1.0),
+                        std::clamp(y, 0.0, 1.0), n);
 }
 
 Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
   if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to reveal under {}", light.name));
+  const Primaries primaries = model_primaries(light, kind);
+  const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
   cv::Mat out(cmy.size(), CV_32FC1);
   for (int r = 0; r < cmy.rows; ++r) {
     const auto* in = cmy.ptr<cv::Vec3f>(r);
     auto* dst = out.ptr<float>(r);
     for (int col = 0; col < cmy.cols; ++col)
-      dst[col] = static_cast<float>(
-          luminance(clamp01(in[col][0]), clamp01(in[col][1]), clamp01(in[col][2]), light, kind, options));
+      dst[col] = static_cast<float>(neugebauer_mix(primaries, clamp01(in[col][0]), clamp01(in[col][1]), clamp01(in[col][2]), n));
   }
   return out;
 }
@@ -67,6 +75,8 @@ Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind
   cv::Mat out(cmy.size(), CV_32FC3);
   const bool white = light.reveals == "white";
   const auto blocks = white && kind == InkModelKind::measured ? block_primaries() : std::array<Primaries, 3>{};
+  const Primaries primaries = model_primaries(light, kind);
+  const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
   for (int r = 0; r < cmy.rows; ++r) {
     const auto* in = cmy.ptr<cv::Vec3f>(r);
     auto* dst = out.ptr<cv::Vec3f>(r);
@@ -76,9 +86,9 @@ Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind
       if (white && kind == InkModelKind::ideal) {
         rgb = {1.0 - c, 1.0 - m, 1.0 - y};
       } else if (white) {
-        for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks[i], c, m, y, options.yule_nielsen_n);
+        for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks[i], c, m, y, n);
       } else {
-        const double l = luminance(c, m, y, light, kind, options);
+        const double l = neugebauer_mix(primaries, c, m, y, n);
         for (std::size_t i = 0; i < 3; ++i) rgb[i] = l * light.tint[i];
       }
       for (int i = 0; i < 3; ++i)

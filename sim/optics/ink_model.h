@@ -17,6 +17,11 @@ struct ModelOptions {
   double yule_nielsen_n = 1.0;
 };
 
+/// The eight Neugebauer primaries a model uses for a light: measured → light.primaries; ideal →
+/// block dyes for the light's primary (red: C = CY = CM = CMY = 0, the rest 1), or for white the
+/// Rec. 709 luminance of each corner's RGB.
+[[nodiscard]] Primaries model_primaries(const Light& light, InkModelKind kind);
+
 /// Relative luminance (paper = 1) of one pixel with ink amounts c, m, y in [0, 1] (clamped).
 /// ideal: red → 1−c, green → 1−m, blue → 1−y, white → 0.2126(1−c) + 0.7152(1−m) + 0.0722(1−y)
 /// (Rec. 709 luminance of the linear RGB (1−c, 1−m, 1−y)); measured: Neugebauer mix of light.primaries.

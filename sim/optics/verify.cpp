@@ -2,6 +2,7 @@
 #include "sim/optics/verify.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <fmt/format.h>
@@ -87,11 +88,12 @@ Status check_inputs(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
 
 // Ghost contrast of each layer not meant to show under a light (README.md, "Leak").
 std::map<std::string, double> ghosts_under(const std::string& primary, const cv::Mat& revealed,
-                                           const std::vector<LayerSpec>& layers, const std::vector<cv::Mat>& masks) {
+                                           const std::vector<LayerSpec>& layers, const std::vector<cv::Mat>& masks,
+                                           const std::vector<cv::Mat>& wide_masks) {
   cv::Mat shown = cv::Mat::zeros(revealed.size(), CV_8UC1);
   cv::Mat any = shown.clone();
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    const cv::Mat wide = dilated(masks[i]);
+    const cv::Mat& wide = wide_masks[i];
     any |= wide;
     const auto ps = revealing_primaries(layers[i].ink);
     if (std::find(ps.begin(), ps.end(), primary) != ps.end()) shown |= wide;
@@ -131,16 +133,24 @@ Overlap tolerant_overlap(const cv::Mat& a, const cv::Mat& b) {
   return {dice / (2.0 - dice), dice};
 }
 
-double ssim01(const cv::Mat& reference, const cv::Mat& image) {
+double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side) {
   cv::Mat ref, img;
   reference.convertTo(ref, CV_32F, 255.0);
   image.convertTo(img, CV_32F, 255.0);
+  const int side = std::max(ref.cols, ref.rows);
+  if (max_side > 0 && side > max_side) {
+    const double f = static_cast<double>(max_side) / side;
+    const cv::Size size(std::max(1, static_cast<int>(std::lround(ref.cols * f))),
+                        std::max(1, static_cast<int>(std::lround(ref.rows * f))));
+    cv::resize(ref, ref, size, 0, 0, cv::INTER_AREA);
+    cv::resize(img, img, size, 0, 0, cv::INTER_AREA);
+  }
   return cv::quality::QualitySSIM::compute(ref, img, cv::noArray())[0];
 }
 
 Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
                              const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
-                             const Thresholds& thresholds, const ModelOptions& options) {
+                             const Thresholds& thresholds, const VerifyOptions& options) {
   if (auto s = check_inputs(cmy, layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
 
   Verdict verdict;
@@ -148,7 +158,7 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
   verdict.thresholds = thresholds;
   std::map<std::string, cv::Mat> by_primary;  // revealed image per primary
   for (const auto& [primary, light] : light_for_primary) {
-    auto image = reveal(cmy, light, kind, options);
+    auto image = reveal(cmy, light, kind, options.model);
     if (!image) return image.error().context("failed to verify print");
     by_primary[primary] = *image;
     verdict.revealed[light.name] = *image;
@@ -157,10 +167,14 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
   std::vector<cv::Mat> channels;
   cv::split(cmy, channels);
   std::vector<cv::Mat> masks;
-  for (const auto& layer : layers) masks.push_back(binary(layer.mask));
+  std::vector<cv::Mat> wide_masks;  // ±1 px
+  for (const auto& layer : layers) {
+    masks.push_back(binary(layer.mask));
+    wide_masks.push_back(dilated(masks.back()));
+  }
 
   std::map<std::string, std::map<std::string, double>> ghosts;  // per primary
-  for (const auto& [primary, image] : by_primary) ghosts[primary] = ghosts_under(primary, image, layers, masks);
+  for (const auto& [primary, image] : by_primary) ghosts[primary] = ghosts_under(primary, image, layers, masks, wide_masks);
 
   std::vector<std::string> failures;
   std::set<std::string> seen;
@@ -185,7 +199,7 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
     std::vector<Row> rows;
     for (const auto& primary : revealing_primaries(layer.ink)) {
       const Light& light = light_for_primary.at(primary);
-      const double l_ink = luminance(cov[0], cov[1], cov[2], light, kind, options);
+      const double l_ink = luminance(cov[0], cov[1], cov[2], light, kind, options.model);
       const double t = 0.5 * (1.0 + l_ink);
       cv::Mat dark;
       cv::compare(by_primary[primary], t, dark, cv::CMP_LT);
@@ -203,8 +217,8 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
     std::string rule = "dark under " + join(light_names, " and ");
     if (layer.ink == Ink::yellow && light_for_primary.count("green") != 0) {
       const Light& green = light_for_primary.at("green");
-      const double bright_t = 0.5 * (luminance(0, 0, cov[2], green, kind, options) +
-                                     luminance(0, cov[2], 0, green, kind, options));
+      const double bright_t = 0.5 * (luminance(0, 0, cov[2], green, kind, options.model) +
+                                     luminance(0, cov[2], 0, green, kind, options.model));
       cv::Mat bright;
       cv::compare(by_primary["green"], bright_t, bright, cv::CMP_GE);
       region &= bright;
@@ -220,7 +234,7 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       const bool shares = std::any_of(own.begin(), own.end(), [&](const std::string& p) {
         return std::find(theirs.begin(), theirs.end(), p) != theirs.end();
       });
-      if (shares) dont_care |= dilated(masks[oi]);
+      if (shares) dont_care |= wide_masks[oi];
     }
     dont_care &= ~mask;
     const cv::Mat care = ~dont_care;
@@ -246,7 +260,7 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       f.dice_single = single.dice;
       cv::Mat expected(cmy.size(), CV_32FC1, cv::Scalar(1.0));
       expected.setTo(row.ink_luminance, mask);
-      f.ssim = ssim01(expected, by_primary[row.primary]);
+      f.ssim = ssim01(expected, by_primary[row.primary], options.ssim_max_side);
       f.leak_by_layer = ghosts[row.primary];
       f.revealed = revealed;
       for (const auto& [other, ghost] : f.leak_by_layer) {

@@ -30,6 +30,14 @@ struct Thresholds {
   double max_leak = 0.15;  ///< largest allowed ghost contrast of another layer
 };
 
+struct VerifyOptions {
+  ModelOptions model;        ///< ink model options (Yule–Nielsen n)
+  /// SSIM is computed on copies area-downscaled so the longer side is at most this many pixels
+  /// (0 = full size). It keeps an A4 page at 300 dpi to well under a second; IoU, Dice and leaks
+  /// always use full resolution.
+  int ssim_max_side = 1024;
+};
+
 /// Figures for one layer under one of the lights meant to reveal it (mixed inks have two rows).
 struct LayerFigures {
   std::string layer;              ///< layer name
@@ -70,7 +78,7 @@ struct Verdict {
 /// @return figures and verdict, or an error for bad inputs (type, size, missing light)
 [[nodiscard]] Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
                                            const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
-                                           const Thresholds& thresholds, const ModelOptions& options = {});
+                                           const Thresholds& thresholds, const VerifyOptions& options = {});
 
 /// The primaries ("red", "green", "blue") whose lights reveal an ink: cyan → red, blue → red, green.
 [[nodiscard]] std::vector<std::string> revealing_primaries(Ink ink);
@@ -82,9 +90,10 @@ struct Overlap {
 };
 [[nodiscard]] Overlap tolerant_overlap(const cv::Mat& a, const cv::Mat& b);
 
-/// Mean SSIM (cv::quality::QualitySSIM) of two CV_32FC1 images in [0, 1], scaled to 0–255 first
-/// because SSIM's constants assume that scale (color.md §5).
-[[nodiscard]] double ssim01(const cv::Mat& reference, const cv::Mat& image);
+/// Mean SSIM (cv::quality::QualitySSIM) of two same-size CV_32FC1 images in [0, 1], scaled to 0–255
+/// first because SSIM's constants assume that scale (color.md §5); both are area-downscaled first
+/// when the longer side exceeds max_side (0 = never).
+[[nodiscard]] double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side = 0);
 
 /// report.json form of a verdict (without the images), and back.
 [[nodiscard]] nlohmann::json to_json(const Verdict& verdict);

@@ -205,6 +205,9 @@ TEST(OpticsVerify, SsimScalesInputsTo255) {
   const double unscaled = cv::quality::QualitySSIM::compute(ref, noisy, cv::noArray())[0];
   EXPECT_GT(unscaled, ours + 0.1);
   EXPECT_LT(ours, 0.9);
+  // Large images are area-downscaled first (averaging the noise away raises SSIM); same stays 1.
+  EXPECT_GT(ssim01(ref, noisy, 32), ours);
+  EXPECT_NEAR(ssim01(ref, ref, 32), 1.0, 1e-9);
 }
 
 TEST(OpticsVerify, VerdictJsonRoundTrip) {
