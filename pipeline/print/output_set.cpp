@@ -179,8 +179,9 @@ Status OutputSet::commit() {
       return fsync_file(s.temp);
     }();
     if (!st.ok()) {
+      Error error = st.error().context(fmt::format("failed to commit \"{}\" in {}", s.name, dir_.string()));
       discard();
-      return st.error().context(fmt::format("failed to commit \"{}\" in {}", s.name, dir_.string()));
+      return error;
     }
   }
 
@@ -217,9 +218,11 @@ Status OutputSet::commit() {
           remove_quietly(it->final_file);
         }
       }
+      // The message first: discard() destroys `s`.
+      Error error = fail(fmt::format("failed to commit \"{}\" in {}: failed to rename {} to {}: {}", s.name,
+                                     dir_.string(), s.temp.filename().string(), s.name, errno_text(err)));
       discard();
-      return fail(fmt::format("failed to commit \"{}\" in {}: failed to rename {} to {}: {}", s.name,
-                              dir_.string(), s.temp.filename().string(), s.name, errno_text(err)));
+      return error;
     }
     done.push_back(std::move(d));
   }
