@@ -168,7 +168,7 @@ class Parser {
       const std::size_t size = scalar_size(s);
       const auto avail = static_cast<std::size_t>(end_ - p_) / size;
       if (avail < total)
-        return err_at(header_line, fmt::format("{} {} but file ends after {} {} (offset {})", what, n,
+        return err_at(header_line, fmt::format("{} {} but file ends after {} {} (offset {})", what, n / per_unit,
                                                static_cast<std::int64_t>(avail) / per_unit, unit, p_ - begin_));
       const auto* u = reinterpret_cast<const unsigned char*>(p_);  // NOLINT: byte view of char data
       for (std::size_t i = 0; i < total; ++i) sink(i, load_be(s, u + i * size));
@@ -180,7 +180,7 @@ class Parser {
       const char* tok = p_;
       while (p_ < end_ && !std::isspace(static_cast<unsigned char>(*p_))) ++p_;
       if (tok == p_)
-        return err_at(header_line, fmt::format("{} {} but file ends after {} {}", what, n,
+        return err_at(header_line, fmt::format("{} {} but file ends after {} {}", what, n / per_unit,
                                                static_cast<std::int64_t>(i) / per_unit, unit));
       double v = 0.0;
       auto r = std::from_chars(tok, p_, v);

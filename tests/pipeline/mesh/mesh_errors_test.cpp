@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Bad input is rejected with an error that names the file (and the line or element).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <random>
+#include <string>
+
+#include "pipeline/mesh/load_meshes.h"
+#include "pipeline/mesh/read_mesh.h"
+#include "pipeline/mesh/read_vtp.h"
+#include "tests/pipeline/mesh/mesh_fixtures.h"
+#include "tests/support/shared_data.h"
+
+namespace ae::mesh {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using test::write_file;
+
+std::string read_error(const std::filesystem::path& p) {
+  auto r = read_mesh(p);
+  EXPECT_FALSE(r.ok()) << p << " was accepted";
+  return r.ok() ? std::string() : r.error().message();
+}
+
+std::string prefix(const std::filesystem::path& p) { return fmt::format("failed to read \"{}\": ", p.string()); }
+
+TEST(MeshErrors, TruncatedAsciiVtkNamesLineAndCount) {
+  ae::test::TempDir dir;
+  std::string s = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 100 float\n";
+  for (int i = 0; i < 37; ++i) s += "1 2 3\n";
+  write_file(dir / "x.vtk", s);
+  EXPECT_EQ(read_error(dir / "x.vtk"), prefix(dir / "x.vtk") + "line 5: POINTS count 100 but file ends after 37 points");
+}
+
+TEST(MeshErrors, TruncatedBinaryVtk) {
+  ae::test::TempDir dir;
+  std::string s = "# vtk DataFile Version 4.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS 10 float\n";
+  for (int i = 0; i < 3 * 4; ++i) test::put_be32(s, test::float_bits(1.0f));
+  write_file(dir / "x.vtk", s);
+  EXPECT_THAT(read_error(dir / "x.vtk"),
+              StartsWith(prefix(dir / "x.vtk") + "line 5: POINTS count 10 but file ends after 4 points (offset "));
+}
+
+TEST(MeshErrors, TruncatedVtkCells) {
+  ae::test::TempDir dir;
+  write_file(dir / "x.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                            "POLYGONS 2 8\n3 0 1 2\n3 0");
+  EXPECT_EQ(read_error(dir / "x.vtk"), prefix(dir / "x.vtk") + "line 7: POLYGONS size 8 but file ends after 6 values");
+}
+
+TEST(MeshErrors, VtkIndexOutOfRange) {
+  ae::test::TempDir dir;
+  write_file(dir / "x.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                            "POLYGONS 1 4\n3 0 1 7\n");
+  EXPECT_EQ(read_error(dir / "x.vtk"),
+            prefix(dir / "x.vtk") + "line 7: POLYGONS: cell 0 references point 7 but there are 3 points");
+}
+
+TEST(MeshErrors, VtkOtherDatasetAndUnknownKeyword) {
+  ae::test::TempDir dir;
+  write_file(dir / "grid.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\n");
+  EXPECT_EQ(read_error(dir / "grid.vtk"),
+            prefix(dir / "grid.vtk") + "line 4: dataset \"STRUCTURED_POINTS\" is not supported (only POLYDATA)");
+  write_file(dir / "kw.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 1 float\n0 0 0\nBOGUS 3\n");
+  EXPECT_EQ(read_error(dir / "kw.vtk"), prefix(dir / "kw.vtk") + "line 7: unknown keyword \"BOGUS\"");
+  write_file(dir / "notvtk.vtk", "hello\n");
+  EXPECT_THAT(read_error(dir / "notvtk.vtk"), HasSubstr("line 1: not a legacy VTK file"));
+}
+
+TEST(MeshErrors, NanCoordinateNamesVertex) {
+  ae::test::TempDir dir;
+  std::string s = "# vtk DataFile Version 4.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n";
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, nan, 0.f}) test::put_be32(s, test::float_bits(c));
+  s += "\nPOLYGONS 1 4\n";
+  for (std::uint32_t v : {3u, 0u, 1u, 2u}) test::put_be32(s, v);
+  write_file(dir / "nan.vtk", s);
+  EXPECT_EQ(read_error(dir / "nan.vtk"), prefix(dir / "nan.vtk") + "vertex 2 has a non-finite coordinate (0, nan, 0)");
+}
+
+TEST(MeshErrors, NanCoordinateInOff) {
+  ae::test::TempDir dir;
+  write_file(dir / "nan.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 inf\n3 0 1 2\n");
+  EXPECT_EQ(read_error(dir / "nan.off"), prefix(dir / "nan.off") + "line 5: vertex 2 has a non-finite coordinate \"inf\"");
+  write_file(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(read_error(dir / "nan.obj"), prefix(dir / "nan.obj") + "line 2: vertex 1 has a non-finite coordinate \"nan\"");
+}
+
+TEST(MeshErrors, BinaryGarbageNamedObj) {
+  ae::test::TempDir dir;
+  std::mt19937 rng{42};
+  std::string s;
+  for (int i = 0; i < 4096; ++i) s.push_back(static_cast<char>(rng() & 0xFF));
+  write_file(dir / "garbage.obj", s);
+  EXPECT_EQ(read_error(dir / "garbage.obj"), prefix(dir / "garbage.obj") + "no triangles");
+}
+
+TEST(MeshErrors, ObjWithoutFacesHasNoTriangles) {
+  ae::test::TempDir dir;
+  write_file(dir / "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  EXPECT_EQ(read_error(dir / "points.obj"), prefix(dir / "points.obj") + "no triangles");
+}
+
+TEST(MeshErrors, ObjIndexOutOfRange) {
+  ae::test::TempDir dir;
+  write_file(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  EXPECT_EQ(read_error(dir / "bad.obj"), prefix(dir / "bad.obj") + "line 4: face references vertex 9 but the file has 3 vertices");
+  write_file(dir / "bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  EXPECT_EQ(read_error(dir / "bad.off"), prefix(dir / "bad.off") + "line 6: face 0 references vertex 3 but there are 3 vertices");
+}
+
+TEST(MeshErrors, MissingFileAndUnknownExtension) {
+  ae::test::TempDir dir;
+  EXPECT_EQ(read_error(dir / "absent.vtk"), prefix(dir / "absent.vtk") + "no such file");
+  write_file(dir / "mesh.xyz", "1 2 3\n");
+  EXPECT_EQ(read_error(dir / "mesh.xyz"),
+            prefix(dir / "mesh.xyz") + "unknown extension \".xyz\" (expected .obj .stl .ply .off .vtk .vtp)");
+  EXPECT_EQ(read_error(dir.path()), prefix(dir.path()) + "not a regular file");
+}
+
+TEST(MeshErrors, VtpBadBase64) {
+  const std::string doc = "<VTKFile type='PolyData'><PolyData><Piece NumberOfPoints='1' NumberOfPolys='0'><Points>\n"
+                          "<DataArray type='Float32' NumberOfComponents='3' format='binary'>AAAA*AAA</DataArray>"
+                          "</Points></Piece></PolyData></VTKFile>";
+  auto r = read_vtp_buffer(doc, "b.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"b.vtp\": line 2: Points: bad base64 character '*'");
+}
+
+TEST(MeshErrors, VtpShortZlibBlock) {
+  // Header claims one block of 96 bytes compressed to 200 bytes, but only a few bytes follow.
+  std::string h;
+  test::put_le32(h, 1);
+  test::put_le32(h, 96);
+  test::put_le32(h, 96);
+  test::put_le32(h, 200);
+  const std::string doc =
+      "<VTKFile type='PolyData' compressor='vtkZLibDataCompressor'><PolyData><Piece NumberOfPoints='8'>"
+      "<Points><DataArray type='Float32' NumberOfComponents='3' format='binary'>" + test::base64(h) +
+      test::base64(test::zlib_compress(std::string(96, '\0')).substr(0, 5)) +
+      "</DataArray></Points></Piece></PolyData></VTKFile>";
+  auto r = read_vtp_buffer(doc, "z.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "failed to read \"z.vtp\": line 1: Points: zlib block 0 of 1: base64 data ends after 5 of 200 bytes");
+}
+
+TEST(MeshErrors, VtpCorruptZlibBlock) {
+  std::string h;
+  test::put_le32(h, 1);
+  test::put_le32(h, 96);
+  test::put_le32(h, 96);
+  test::put_le32(h, 8);
+  const std::string doc =
+      "<VTKFile type='PolyData' compressor='vtkZLibDataCompressor'><PolyData><Piece NumberOfPoints='8'>"
+      "<Points><DataArray type='Float32' NumberOfComponents='3' format='binary'>" + test::base64(h) +
+      test::base64("notzlib!") + "</DataArray></Points></Piece></PolyData></VTKFile>";
+  auto r = read_vtp_buffer(doc, "z.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error().message(), StartsWith("failed to read \"z.vtp\": line 1: Points: zlib block 0 of 1: zlib data error"));
+}
+
+TEST(MeshErrors, VtpMissingAttributes) {
+  auto r = read_vtp_buffer("<VTKFile byte_order='LittleEndian'></VTKFile>", "a.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"a.vtp\": line 1: <VTKFile> has no type attribute");
+  r = read_vtp_buffer("<VTKFile type='PolyData'>\n<PolyData>\n<Piece NumberOfPolys='1'>", "b.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"b.vtp\": line 3: <Piece> has no NumberOfPoints attribute");
+  r = read_vtp_buffer("<VTKFile type='PolyData'><PolyData><Piece NumberOfPoints='1'><Points>"
+                      "<DataArray NumberOfComponents='3' format='ascii'>0 0 0</DataArray>", "c.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"c.vtp\": line 1: <DataArray> has no type attribute");
+  r = read_vtp_buffer("<VTKFile type='UnstructuredGrid'>", "d.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"d.vtp\": line 1: VTKFile type \"UnstructuredGrid\" is not PolyData");
+  r = read_vtp_buffer("<VTKFile type='PolyData' compressor='vtkLZ4DataCompressor'>", "e.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error().message(), HasSubstr("unsupported compressor \"vtkLZ4DataCompressor\""));
+  r = read_vtp_buffer("<VTKFile type='PolyData'><PolyData><Piece NumberOfPoints='1' NumberOfPolys='1'>"
+                      "<Points><DataArray type='Float32' NumberOfComponents='3' format='ascii'>0 0 0</DataArray></Points>"
+                      "</Piece></PolyData></VTKFile>", "f.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"f.vtp\": line 1: piece has 1 Polys but no connectivity/offsets arrays");
+}
+
+TEST(MeshErrors, VtpIndexOutOfRange) {
+  auto r = read_vtp_buffer(
+      "<VTKFile type='PolyData'><PolyData><Piece NumberOfPoints='3' NumberOfPolys='1'>"
+      "<Points><DataArray type='Float32' NumberOfComponents='3' format='ascii'>0 0 0 1 0 0 0 1 0</DataArray></Points>"
+      "<Polys><DataArray type='Int32' Name='connectivity' format='ascii'>0 1 3</DataArray>"
+      "<DataArray type='Int32' Name='offsets' format='ascii'>3</DataArray></Polys></Piece></PolyData></VTKFile>",
+      "i.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "failed to read \"i.vtp\": line 1: Polys cell 0 references point 3 but the piece has 3 points");
+}
+
+TEST(MeshErrors, LoadMeshesReportsTheFirstFailingFileInInputOrder) {
+  ae::test::TempDir dir;
+  const std::string good = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+                           "0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  std::vector<std::filesystem::path> files;
+  for (int i = 0; i < 12; ++i) {
+    const auto p = dir / fmt::format("m{:02}.vtk", i);
+    write_file(p, i == 7 || i == 9 ? std::string("# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 9 float\n")
+                                   : good);
+    files.push_back(p);
+  }
+  LoadOptions opt;
+  opt.threads = 3;
+  auto r = load_meshes(files, opt);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), prefix(files[7]) + "line 5: POINTS count 9 but file ends after 0 points");
+}
+
+}  // namespace
+}  // namespace ae::mesh
