@@ -10,4 +10,7 @@ ae_add_module(volume
     isosurface.cpp
     smooth_taubin.cpp
     airways.cpp
+    patient_frame.cpp
+    make_manifold.cpp
+    head_example.cpp
   DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface Threads::Threads)

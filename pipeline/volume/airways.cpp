@@ -254,6 +254,15 @@ Result<Mask> airway_mask(const Volume& ct, const AirwayOptions& options, AirwayR
 Result<mesh::TriMesh> extract_airways(const Volume& ct, const AirwayOptions& options, AirwayReport* report) {
   auto mask = airway_mask(ct, options, report);
   if (!mask.ok()) return mask.error();
+  // Clear the grid's outer voxels: where the airway leaves the scan (the pharynx at the lowest
+  // slice) the surface is then capped inside the scanned box rather than half a voxel beyond.
+  const auto& d = mask->dims;
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i)
+        if (i == 0 || j == 0 || k == 0 || i == d[0] - 1 || j == d[1] - 1 || k == d[2] - 1)
+          mask->in[(static_cast<std::size_t>(k) * static_cast<std::size_t>(d[1]) + static_cast<std::size_t>(j)) *
+                       static_cast<std::size_t>(d[0]) + static_cast<std::size_t>(i)] = 0;
   mesh::TriMesh surface = isosurface(*mask, MaskSurfaceOptions{options.mask_smoothing_passes, options.threads});
   surface = smooth_taubin(std::move(surface), TaubinOptions{options.taubin_iterations, 0.5f, -0.53f});
   surface.source = "airways";

@@ -13,7 +13,9 @@
 //              behind thin bony septa); this drops the mastoid air cells and middle ears,
 //              which are air inside the head but no airway (optionally only the largest
 //              `max_components` are kept);
-//   4. surface = isosurface of the smoothed mask at 0.5, then Taubin smoothing (stays closed).
+//   4. surface = isosurface of the mask (its outermost voxels cleared, so that the cap where
+//              the airway leaves the scan lies inside the scanned box), smoothed and cut at 0.5,
+//              then Taubin smoothing (stays closed).
 #pragma once
 
 #include <array>
