@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `edutainerctl encode` prints the bytes of the devices.md vectors; errors exit non-zero and
+// name the device. Runs the built binary.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "tests/support/shared_data.h"
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = (ae::test::bin_dir() / "edutainerctl").string() + " " + args + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), int(buf.size()), p) != nullptr) out += buf.data();
+  const int status = ::pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+TEST(CtlCli, EncodeBlink1) {
+  // devices.md §3.1: set now `01 6E R G B 00 00 00` + spare; fade `01 63 R G B Th Tl n`, 500 ms = 50 = 0x0032
+  EXPECT_EQ(run("encode blink1 --rgb 255,0,0").out, "feature 01 6e ff 00 00 00 00 00 00\n");
+  EXPECT_EQ(run("encode blink1 --rgb 255,255,255 --fade 5000").out, "feature 01 63 ff ff ff 01 f4 00 00\n");
+  EXPECT_EQ(run("encode blink1 --rgb 0,0,0 --version").out,
+            "feature 01 6e 00 00 00 00 00 00 00\nfeature 01 76 00 00 00 00 00 00 00\n");
+}
+
+TEST(CtlCli, EncodeBlinkStickLuxaforBlynclight) {
+  EXPECT_EQ(run("encode blinkstick --rgb 1,2,3").out, "feature 01 01 02 03\n");             // §3.2 `01 R G B`
+  EXPECT_EQ(run("encode luxafor --rgb 1,2,3").out, "output 00 01 ff 01 02 03 00 00 00\n");  // §3.3 static
+  EXPECT_EQ(run("encode blynclight --rgb 1,2,3").out, "output 00 01 03 02 00 00 00 ff 22\n");  // §3.5 R B G
+}
+
+TEST(CtlCli, EncodeKuandoWithKeepAlive) {
+  const CliRun r = run("encode kuando --rgb 255,0,0 --keepalive");
+  EXPECT_EQ(r.code, 0);
+  // §3.4: jump step `10 00 64 00 00 00 00 80` (R = 100 %, update flag), keep-alive step `8f ...`
+  EXPECT_EQ(r.out.rfind("output 00 10 00 64 00 00 00 00 80 ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\noutput 00 8f 00 00 00 00 00 00 00 "), std::string::npos) << r.out;
+}
+
+TEST(CtlCli, EncodeModbusMapPrintsRegisterWrites) {
+  const CliRun r = run("encode modbus:wirenboard-mrgb --rgb 255,0,0 --fade 1000");
+  EXPECT_EQ(r.code, 0) << r.out;
+  // §6.1 WB-MRGB: 13 = fade x 10 ms; 0 G, 1 R, 2 B, 3 W
+  EXPECT_EQ(r.out, "fc16 write 13 = 100\nfc16 write 0 = 0 255 0 0\n");
+}
+
+TEST(CtlCli, EncodeUdmxAndLamp) {
+  EXPECT_EQ(run("encode udmx/1 --rgb 10,20,30").out, "control_out 40 02 0003 0000 0a 14 1e\n");
+  const CliRun lamp = run("encode hid:1209:0001 --rgb 255,0,0 --fade 100");
+  EXPECT_EQ(lamp.code, 0);
+  EXPECT_EQ(lamp.out.rfind("feature 01 ", 0), 0u) << lamp.out;
+}
+
+TEST(CtlCli, ErrorsExitNonZeroAndNameTheDevice) {
+  const CliRun bad = run("encode blinky --rgb 1,2,3");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("failed to parse device address \"blinky\""), std::string::npos) << bad.out;
+  const CliRun rgb = run("encode blink1 --rgb 1,2");
+  EXPECT_NE(rgb.code, 0);
+  EXPECT_NE(rgb.out.find("expected three values"), std::string::npos);
+  const CliRun refused = run("set modbus-tcp://127.0.0.1:1/1?map=wirenboard-mrgb --rgb 1,2,3");
+  EXPECT_EQ(refused.code, 1);
+  EXPECT_NE(refused.out.find("failed to connect to modbus-tcp://127.0.0.1:1/1"), std::string::npos) << refused.out;
+  EXPECT_EQ(run("set sim:desk --rgb 1,2,3").code, 0);
+}
+
+TEST(CtlCli, HelpOnEachCommand) {
+  for (const char* c : {"devices", "set", "get", "encode", "udev-rules"}) {
+    const CliRun r = run(std::string(c) + " --help");
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+}
+
+}  // namespace

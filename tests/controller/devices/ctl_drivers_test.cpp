@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Drivers send exactly the firmware encoders' bytes (through a recording link), the catalogue
+// loads and matches, every config parses as TOML 1.0 (toml++), and the committed udev rules
+// are what the generator makes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <toml++/toml.h>
+
+#include "controller/devices/catalogue.h"
+#include "controller/devices/recording_links.h"
+#include "controller/devices/registry.h"
+#include "controller/devices/udev_rules.h"
+#include "firmware_iface/devices/blink1/blink1_protocol.h"
+#include "firmware_iface/devices/edutainer_lamp/edutainer_lamp_protocol.h"
+#include "firmware_iface/devices/kuando/kuando_protocol.h"
+#include "firmware_iface/devices/luxafor/luxafor_protocol.h"
+#include "firmware_iface/devices/udmx/udmx_protocol.h"
+#include "tests/support/bytes_matcher.h"
+
+namespace ae::controller {
+namespace {
+
+using namespace std::chrono_literals;
+using ae::test::BytesAre;
+
+std::filesystem::path devices_dir() { return std::filesystem::path(AE_REPO_DIR) / "configs" / "devices"; }
+
+struct Rig {
+  RecordingLinks links;
+  Catalogue catalogue;
+  std::unique_ptr<Driver> driver;
+  explicit Rig(const std::string& address, DriverOptions options = {}) {
+    auto cat = load_catalogue(devices_dir());
+    EXPECT_TRUE(cat.ok()) << (cat.ok() ? "" : cat.error().message());
+    if (cat) catalogue = *cat;
+    auto a = parse_address(address);
+    EXPECT_TRUE(a.ok());
+    options.modbus_check_signature = false;
+    auto d = make_driver(default_registry(), *a, DriverContext{links, catalogue, devices_dir(), options});
+    EXPECT_TRUE(d.ok()) << (d.ok() ? "" : d.error().message());
+    if (d) driver = std::move(*d);
+    EXPECT_TRUE(driver->open().ok());
+  }
+};
+
+const fw::Rgbw16 kOrange = fw::to_rgbw16(fw::Rgb8{255, 128, 0});
+
+TEST(CtlDrivers, Blink1SetAndFadeAreTheEncoderBytes) {
+  Rig rig{"blink1:2000ab12"};
+  ASSERT_TRUE(rig.driver->write({kOrange, 0ms}).ok());
+  ASSERT_TRUE(rig.driver->write({kOrange, 500ms}).ok());
+  ASSERT_EQ(rig.links.calls().size(), 2u);
+  EXPECT_EQ(rig.links.calls()[0].op, RecordedCall::Op::hid_feature);
+  EXPECT_THAT(rig.links.calls()[0].bytes, BytesAre(fw::blink1::encode(fw::blink1::SetNow{{255, 128, 0}})));
+  EXPECT_THAT(rig.links.calls()[1].bytes, BytesAre(fw::blink1::encode(fw::blink1::FadeTo{{255, 128, 0}, 500ms, 0})));
+  EXPECT_EQ(rig.driver->name(), "blink1 2000ab12");
+}
+
+TEST(CtlDrivers, KuandoColourAndKeepAliveAreOutputReports) {
+  Rig rig{"kuando"};
+  ASSERT_TRUE(rig.driver->write({kOrange, 0ms}).ok());
+  ASSERT_TRUE(rig.driver->keep_alive().ok());
+  ASSERT_EQ(rig.links.calls().size(), 2u);
+  EXPECT_EQ(rig.links.calls()[0].op, RecordedCall::Op::hid_output);
+  EXPECT_THAT(rig.links.calls()[0].bytes, BytesAre(fw::kuando::encode(fw::kuando::steady_colour({100, 50, 0}))));
+  EXPECT_THAT(rig.links.calls()[1].bytes, BytesAre(fw::kuando::encode(fw::kuando::keep_alive(15))));
+  EXPECT_EQ(rig.driver->capabilities().keepalive, 10s);
+  EXPECT_EQ(rig.driver->capabilities().channel_max, 100u);
+}
+
+TEST(CtlDrivers, LuxaforIsAnOutputReport) {
+  Rig rig{"luxafor"};
+  ASSERT_TRUE(rig.driver->write({kOrange, 0ms}).ok());
+  EXPECT_THAT(rig.links.calls().at(0).bytes,
+              BytesAre(fw::luxafor::encode(fw::luxafor::Static{fw::luxafor::kAllLeds, {255, 128, 0}})));
+}
+
+TEST(CtlDrivers, EdutainerLampOverHidAndModbus) {
+  Rig hid{"hid:1209:0001"};
+  ASSERT_TRUE(hid.driver->write({kOrange, 250ms}).ok());
+  EXPECT_THAT(hid.links.calls().at(0).bytes,
+              BytesAre(fw::edutainer_lamp::encode(fw::edutainer_lamp::SetLevels{kOrange, 250ms})));
+  Rig mb{"modbus-tcp://127.0.0.1:1502/1?map=edutainer-lamp"};
+  ASSERT_TRUE(mb.driver->write({kOrange, 250ms}).ok());
+  const auto expected = fw::edutainer_lamp::modbus_encode(fw::edutainer_lamp::SetLevels{kOrange, 250ms});
+  ASSERT_EQ(mb.links.calls().size(), 1u);
+  EXPECT_EQ(mb.links.calls()[0].op, RecordedCall::Op::modbus_write_holding);
+  EXPECT_EQ(mb.links.calls()[0].address, expected.address);
+  EXPECT_EQ(mb.links.calls()[0].registers, expected.values);
+}
+
+TEST(CtlDrivers, ModbusMapDriverWritesTheMapsRegisterWrites) {
+  Rig rig{"modbus-tcp://127.0.0.1:1502/1?map=wirenboard-mrgb"};
+  ASSERT_TRUE(rig.driver->write({kOrange, 1000ms}).ok());
+  auto text = read_text_file(devices_dir() / "wirenboard-mrgb.toml");
+  ASSERT_TRUE(text.ok());
+  auto map = fw::modbus::parse_modbus_map(*text, "wirenboard-mrgb.toml");
+  ASSERT_TRUE(map.ok());
+  const auto writes = fw::modbus::encode_colour(*map, kOrange, 1000ms);
+  ASSERT_EQ(rig.links.calls().size(), writes.size());
+  for (std::size_t i = 0; i < writes.size(); ++i) {
+    EXPECT_EQ(rig.links.calls()[i].address, writes[i].address);
+    EXPECT_EQ(rig.links.calls()[i].registers, writes[i].values);
+  }
+}
+
+TEST(CtlDrivers, UdmxIsOneControlTransfer) {
+  Rig rig{"udmx/4"};
+  ASSERT_TRUE(rig.driver->write({kOrange, 0ms}).ok());
+  auto expected = fw::udmx::encode(fw::udmx::ChannelRange{3, {255, 128, 0}});
+  ASSERT_TRUE(expected.ok());
+  ASSERT_EQ(rig.links.calls().size(), 1u);
+  EXPECT_EQ(rig.links.calls()[0].setup, expected->setup);
+  EXPECT_THAT(rig.links.calls()[0].bytes, BytesAre(expected->data));
+  EXPECT_EQ(rig.driver->capabilities().refresh, 800ms);
+}
+
+TEST(CtlDrivers, UnknownMapIsAClearError) {
+  RecordingLinks links;
+  Catalogue cat;
+  auto a = parse_address("modbus-tcp://127.0.0.1:1502/1?map=nope");
+  auto d = make_driver(default_registry(), *a, DriverContext{links, cat, devices_dir(), {}});
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message().find("failed to set up modbus-tcp://127.0.0.1:1502/1: unknown map \"nope\""),
+            std::string::npos)
+      << d.error().message();
+}
+
+TEST(CtlDrivers, RegistryWithOneDriver) {
+  RecordingLinks links;
+  Catalogue cat;
+  const RegistryEntry only[] = {default_registry().back()};  // "sim"
+  auto sim = make_driver(only, *parse_address("sim:desk"), DriverContext{links, cat, devices_dir(), {}});
+  ASSERT_TRUE(sim.ok());
+  EXPECT_FALSE(make_driver(only, *parse_address("blink1"), DriverContext{links, cat, devices_dir(), {}}).ok());
+}
+
+TEST(CtlCatalogue, LoadsAndMatches) {
+  auto cat = load_catalogue(devices_dir());
+  ASSERT_TRUE(cat.ok()) << cat.error().message();
+  EXPECT_EQ(cat->ids_for("kuando").size(), 6u);
+  EXPECT_EQ(cat->ids_for("blink1"), (std::vector<UsbId>{{0x27B8, 0x01ED}}));
+  const auto* e = cat->match({0x27B8, 0x01ED, 0xFF00, "blink(1) mk3", "ThingM"});
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->driver, "blink1");
+  EXPECT_EQ(cat->match({0x1234, 0x5678, std::nullopt, "", ""}), nullptr);
+  EXPECT_FALSE(load_catalogue("/nonexistent").ok());
+}
+
+TEST(CtlCatalogue, EveryDeviceConfigIsToml10) {
+  for (const auto& f : std::filesystem::directory_iterator(devices_dir())) {
+    if (f.path().extension() != ".toml") continue;
+    SCOPED_TRACE(f.path().string());
+    try {
+      (void)toml::parse_file(f.path().string());
+    } catch (const toml::parse_error& e) {
+      ADD_FAILURE() << e.description() << " at line " << e.source().begin.line;
+    }
+  }
+}
+
+TEST(CtlUdevRules, CommittedFileIsUpToDate) {
+  auto cat = load_catalogue(devices_dir());
+  ASSERT_TRUE(cat.ok());
+  auto committed = read_text_file(std::filesystem::path(AE_REPO_DIR) / "configs" / "udev" / kUdevRulesFile);
+  ASSERT_TRUE(committed.ok());
+  EXPECT_EQ(*committed, generate_udev_rules(*cat, kDefaultLightsGroup))
+      << "regenerate: edutainerctl udev-rules --output configs/udev/70-edutainer-lights.rules";
+}
+
+TEST(CtlUdevRules, CoversUsbAndHidrawWithAGroup) {
+  auto cat = load_catalogue(devices_dir());
+  ASSERT_TRUE(cat.ok());
+  const std::string rules = generate_udev_rules(*cat, "plugdev");
+  EXPECT_NE(rules.find(R"(SUBSYSTEM=="usb", ATTR{idVendor}=="27b8", ATTR{idProduct}=="01ed", GROUP="plugdev", MODE="0660")"),
+            std::string::npos);
+  EXPECT_NE(rules.find(R"(KERNEL=="hidraw*", SUBSYSTEM=="hidraw", ATTRS{idVendor}=="27b8", ATTRS{idProduct}=="01ed", GROUP="plugdev", MODE="0660")"),
+            std::string::npos);
+  EXPECT_EQ(rules.find("uaccess"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ae::controller
