@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "pipeline/mesh/check.h"
 #include "pipeline/mesh/parallel_for.h"
 
 namespace ae::mesh {
@@ -81,6 +82,10 @@ Result<TriMesh> decimate_impl(const TriMesh& mesh, const DecimateTarget& target)
   auto want = target_count(mesh.triangles.size(), target);
   if (!want) return want.error();
   if (*want >= mesh.triangles.size()) return mesh;
+
+  // Refuse non-manifold edges here with a clear count (OpenMesh would log and refuse a face).
+  if (const MeshReport r = check(mesh); !r.manifold)
+    return fail(fmt::format("the mesh is non-manifold ({} edges with more than two triangles)", r.nonmanifold_edges));
 
   OmMesh om;
   om.reserve(mesh.positions.size(), mesh.triangles.size() * 3 / 2, mesh.triangles.size());
