@@ -293,9 +293,9 @@ std::vector<RegisterWrite> encode_colour(const ModbusMap& m, Rgbw16 colour, std:
     });
   }
   if (m.latch) {
-    RegisterWrite& last = frames.back();
-    if (m.latch->in_frame && last.address + last.values.size() == m.latch->address) {
-      last.values.push_back(m.latch->value);
+    if (m.latch->in_frame && !frames.empty() &&
+        frames.back().address + frames.back().values.size() == m.latch->address) {
+      frames.back().values.push_back(m.latch->value);
     } else {
       frames.push_back({WriteFunction::fc16, m.latch->address, {m.latch->value}});
     }

@@ -22,12 +22,13 @@ foreach(src ${_fw_sources})
   endif()
 endforeach()
 set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-add_library(ae_firmware_iface_fuzz STATIC ${_fw_abs_sources})
+add_library(ae_firmware_iface_fuzz STATIC ${_fw_abs_sources} decoders.cpp)
 target_include_directories(ae_firmware_iface_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ae_firmware_iface_fuzz PRIVATE -fsanitize=fuzzer-no-link ${_fuzz_flags})
 target_link_libraries(ae_firmware_iface_fuzz PRIVATE ae_warnings)
 
-# 2. One executable per decoder: fuzz_main.cpp calls the function named by AE_FUZZ_FN.
+# 2. One executable per decoder: fuzz_main.cpp calls the function (decoders.cpp, compiled once
+#    into the library above) named by AE_FUZZ_FN.
 set(AE_FUZZ_DECODERS
   blink1_command blink1_colour_reply blink1_version_reply
   blinkstick_command blinkstick_replies

@@ -32,8 +32,14 @@ for target in "$build_dir"/fuzz/fuzz_*; do
   corpus="$build_dir/fuzz-corpus/$name"
   artifacts="$build_dir/fuzz-artifacts/$name/"
   mkdir -p "$corpus" "$artifacts"
+  # Text decoders start from the real config files (read-only seeds; new inputs go to $corpus).
+  seeds=
+  case $name in
+    *_parse|fuzz_dmx_fixture_profiles) seeds="$source_dir/configs/devices" ;;
+  esac
+  # shellcheck disable=SC2086  # $seeds is empty or one path without spaces
   if "$target" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=1024 -print_final_stats=1 \
-      -artifact_prefix="$artifacts" "$corpus" >"$build_dir/fuzz-$name.log" 2>&1; then
+      -artifact_prefix="$artifacts" "$corpus" $seeds >"$build_dir/fuzz-$name.log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build_dir/fuzz-$name.log")
     echo "ok    $name ($runs runs)"
   else
