@@ -19,6 +19,22 @@ Result<std::string> read_text(const fs::path& path) {
   return ss.str();
 }
 
+// True when a line starts with `key =` before any [table] header.
+bool has_top_level_key(const std::string& text, const std::string& key) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (line[first] == '[') return false;
+    if (line.compare(first, key.size(), key) == 0) {
+      const auto rest = line.find_first_not_of(" \t", first + key.size());
+      if (rest != std::string::npos && line[rest] == '=') return true;
+    }
+  }
+  return false;
+}
+
 bool is_dir(const fs::path& p) {
   std::error_code ec;
   return fs::is_directory(p, ec);
@@ -82,10 +98,9 @@ Result<std::vector<MapEntry>> list_maps(const fs::path& dir) {
     if (e.path().extension() != ".toml") continue;
     auto text = read_text(e.path());
     if (!text) continue;
-    // Device match files for HID/USB families live in the same folder: only Modbus maps count.
-    if (text->find("[channels]") == std::string::npos && text->find("channels =") == std::string::npos &&
-        text->find("channels=") == std::string::npos)
-      continue;
+    // The folder also holds the device catalogue and DMX fixture profiles: only files with the
+    // top-level keys every register map has (driver and scale) count as maps.
+    if (!has_top_level_key(*text, "driver") || !has_top_level_key(*text, "scale")) continue;
     auto map = fw::modbus::parse_modbus_map(*text, e.path().string());
     out.push_back({e.path().stem().string(), map ? map->name : "", map ? "" : map.error().message()});
   }

@@ -11,7 +11,8 @@ namespace ae::sim {
 
 std::unique_ptr<ModbusDevice> make_modbus_emulator(const fw::modbus::ModbusMap& map, const Clock& clock,
                                                    const ModbusDimmerOptions& options) {
-  if (map.driver == "edutainer_lamp") return std::make_unique<EdutainerLampModbusEmulator>(clock);
+  const bool lamp = map.driver == "edutainer_lamp" || (map.signature && map.signature->text == "AELAMP");
+  if (lamp) return std::make_unique<EdutainerLampModbusEmulator>(clock);
   return std::make_unique<ModbusDimmerEmulator>(map, clock, options);
 }
 

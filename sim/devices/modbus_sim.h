@@ -18,8 +18,9 @@
 
 namespace ae::sim {
 
-/// The emulator for a map: the Edutainer lamp's full register set when map.driver is
-/// "edutainer_lamp", else a generic map-driven dimmer.
+/// The emulator for a map: the Edutainer lamp's full register set (mode, commit, watchdog,
+/// status) when map.driver is "edutainer_lamp" or its signature reads "AELAMP", else a generic
+/// map-driven dimmer.
 [[nodiscard]] std::unique_ptr<ModbusDevice> make_modbus_emulator(const fw::modbus::ModbusMap& map, const Clock& clock,
                                                                  const ModbusDimmerOptions& options);
 
