@@ -140,7 +140,6 @@ TEST(PrintOutputSet, OpenCreatesTheFolderAndRemovesStaleTempsOfDeadRuns) {
   ae::test::TempDir dir;
   const fs::path out = dir / "out" / "run1";
   // A pid that cannot be alive (above the kernel's pid_max of 2^22).
-  put(dir / "keep.txt", "x");
   fs::create_directories(out);
   put(out / ".sheet.pdf.tmp-99999999-3", "stale");
   put(out / ".sheet.pdf.bak-99999999-4", "stale");
