@@ -2,6 +2,7 @@
 # Print output: page layout, legend, DeviceCMYK PDF (libharu), PNG previews, atomic output sets.
 ae_add_module(print
   SOURCES
+    hpdf_doc.cpp
     legend.cpp
     output_set.cpp
     page.cpp

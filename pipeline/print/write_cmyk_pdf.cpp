@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// libharu 2.3.0 does the PDF syntax, Flate and the base-14 fonts. Everything it is asked to do
-// goes through one error handler that records the first error (it never longjmps or throws), and
-// each stage checks it, so libharu failures become a Status with context.
+// libharu 2.3.0 does the PDF syntax, Flate and the base-14 fonts. Its errors are recorded by
+// HpdfDoc (no longjmp, no exceptions) and each stage checks the record, so libharu failures
+// become a Status with context.
 #include "pipeline/print/write_cmyk_pdf.h"
-
-#include <hpdf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +14,7 @@
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
 
+#include "pipeline/print/hpdf_doc.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/winansi.h"
 
@@ -48,65 +47,6 @@ constexpr double kCropOffsetMm = 3.0;    // gap between the trim corner and its 
 constexpr double kCropLengthMm = 6.0;
 
 double mm(double v) { return v * kPtPerMm; }
-
-struct HpdfError {
-  HPDF_STATUS code = HPDF_OK;
-  HPDF_STATUS detail = 0;
-};
-
-// Called by libharu on every error; keeps the first. Returning (no longjmp) makes the failing
-// libharu call return its error code, and later calls are checked against this record.
-void on_hpdf_error(HPDF_STATUS code, HPDF_STATUS detail, void* user) noexcept {
-  auto* error = static_cast<HpdfError*>(user);
-  if (error->code == HPDF_OK) {
-    error->code = code;
-    error->detail = detail;
-  }
-}
-
-const char* hpdf_error_name(HPDF_STATUS code) {
-  switch (code) {
-    case HPDF_FAILD_TO_ALLOC_MEM: return "out of memory";
-    case HPDF_FILE_IO_ERROR: return "file i/o error";
-    case HPDF_FILE_OPEN_ERROR: return "cannot open file";
-    case HPDF_INVALID_COLOR_SPACE: return "invalid colour space";
-    case HPDF_INVALID_IMAGE: return "invalid image";
-    case HPDF_INVALID_PARAMETER: return "invalid parameter";
-    case HPDF_PAGE_INVALID_SIZE: return "invalid page size";
-    case HPDF_PAGE_INVALID_FONT_SIZE: return "invalid font size";
-    case HPDF_PAGE_INVALID_GMODE: return "drawing call in the wrong graphics mode";
-    case HPDF_REAL_OUT_OF_RANGE: return "number out of range";
-    case HPDF_STRING_OUT_OF_RANGE: return "string too long";
-    case HPDF_INVALID_FONT_NAME: return "unknown font";
-    case HPDF_INVALID_ENCODING_NAME: return "unknown encoding";
-    default: return "libharu error";
-  }
-}
-
-// One libharu document with its error record (the record's address is registered with libharu,
-// so this object never moves).
-class Doc {
- public:
-  Doc() : doc_{HPDF_New(on_hpdf_error, &error_)} {}
-  Doc(const Doc&) = delete;
-  Doc& operator=(const Doc&) = delete;
-  ~Doc() {
-    if (doc_ != nullptr) HPDF_Free(doc_);
-  }
-  [[nodiscard]] HPDF_Doc get() const { return doc_; }
-
-  /// The first libharu error since the start, as "failed to <what>: ...".
-  [[nodiscard]] Status check(std::string_view what) const {
-    if (doc_ == nullptr) return fail(fmt::format("failed to {}: libharu could not create a document", what));
-    if (error_.code == HPDF_OK) return ok();
-    return fail(fmt::format("failed to {}: {} (libharu 0x{:04X}, detail {})", what, hpdf_error_name(error_.code),
-                            static_cast<unsigned>(error_.code), static_cast<unsigned>(error_.detail)));
-  }
-
- private:
-  HpdfError error_;
-  HPDF_Doc doc_;
-};
 
 // Page coordinates. PDF user space has its origin at the bottom-left of the MediaBox in points;
 // the page raster has its origin at the top-left of the paper in pixels.
@@ -397,7 +337,7 @@ std::vector<HPDF_BYTE> to_cmyk_bytes(const cv::Mat& cmy) {
   return out;
 }
 
-Result<std::string> read_document(const Doc& doc) {
+Result<std::string> read_document(const HpdfDoc& doc) {
   HPDF_SaveToStream(doc.get());
   AE_TRY(doc.check("serialise the document"), "failed to render pdf");
   const HPDF_UINT32 size = HPDF_GetStreamSize(doc.get());
@@ -421,7 +361,7 @@ Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout
                                     const Legend& legend) {
   AE_TRY(check_inputs(cmy, layout, spec), "failed to render pdf");
 
-  Doc doc;
+  HpdfDoc doc;
   AE_TRY(doc.check("create the document"), "failed to render pdf");
   HPDF_SetCompressionMode(doc.get(), HPDF_COMP_ALL);
   // Fixed metadata and no dates or IDs (libharu writes an /ID only when encrypting): the same

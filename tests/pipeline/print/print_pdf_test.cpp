@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "pdf_inspect.h"
+#include "pipeline/print/hpdf_doc.h"
 #include "pipeline/print/write_cmyk_pdf.h"
 #include "tests/support/shared_data.h"
 
@@ -349,6 +350,21 @@ TEST(PrintPdf, FailedWriteLeavesNoFile) {
   EXPECT_FALSE(write_cmyk_pdf(file, wrong, *layout, spec, {}).ok());
   EXPECT_EQ(read_bytes(file), before);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);
+}
+
+TEST(PrintPdf, LibharuErrorsBecomeAStatusWithContext) {
+  HpdfDoc doc;
+  ASSERT_TRUE(doc.check("create the document").ok());
+  HPDF_Page page = HPDF_AddPage(doc.get());
+  ASSERT_TRUE(doc.check("add a page").ok());
+  EXPECT_NE(HPDF_Page_SetWidth(page, 20000), HPDF_OK);  // above libharu's 14400 pt page limit
+  auto st = doc.check("set the page width");
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.error().message().rfind("failed to set the page width: invalid page size (libharu 0x1054", 0), 0U)
+      << st.error().message();
+  // The first error is kept; later ones do not overwrite it.
+  HPDF_Page_SetFontAndSize(page, nullptr, -1);
+  EXPECT_NE(doc.check("x").error().message().find("invalid page size"), std::string::npos);
 }
 
 }  // namespace
