@@ -108,7 +108,7 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   std::vector<optics::LayerSpec> specs;
   for (std::size_t i = 0; i < masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, masks[i]});
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
-  auto verdicts = verify_both_models(cmy, specs, thresholds);
+  auto verdicts = verify_all(cmy, specs, thresholds);
   if (!verdicts) return verdicts.error().context("failed to verify the print");
   progress.end();
 
@@ -127,8 +127,9 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
     auto light = optics::light_by_name(light_name);
     if (!light) return light.error();
     const std::string name = fmt::format("preview-{}.png", primary);
-    AE_TRY(print::write_png_rgb(stage(name), optics::preview_rgb(cmy, *light, optics::InkModelKind::measured), recipe.page.dpi),
-           "failed to write " + name);
+    auto preview = optics::preview_rgb(cmy, *light, optics::InkModelKind::measured);
+    if (!preview) return preview.error().context("failed to make " + name);
+    AE_TRY(print::write_png_rgb(stage(name), *preview, recipe.page.dpi), "failed to write " + name);
   }
   for (std::size_t i = 0; i < masks.size(); ++i) {
     const std::string name = fmt::format("mask-{}.png", recipe.layers[i].name);
@@ -136,7 +137,7 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   }
   Print2dResult result;
   result.out_dir = out_dir;
-  result.verdict = recipe.verify.model == optics::InkModelKind::ideal ? verdicts->ideal : verdicts->measured;
+  result.verdict = verdicts->judged(recipe.verify.model);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const nlohmann::json report = make_report(recipe, *layers, *camera, *layout, *verdicts, result.seconds);
   AE_TRY(write_text_file(stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");

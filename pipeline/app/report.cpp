@@ -9,29 +9,32 @@
 
 namespace ae::app {
 
-Result<std::map<std::string, optics::Light>> lights_for_layers(const std::vector<optics::LayerSpec>& layers,
-                                                               optics::InkModelKind model) {
-  std::map<std::string, optics::Light> lights;
-  for (const optics::LayerSpec& layer : layers) {
-    std::string primary{optics::revealing_primary(layer.ink)};
-    if (primary.empty()) continue;  // mixed inks: verify_print checks both of their lights itself
-    const std::string name = model == optics::InkModelKind::ideal ? primary : primary + "-led";
-    auto light = optics::light_by_name(name);
-    if (!light) return light.error();
-    lights.emplace(layer.name, std::move(light).value());
-  }
-  return lights;
+std::vector<std::string> judging_lights(optics::InkModelKind model) {
+  if (model == optics::InkModelKind::ideal) return {"red", "green", "blue"};
+  return {"red-led", "green-led", "blue-led"};
 }
 
-Result<Verdicts> verify_both_models(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                                    const optics::Thresholds& thresholds) {
+Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
+                                     optics::InkModelKind model, const std::vector<std::string>& lights,
+                                     const optics::Thresholds& thresholds) {
+  auto light_map = optics::light_map(lights);
+  if (!light_map) return light_map.error();
+  return optics::verify_print(cmy, layers, *light_map, model, thresholds);
+}
+
+Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
+                            const optics::Thresholds& thresholds) {
   Verdicts out;
-  for (const optics::InkModelKind model : {optics::InkModelKind::ideal, optics::InkModelKind::measured}) {
-    auto lights = lights_for_layers(layers, model);
-    if (!lights) return lights.error();
-    auto verdict = optics::verify_print(cmy, layers, *lights, model, thresholds);
+  struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
+  const Run runs[] = {
+      {&out.ideal, optics::InkModelKind::ideal, judging_lights(optics::InkModelKind::ideal)},
+      {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
+      {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
+  };
+  for (const Run& run : runs) {
+    auto verdict = verify_under(cmy, layers, run.model, run.lights, thresholds);
     if (!verdict) return verdict.error();
-    (model == optics::InkModelKind::ideal ? out.ideal : out.measured) = std::move(verdict).value();
+    *run.verdict = std::move(verdict).value();
   }
   return out;
 }
@@ -81,7 +84,8 @@ nlohmann::json make_report(const scene::Recipe& recipe, const std::vector<Loaded
                             {"min_iou", recipe.verify.min_iou},
                             {"max_leak", recipe.verify.max_leak},
                             {"ideal", optics::to_json(verdicts.ideal)},
-                            {"measured", optics::to_json(verdicts.measured)}};
+                            {"measured", optics::to_json(verdicts.measured_led)},
+                            {"measured_gels", optics::to_json(verdicts.measured_gel)}};
   report["warnings"] = recipe.warnings;
   report["seconds"] = seconds;
   return report;

@@ -18,18 +18,29 @@
 
 namespace ae::app {
 
+/// The verdicts a print set reports: block dyes under ideal filters, and measured ink cross-talk
+/// under the product's LEDs and under theatre gels.
 struct Verdicts {
-  optics::Verdict ideal;     // block dyes under ideal red, green, blue filters
-  optics::Verdict measured;  // cross-talk of real process inks under the product's LEDs
+  optics::Verdict ideal;         // ideal red, green, blue block filters
+  optics::Verdict measured_led;  // red-led, green-led, blue-led (the lamps the daemon drives)
+  optics::Verdict measured_gel;  // Lee 106, 139, 119 gels over a white lamp
+  /// The verdict that decides pass or fail: ideal, or measured under the LEDs.
+  [[nodiscard]] const optics::Verdict& judged(optics::InkModelKind model) const {
+    return model == optics::InkModelKind::ideal ? ideal : measured_led;
+  }
 };
 
-/// The light that reveals each layer: ideal filters for the ideal model, LEDs for the measured one.
-[[nodiscard]] Result<std::map<std::string, optics::Light>> lights_for_layers(const std::vector<optics::LayerSpec>& layers,
-                                                                             optics::InkModelKind model);
+/// The light set a model is judged under: ideal filters, or the LEDs for the measured model.
+[[nodiscard]] std::vector<std::string> judging_lights(optics::InkModelKind model);
 
-/// Verify a print (C, M, Y image) under both models.
-[[nodiscard]] Result<Verdicts> verify_both_models(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                                                  const optics::Thresholds& thresholds);
+/// Verify a print (C, M, Y image) under one model and light set.
+[[nodiscard]] Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
+                                                   optics::InkModelKind model, const std::vector<std::string>& lights,
+                                                   const optics::Thresholds& thresholds);
+
+/// Verify a print under every model and light set of Verdicts.
+[[nodiscard]] Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
+                                          const optics::Thresholds& thresholds);
 
 [[nodiscard]] nlohmann::json make_report(const scene::Recipe& recipe, const std::vector<LoadedLayer>& layers,
                                          const scene::Camera& camera, const print::PageLayout& layout,

@@ -65,9 +65,7 @@ Result<VerifyOutcome> verify_print_dir(const std::filesystem::path& dir, const V
   thresholds.min_iou = overrides.min_iou.value_or(verification.value("min_iou", thresholds.min_iou));
   thresholds.max_leak = overrides.max_leak.value_or(verification.value("max_leak", thresholds.max_leak));
 
-  auto lights = lights_for_layers(layers, outcome.model);
-  if (!lights) return lights.error();
-  auto verdict = optics::verify_print(cmy, layers, *lights, outcome.model, thresholds);
+  auto verdict = verify_under(cmy, layers, outcome.model, judging_lights(outcome.model), thresholds);
   if (!verdict) return verdict.error().context("failed to verify " + dir.string());
   outcome.verdict = std::move(verdict).value();
   return outcome;
