@@ -223,6 +223,8 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       cv::compare(by_primary["green"], bright_t, bright, cv::CMP_GE);
       region &= bright;
       rule += fmt::format(" and bright under {} (L >= {:.3f})", green.name, bright_t);
+    } else if (layer.ink == Ink::yellow) {
+      rule += " (no green light given: bright-under-green check skipped)";
     }
     // Other layers meant to go dark under one of the same lights (a blue layer under red, beside
     // a cyan one) are dark by design: their pixels, ±1 px, are left out of this layer's comparison.

@@ -164,6 +164,14 @@ TEST(OpticsVerify, MixedInkRuleRejectsUnlistedCyan) {
   EXPECT_TRUE(v->pass);
 }
 
+TEST(OpticsVerify, YellowWithoutGreenLightSaysTheCheckIsSkipped) {
+  const Synthetic s = synthetic_print();
+  const std::vector<LayerSpec> skin = {s.layers[2]};
+  auto v = verify_print(s.cmy, skin, lights({"blue"}), InkModelKind::ideal, {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_EQ(v->layers.front().rule, "dark under blue (no green light given: bright-under-green check skipped)");
+}
+
 TEST(OpticsVerify, MissingStructureIsNotRevealed) {
   Synthetic s = synthetic_print();
   s.cmy.setTo(cv::Scalar(0, 0, 0), s.layers[0].mask);  // the bones were never printed
