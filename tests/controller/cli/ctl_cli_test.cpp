@@ -16,8 +16,15 @@ struct CliRun {
   std::string out;
 };
 
+// $AE_BIN_DIR when ctest passes it, else this build's bin folder.
+std::string edutainerctl() {
+  const auto from_env = ae::test::bin_dir() / "edutainerctl";
+  if (std::filesystem::exists(from_env)) return from_env.string();
+  return std::string(AE_BUILD_BIN_DIR) + "/edutainerctl";
+}
+
 CliRun run(const std::string& args) {
-  const std::string cmd = (ae::test::bin_dir() / "edutainerctl").string() + " " + args + " 2>&1";
+  const std::string cmd = edutainerctl() + " " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
