@@ -17,16 +17,19 @@ std::string json_line(SimTime t, const LightState& s) {
 
 void LightLogger::sample(SimTime t, const LightState& s, bool force) {
   const bool changed = !last_written_ || max_difference(*last_written_, s) > kSame;
-  const bool new_change = !last_sample_ || max_difference(*last_sample_, *last_written_) <= kSame;
-  last_sample_ = s;
-  if (!force && !changed) return;
-  if (!force && !new_change && t - last_time_ < interval_) return;
+  if (!force && !changed) {
+    steady_ = true;
+    return;
+  }
+  // 10 % slack so a sampling loop running at `interval` is not throttled to every other tick.
+  if (!force && last_written_ && !steady_ && (t - last_time_) * 10 < interval_ * 9) return;
   if (out_ != nullptr) {
     std::fprintf(out_, "%s\n", json_line(t, s).c_str());
     std::fflush(out_);
   }
   last_written_ = s;
   last_time_ = t;
+  steady_ = false;
   ++lines_;
 }
 

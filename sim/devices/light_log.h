@@ -23,8 +23,9 @@ class LightLogger {
   LightLogger(std::FILE* out, SimTime interval) : out_{out}, interval_{interval} {}
 
   /// Record the light at `t`. Writes a line when it differs from the last line written and
-  /// either `interval` has passed since that line or the previous sample was unchanged (a new
-  /// change starts). `force` always writes (start and end of a run).
+  /// either the light had been steady (a sample after the last line showed no change: a new
+  /// change starts, logged at once) or `interval` has passed since the last line (a fade in
+  /// progress). `force` always writes (start and end of a run).
   void sample(SimTime t, const LightState& s, bool force = false);
   [[nodiscard]] int lines() const { return lines_; }
 
@@ -32,7 +33,7 @@ class LightLogger {
   std::FILE* out_;
   SimTime interval_;
   std::optional<LightState> last_written_;
-  std::optional<LightState> last_sample_;
+  bool steady_ = false;  // a sample after the last line matched it
   SimTime last_time_{0};
   int lines_ = 0;
 };
