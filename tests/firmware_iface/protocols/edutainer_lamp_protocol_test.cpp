@@ -129,7 +129,7 @@ TEST(EdutainerLampProtocol, HidDecodersReject) {
 
 TEST(EdutainerLampProtocol, ReportDescriptorDeclaresTheThreeFeatureReports) {
   const auto d = report_descriptor();
-  ASSERT_GE(d.size(), 7U);
+  ASSERT_EQ(d.size(), 39U);  // edutainer-lamp.md §3.4
   EXPECT_THAT(d.first(7), BytesAre({0x06, 0x00, 0xFF, 0x09, 0x01, 0xA1, 0x01}));  // page FF00, usage 1, application
   EXPECT_EQ(d.back(), 0xC0);                                                       // end collection
   // Report Count items (0x95) carry the payload sizes 11, 12, 20 (report size minus the id).

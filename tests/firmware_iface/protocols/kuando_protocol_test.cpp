@@ -16,12 +16,12 @@ using ::testing::HasSubstr;
 
 // 65-byte hidapi buffer: id 00, step 0 as given, steps 1-6 zero, footer, checksum.
 std::vector<std::uint8_t> buffer_with(std::array<std::uint8_t, 8> step0, std::uint8_t chk_hi, std::uint8_t chk_lo) {
-  std::vector<std::uint8_t> b = {0x00};             // hidapi: no report id (§3.4)
-  b.insert(b.end(), step0.begin(), step0.end());    // step 0 (report bytes 0-7)
-  b.resize(1 + 56, 0x00);                           // steps 1-6 unused (report bytes 8-55)
-  b.insert(b.end(), {0x00, 0x00, 0x00});            // sensitivity, timeout, trigger (bytes 56-58)
-  b.insert(b.end(), {0xFF, 0xFF, 0xFF});            // padding FF FF FF as the doc says (bytes 59-61)
-  b.insert(b.end(), {chk_hi, chk_lo});              // 16-bit big-endian sum of bytes 0-61 (bytes 62-63)
+  std::vector<std::uint8_t> b(65, 0x00);             // [0] hidapi: no report id (§3.4)
+  for (std::size_t i = 0; i < 8; ++i) b[1 + i] = step0[i];  // step 0 (report bytes 0-7)
+  // steps 1-6 unused (report bytes 8-55); sensitivity, timeout, trigger 0 (bytes 56-58)
+  b[1 + 59] = b[1 + 60] = b[1 + 61] = 0xFF;          // padding FF FF FF as the doc says (bytes 59-61)
+  b[1 + 62] = chk_hi;                                // 16-bit big-endian sum of bytes 0-61 (bytes 62-63)
+  b[1 + 63] = chk_lo;
   return b;
 }
 
