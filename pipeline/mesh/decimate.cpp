@@ -5,7 +5,6 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
 #include <cmath>
@@ -24,6 +23,18 @@ namespace {
 // and vr (link condition), no collapse of a tetrahedron, no interior edge between two boundary
 // vertices.
 struct OmMesh : OpenMesh::TriMesh_ArrayKernelT<> {
+  // Same reason: the decimater's legality test calls these for every candidate.
+  [[nodiscard]] OpenMesh::SmartHalfedgeHandle find_halfedge(VertexHandle from, VertexHandle to) const {
+    for (auto it = cvoh_iter(from); it.is_valid(); ++it)
+      if (to_vertex_handle(*it) == to) return make_smart(*it, this);
+    return make_smart(HalfedgeHandle(), this);
+  }
+  [[nodiscard]] unsigned valence(VertexHandle v) const {
+    unsigned n = 0;
+    for (auto it = cvv_iter(v); it.is_valid(); ++it) ++n;
+    return n;
+  }
+
   bool is_collapse_ok(HalfedgeHandle v0v1) {
     if (status(edge_handle(v0v1)).deleted()) return false;
     const HalfedgeHandle v1v0 = opposite_halfedge_handle(v0v1);
@@ -63,6 +74,53 @@ struct OmMesh : OpenMesh::TriMesh_ArrayKernelT<> {
     if (is_boundary(v0) && is_boundary(v1) && !is_boundary(v0v1) && !is_boundary(v1v0)) return false;
     return true;
   }
+};
+
+
+/// ModQuadric's priority with the normal-flip guard folded in: a collapse is illegal when a
+/// face around v0 (other than the two that vanish) would turn by more than the allowed angle.
+/// Unlike ModNormalFlipping it needs no stored face normals (both normals are computed from
+/// the positions, without square roots), and it runs only for collapses that are
+/// topologically legal.
+template <typename MeshT>
+class ModQuadricNoFlipT : public OpenMesh::Decimater::ModQuadricT<MeshT> {
+ public:
+  DECIMATING_MODULE(ModQuadricNoFlipT, MeshT, QuadricNoFlip);
+  using Quadric = OpenMesh::Decimater::ModQuadricT<MeshT>;
+
+  explicit ModQuadricNoFlipT(MeshT& mesh) : Quadric(mesh) {}
+
+  void set_max_normal_deviation_deg(double deg) { min_cos_ = std::cos(deg * M_PI / 180.0); }
+
+  float collapse_priority(const CollapseInfo& ci) override {
+    const float prio = Quadric::collapse_priority(ci);
+    if (prio < 0.0f) return prio;
+    const Mesh& m = Base::mesh();
+    const auto p1 = m.point(ci.v1);
+    for (auto fit = m.cvf_iter(ci.v0); fit.is_valid(); ++fit) {
+      const auto f = *fit;
+      if (f == ci.fl || f == ci.fr) continue;
+      typename Mesh::Point q[3];
+      int k = 0;
+      int moved = -1;
+      for (auto vit = m.cfv_iter(f); vit.is_valid() && k < 3; ++vit, ++k) {
+        q[k] = m.point(*vit);
+        if (*vit == ci.v0) moved = k;
+      }
+      const auto before = cross(q[1] - q[0], q[2] - q[0]);
+      q[moved] = p1;
+      const auto after = cross(q[1] - q[0], q[2] - q[0]);
+      const double d = dot(before, after);
+      const double b2 = sqrnorm(before), a2 = sqrnorm(after);
+      if (a2 <= 0.0) return Base::ILLEGAL_COLLAPSE;  // the face would have no area
+      // cos(angle) = d / (|b| |a|) must be at least min_cos_ (min_cos_ >= 0 here).
+      if (d <= 0.0 || d * d < min_cos_ * min_cos_ * b2 * a2) return Base::ILLEGAL_COLLAPSE;
+    }
+    return prio;
+  }
+
+ private:
+  double min_cos_ = 0.5;  // 60 degrees
 };
 
 Result<std::size_t> target_count(std::size_t n, const DecimateTarget& t) {
@@ -109,15 +167,11 @@ Result<TriMesh> decimate_impl(const TriMesh& mesh, const DecimateTarget& target)
   if (closed && *want < 4)
     return fail(fmt::format("cannot reduce a closed mesh to {} triangles (a closed mesh needs at least 4)", *want));
 
-  om.request_face_normals();
-  om.update_face_normals();
   OpenMesh::Decimater::DecimaterT<OmMesh> dec{om};
-  OpenMesh::Decimater::ModQuadricT<OmMesh>::Handle quadric;
-  OpenMesh::Decimater::ModNormalFlippingT<OmMesh>::Handle flipping;
+  ModQuadricNoFlipT<OmMesh>::Handle quadric;
   dec.add(quadric);
-  dec.add(flipping);
   dec.module(quadric).unset_max_err();
-  dec.module(flipping).set_max_normal_deviation(60.0);
+  dec.module(quadric).set_max_normal_deviation_deg(60.0);
   if (!dec.initialize()) return fail("failed to initialise the OpenMesh decimater");
   dec.decimate_to_faces(0, *want);
   om.garbage_collection();

@@ -74,9 +74,12 @@ TriMesh weld(const TriMesh& mesh, float tolerance_mm) {
   next.reserve(nv);
   CellTable table{nv};
   const double tol = tolerance_mm > 0.0f ? static_cast<double>(tolerance_mm) : 0.0;
-  const double inv = tol > 0.0 ? 1.0 / tol : 0.0;
   const double tol2 = tol * tol;
 
+  // Cells are 4 × tolerance wide, so a point needs the neighbouring cell on an axis only when
+  // it lies within the tolerance of that side: usually just its own cell is searched.
+  const double cell = 4.0 * tol;
+  const double inv = tol > 0.0 ? 1.0 / cell : 0.0;
   auto cell_of = [&](const Vec3f& p) -> Cell {
     if (tol <= 0.0)  // exact: the bit pattern is the cell (+0 and -0 merged)
       return Cell{std::bit_cast<std::int32_t>(p[0] == 0.0f ? 0.0f : p[0]),
@@ -90,19 +93,32 @@ TriMesh weld(const TriMesh& mesh, float tolerance_mm) {
     const double dx = double{a[0]} - b[0], dy = double{a[1]} - b[1], dz = double{a[2]} - b[2];
     return dx * dx + dy * dy + dz * dz <= tol2;
   };
+  auto search = [&](const Cell& c, const Vec3f& p) -> std::uint32_t {
+    for (std::uint32_t k = table.find(c); k != kNone; k = next[k])
+      if (close(out.positions[k], p)) return k;
+    return kNone;
+  };
 
   auto find_or_add = [&](std::uint32_t v) -> std::uint32_t {
     const Vec3f& p = mesh.positions[v];
     const Cell c = cell_of(p);
-    if (tol <= 0.0) {
-      for (std::uint32_t k = table.find(c); k != kNone; k = next[k])
-        if (close(out.positions[k], p)) return k;
-    } else {
-      for (std::int64_t dx = -1; dx <= 1; ++dx)
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-          for (std::int64_t dz = -1; dz <= 1; ++dz)
-            for (std::uint32_t k = table.find(Cell{c.x + dx, c.y + dy, c.z + dz}); k != kNone; k = next[k])
-              if (close(out.positions[k], p)) return k;
+    if (const std::uint32_t k = search(c, p); k != kNone) return k;
+    if (tol > 0.0) {
+      // Which neighbours per axis: -1, +1 or none (0), by distance to the cell's sides.
+      std::int64_t side[3] = {0, 0, 0};
+      const std::int64_t base[3] = {c.x, c.y, c.z};
+      for (int i = 0; i < 3; ++i) {
+        const double lo = static_cast<double>(base[i]) * cell;
+        if (double{p[i]} - lo <= tol) side[i] = -1;
+        else if (lo + cell - double{p[i]} <= tol) side[i] = 1;
+      }
+      for (std::int64_t dx = 0; dx <= (side[0] != 0 ? 1 : 0); ++dx)
+        for (std::int64_t dy = 0; dy <= (side[1] != 0 ? 1 : 0); ++dy)
+          for (std::int64_t dz = 0; dz <= (side[2] != 0 ? 1 : 0); ++dz) {
+            if (dx == 0 && dy == 0 && dz == 0) continue;
+            const Cell n{c.x + dx * side[0], c.y + dy * side[1], c.z + dz * side[2]};
+            if (const std::uint32_t k = search(n, p); k != kNone) return k;
+          }
     }
     const auto id = static_cast<std::uint32_t>(out.positions.size());
     out.positions.push_back(p);

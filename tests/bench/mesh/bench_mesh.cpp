@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Mesh input layer benchmark: load the whole SPL abdominal atlas (94 legacy VTK files) with
 // load_meshes, then decimate every mesh to 10 %. Prints plain key=value lines.
-//   bench_mesh [--threads N] [--atlas DIR]
+//   bench_mesh [--threads N] [--atlas DIR] [--load-only]
 // DIR defaults to $AE_SHARED_DATA/spl-abdominal-atlas/Data (else the configured shared data).
 #include <fmt/format.h>
 
@@ -43,6 +43,7 @@ std::size_t triangle_count(const std::vector<ae::mesh::TriMesh>& meshes) {
 
 int main(int argc, char** argv) {
   unsigned threads = 0;
+  bool load_only = false;
   std::filesystem::path atlas;
   if (const char* env = std::getenv("AE_SHARED_DATA"); env != nullptr && *env != '\0')
     atlas = std::filesystem::path(env) / "spl-abdominal-atlas" / "Data";
@@ -52,8 +53,9 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--threads" && i + 1 < argc) threads = static_cast<unsigned>(std::stoul(argv[++i]));
     else if (arg == "--atlas" && i + 1 < argc) atlas = argv[++i];
+    else if (arg == "--load-only") load_only = true;
     else {
-      std::fprintf(stderr, "usage: bench_mesh [--threads N] [--atlas DIR]\n");
+      std::fprintf(stderr, "usage: bench_mesh [--threads N] [--atlas DIR] [--load-only]\n");
       return 2;
     }
   }
@@ -79,6 +81,8 @@ int main(int argc, char** argv) {
   std::puts(fmt::format("files={} threads={}", files->size(), threads).c_str());
   std::puts(fmt::format("load_atlas_s={:.3f} triangles={} closed={} cpu_s={:.3f}", load_s, triangle_count(*meshes),
                         closed, load_cpu).c_str());
+
+  if (load_only) return 0;
 
   const double c1 = cpu_seconds();
   const auto t1 = std::chrono::steady_clock::now();
