@@ -73,7 +73,10 @@ void main() {
 }
 )";
 
-constexpr int kTileCap = 8192;  // supersampled tile side limit (memory: 8192² × 8 B = 512 MiB worst case)
+// Supersampled tile side limit. Smaller than GL allows (16384) on purpose: a tile needs two RG32F
+// buffers (texture and read-back) and first-touching fresh memory costs ~3 ms/MB here, so an A4
+// page at 300 dpi × 2 is drawn as 2 × 2 tiles (2 × 70 MB) rather than one (2 × 278 MB).
+constexpr int kTileCap = 4096;
 constexpr int kPad = 16;        // discarded border samples around each tile
 
 struct Context {
@@ -82,6 +85,7 @@ struct Context {
   Gl gl;
   GLuint program = 0, fbo = 0, tex = 0;
   int tex_w = 0, tex_h = 0;
+  std::vector<float> readback;  // kept between calls: a fresh 100+ MB buffer per call costs more than the read
   int max_side = 0;
   GLint loc_vp = -1, loc_eye = -1, loc_to_eye = -1, loc_persp = -1, loc_opacity = -1, loc_wmin = -1, loc_k = -1;
 };
@@ -245,7 +249,8 @@ std::array<float, 16> tile_matrix(const std::array<double, 16>& vp, int x0, int 
 }
 
 Result<LayerImage> render_one(Context& c, const LayerGeometry& g, const scene::Camera& camera,
-                              const RenderOptions& o, const std::vector<PixelRect>& tiles, std::vector<float>& readback) {
+                              const RenderOptions& o, const std::vector<PixelRect>& tiles) {
+  std::vector<float>& readback = c.readback;
   const Gl& gl = c.gl;
   LayerImage image{cv::Mat(o.height, o.width, CV_32FC1, cv::Scalar(0)), cv::Mat(o.height, o.width, CV_8UC1, cv::Scalar(0))};
   GLuint vao = 0, buffers[2] = {0, 0};
@@ -332,9 +337,8 @@ Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry
     gl.Uniform1f(c.loc_opacity, static_cast<float>(options.shading.opacity));
     gl.Uniform1f(c.loc_wmin, static_cast<float>(options.shading.edge_weight_min));
     gl.Uniform1f(c.loc_k, static_cast<float>(options.shading.edge_exponent));
-    std::vector<float> readback;
     for (std::size_t i = 0; i < layers.size() && target; ++i) {
-      Result<LayerImage> img = render_one(c, layers[i], camera, options, tiles, readback);
+      Result<LayerImage> img = render_one(c, layers[i], camera, options, tiles);
       if (!img) target = img.error().context("failed to render layer " + std::to_string(i));
       else out.push_back(std::move(*img));
     }

@@ -250,17 +250,17 @@ TEST(RenderGl, PerspectiveGlMatchesCpu_MaxAbs002) {
 }
 
 TEST(RenderGl, TiledPageMatchesCpu_MaxAbs002) {
-  // 4200 px × 2 supersampling exceeds the 8192 px tile limit: the page is drawn in two tiles.
+  // 2100 px × 2 supersampling exceeds the 4096 px tile limit: the page is drawn in two tiles.
   require_gl();
   SphereScene s = nested_spheres(2);
   scene::ViewSpec spec;
   mesh::Box3 box;
   box.add(mesh::bounds(s.meshes[0]));
-  Result<scene::Camera> cam = scene::fit_camera(spec, box, 4200.0 / 40.0);
+  Result<scene::Camera> cam = scene::fit_camera(spec, box, 2100.0 / 40.0);
   ASSERT_TRUE(cam.ok());
   s.camera = *cam;
   s.camera.ortho_half_height /= 6;  // a horizontal strip through the centre
-  const RenderOptions o = options(RenderOptions::Backend::gl, 4200, 40);
+  const RenderOptions o = options(RenderOptions::Backend::gl, 2100, 40);
   Result<std::vector<LayerImage>> gl = render_layers(s.layers, s.camera, o);
   RenderOptions oc = o;
   oc.backend = RenderOptions::Backend::cpu;

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// bench_render: the atlas pelvis scene (bones, muscles, vessels; ~370 k triangles) rendered as an
+// A4 300 dpi print (2480 x 3508, supersample 2) in the anterior orthographic view.
+//
+//   bench_render [--backend gl|cpu] [--width W --height H] [--supersample S] [--repeat N] [--out DIR]
+//
+// Reports the cold first call (as one print command does it), then seconds per layer and in total
+// (best of N repeats, warm). Wall and process CPU time: on a loaded machine compare CPU time. LP_NUM_THREADS defaults to 2 here (the print target's budget), GALLIUM_DRIVER to llvmpipe.
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "pipeline/mesh/layer_files.h"
+#include "pipeline/mesh/load_meshes.h"
+#include "pipeline/render/render_layers.h"
+#include "pipeline/scene/camera.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Process CPU time (all threads, including llvmpipe's), seconds: on a shared, loaded machine this is
+/// the figure to compare; wall time = CPU time / cores only on an idle one.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Timing {
+  double wall = 1e30, cpu = 1e30;
+  void keep_best(double w, double c) {
+    if (w < wall) wall = w, cpu = c;
+  }
+};
+
+struct LayerDef {
+  const char* name;
+  std::vector<std::string> patterns;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("LP_NUM_THREADS", "2", 0);
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+
+  ae::render::RenderOptions options;
+  options.width = 2480;
+  options.height = 3508;
+  int repeat = 3;
+  std::string out_dir;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--backend" && has_value) {
+      options.backend = std::string(argv[++i]) == "cpu" ? ae::render::RenderOptions::Backend::cpu
+                                                       : ae::render::RenderOptions::Backend::gl;
+    } else if (a == "--width" && has_value) {
+      options.width = std::atoi(argv[++i]);
+    } else if (a == "--height" && has_value) {
+      options.height = std::atoi(argv[++i]);
+    } else if (a == "--supersample" && has_value) {
+      options.supersample = std::atoi(argv[++i]);
+    } else if (a == "--repeat" && has_value) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--out" && has_value) {
+      out_dir = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: bench_render [--backend gl|cpu] [--width W --height H] [--supersample S] "
+                           "[--repeat N] [--out DIR]\n");
+      return 2;
+    }
+  }
+
+  const char* env = std::getenv("AE_SHARED_DATA");
+  const std::filesystem::path data =
+      std::filesystem::path(env != nullptr && *env != '\0' ? env : AE_DEFAULT_SHARED_DATA) / "spl-abdominal-atlas" / "Data";
+  if (!std::filesystem::exists(data)) {
+    std::fprintf(stderr, "bench_render: atlas not found at %s (set AE_SHARED_DATA)\n", data.c_str());
+    return 1;
+  }
+  const std::vector<LayerDef> defs = {
+      {"bones", {"Model_299_Pelvis.vtk", "Model_600_Sacrum.vtk", "Model_50[1-5]_Lumbar*.vtk"}},
+      {"muscles", {"*psoas*.vtk", "*iliacus*.vtk", "*gluteus*.vtk"}},
+      {"vessels", {"Model_7_aorta.vtk", "Model_8_inferior_vena_cava.vtk", "*iliac_artery*.vtk", "*iliac_vein*.vtk"}},
+  };
+
+  const auto t_load = Clock::now();
+  std::vector<std::vector<ae::mesh::TriMesh>> meshes;
+  std::size_t triangles = 0;
+  ae::mesh::Box3 box;
+  for (const LayerDef& d : defs) {
+    auto files = ae::mesh::expand_layer_files(d.patterns, data);
+    if (!files) {
+      std::fprintf(stderr, "bench_render: %s\n", files.error().message().c_str());
+      return 1;
+    }
+    auto loaded = ae::mesh::load_meshes(*files);
+    if (!loaded) {
+      std::fprintf(stderr, "bench_render: %s\n", loaded.error().message().c_str());
+      return 1;
+    }
+    for (const ae::mesh::TriMesh& m : *loaded) triangles += m.triangles.size(), box.add(ae::mesh::bounds(m));
+    meshes.push_back(std::move(*loaded));
+  }
+  std::vector<std::vector<const ae::mesh::TriMesh*>> layers;
+  for (const auto& layer : meshes) {
+    layers.emplace_back();
+    for (const ae::mesh::TriMesh& m : layer) layers.back().push_back(&m);
+  }
+  std::printf("loaded %zu layers, %zu triangles in %.3f s\n", layers.size(), triangles, seconds_since(t_load));
+
+  ae::scene::ViewSpec spec;
+  auto camera = ae::scene::fit_camera(spec, box, double(options.width) / double(options.height));
+  if (!camera) {
+    std::fprintf(stderr, "bench_render: %s\n", camera.error().message().c_str());
+    return 1;
+  }
+  const char* backend = options.backend == ae::render::RenderOptions::Backend::gl ? "gl" : "cpu";
+  std::printf("backend %s, %d x %d, supersample %d, LP_NUM_THREADS=%s, %.4f mm/px\n", backend, options.width,
+              options.height, options.supersample, std::getenv("LP_NUM_THREADS"), camera->mm_per_pixel(options.height));
+
+  // Cold: what one `edutainer print` does: the first call in the process creates the GL context,
+  // compiles the shaders and allocates the page-sized buffers.
+  {
+    const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
+    auto r = ae::render::render_layers(layers, *camera, options);
+    if (!r) {
+      std::fprintf(stderr, "bench_render: %s\n", r.error().message().c_str());
+      return 1;
+    }
+    std::printf("cold, first call (context, shaders, buffers, all %zu layers): %.3f s wall, %.3f s cpu\n",
+                layers.size(), seconds_since(t0), cpu_seconds() - c0);
+  }
+
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    Timing best;
+    for (int k = 0; k < repeat; ++k) {
+      const auto t0 = Clock::now();
+      const double c0 = cpu_seconds();
+      auto r = ae::render::render_layers({layers[i]}, *camera, options);
+      if (!r) {
+        std::fprintf(stderr, "bench_render: %s\n", r.error().message().c_str());
+        return 1;
+      }
+      best.keep_best(seconds_since(t0), cpu_seconds() - c0);
+    }
+    std::size_t tris = 0;
+    for (const auto* m : layers[i]) tris += m->triangles.size();
+    std::printf("layer %-8s %7zu triangles: %.3f s wall, %.3f s cpu\n", defs[i].name, tris, best.wall, best.cpu);
+  }
+  Timing total;
+  std::vector<ae::render::LayerImage> images;
+  for (int k = 0; k < repeat; ++k) {
+    const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
+    auto r = ae::render::render_layers(layers, *camera, options);
+    if (!r) {
+      std::fprintf(stderr, "bench_render: %s\n", r.error().message().c_str());
+      return 1;
+    }
+    total.keep_best(seconds_since(t0), cpu_seconds() - c0);
+    images = std::move(*r);
+  }
+  std::printf("total, all %zu layers in one call: %.3f s wall, %.3f s cpu (best of %d)\n", layers.size(), total.wall,
+              total.cpu, repeat);
+
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      cv::Mat d8;
+      images[i].density.convertTo(d8, CV_8UC1, -255.0, 255.0);  // dark = dense
+      cv::imwrite((std::filesystem::path(out_dir) / (std::string(defs[i].name) + "_density.png")).string(), d8);
+      cv::imwrite((std::filesystem::path(out_dir) / (std::string(defs[i].name) + "_mask.png")).string(), images[i].mask);
+    }
+    // A small side-by-side preview of the layers' densities.
+    std::vector<cv::Mat> small;
+    for (const ae::render::LayerImage& img : images) {
+      cv::Mat d8, r;
+      img.density.convertTo(d8, CV_8UC1, -255.0, 255.0);
+      cv::resize(d8, r, cv::Size(), 0.2, 0.2, cv::INTER_AREA);
+      small.push_back(r);
+    }
+    cv::Mat preview;
+    cv::hconcat(small, preview);
+    cv::imwrite((std::filesystem::path(out_dir) / "preview.png").string(), preview);
+    std::printf("wrote density and mask PNGs and preview.png to %s\n", out_dir.c_str());
+  }
+  return 0;
+}
