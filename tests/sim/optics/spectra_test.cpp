@@ -140,6 +140,35 @@ TEST(OpticsSpectra, SharedFilesLoad) {
   EXPECT_EQ(data->wratten.columns.size(), 6U);
 }
 
+TEST(OpticsSpectra, InkTableNeedsAllEightPrimaries) {
+  auto t = parse_spectra_csv("# x\nnm,paper,C,M,Y,MY,CY,CM\n400,1,1,1,1,1,1,1\n", "inks.csv");
+  ASSERT_TRUE(t.ok());
+  auto inks = ink_spectra_from(*t);
+  ASSERT_FALSE(inks.ok());
+  EXPECT_EQ(inks.error().message(),
+            "failed to read ink reflectances: failed to find column \"CMY\" in inks.csv (columns: paper, C, M, Y, MY, "
+            "CY, CM)");
+}
+
+// A daemon's LED given by its spectrum lands on the named LED's figures.
+TEST(OpticsSpectra, LightFromSpectrumMatchesNamedLed) {
+  const auto folder = ae::test::shared_data("spectra");
+  AE_SKIP_UNLESS_EXISTS(folder / "synthetic_process_inks.csv");
+  auto data = load_spectral_data(folder);
+  ASSERT_TRUE(data.ok()) << data.error().message();
+  auto led = light_from_spectrum("fixture 3 blue", gaussian_led(460, 22), data->inks);
+  ASSERT_TRUE(led.ok()) << led.error().message();
+  EXPECT_EQ(led->reveals, "blue");
+  EXPECT_NEAR(led->primaries[2], 0.232, 0.005);  // color.md §2 blue LED: M
+  EXPECT_NEAR(led->primaries[3], 0.072, 0.005);  // Y
+  auto gel = spectral_light_by_name("blue-gel", *data);
+  ASSERT_TRUE(gel.ok());
+  EXPECT_EQ(gel->reveals, "blue");
+  EXPECT_EQ(gel->primaries_source, "spectral: " + (folder / "synthetic_process_inks.csv").string());
+  auto unknown = spectral_light_by_name("uv", *data);
+  ASSERT_FALSE(unknown.ok());
+}
+
 // The spectral computation (ink × filter × lamp × ȳ) against every row of color.md §2.
 TEST(OpticsSpectra, SpectralMatchesColorMdTable_Within002) {
   const auto folder = ae::test::shared_data("spectra");
