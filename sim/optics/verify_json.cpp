@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // report.json form of a verification verdict. Reading never throws: every missing or mistyped
 // field is an error naming where it is.
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "sim/optics/verify.h"
@@ -13,6 +15,8 @@ using nlohmann::json;
 
 Result<double> number(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key)) return fail(fmt::format("{}: missing \"{}\"", where, key));
+  // nlohmann writes NaN (an SSIM of a degenerate image) as null; read it back as NaN.
+  if (j[key].is_null()) return std::numeric_limits<double>::quiet_NaN();
   if (!j[key].is_number()) return fail(fmt::format("{}: \"{}\" must be a number", where, key));
   return j[key].get<double>();
 }
