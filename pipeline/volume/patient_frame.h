@@ -16,8 +16,11 @@
 //     has x in [12.03, 237.26], y in [-214.55, 0.02], z in [-0.01, 158.19]: x and z agree
 //     as they are, y agrees negated. The other candidates are far off: x mirrored gives
 //     [6.8, 232.0], y shifted instead of negated gives [-244.3, -29.3], z mirrored [2.3, 161.5].
-//     Sampling the CT at surface_0.vtp's vertices mapped back through this rule gives HU near the
-//     226 HU threshold (the median lies within 150 HU of it); the y-shift rule does not.
+//     Sampling the CT (trilinear) at surface_0.vtp's vertices mapped back through this rule gives
+//     HU quartiles of 222 / 231 / 246, i.e. the vertices sit on InVesalius' 226 HU threshold;
+//     the alternatives give medians of 22 (rows shifted), 64 (x mirrored), 24 HU (z mirrored).
+//     Our own closed bone isosurface at 226 HU encloses 661.0 cm³; InVesalius' surface_0.plist
+//     states 657.7 cm³.
 //   * anterior = +j (= -y_inv3): the nose is the skin's extreme at high j, on the midline, and the
 //     airways (nasal cavity, sinuses) lie on that side; the scanner's head rest (a thin arc of
 //     plastic) lies at low j, behind the head of a supine patient.

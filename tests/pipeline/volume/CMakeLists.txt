@@ -6,3 +6,6 @@ ae_add_test(volume_isosurface_test SOURCES isosurface_test.cpp DEPS ae::volume a
 ae_add_test(volume_airways_test SOURCES airways_test.cpp DEPS ae::volume ae::mesh)
 ae_add_test(volume_patient_frame_test SOURCES patient_frame_test.cpp DEPS ae::volume ae::mesh)
 ae_add_test(volume_head_example_test SOURCES head_example_test.cpp DEPS ae::volume ae::mesh)
+if(AE_BUILD_BENCH)
+  ae_add_bench(volume_bench SOURCES volume_bench.cpp DEPS ae::volume ae::mesh)
+endif()

@@ -73,8 +73,11 @@ std::string write_gz(const std::filesystem::path& file, const std::string& bytes
   EXPECT_NE(gz, nullptr);
   EXPECT_EQ(gzwrite(gz, bytes.data(), static_cast<unsigned>(bytes.size())), static_cast<int>(bytes.size()));
   EXPECT_EQ(gzclose(gz), Z_OK);
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  std::string gz_bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(gz_bytes.data(), static_cast<std::streamsize>(gz_bytes.size()));
+  return gz_bytes;
 }
 
 void write_file(const std::filesystem::path& file, const std::string& bytes) {

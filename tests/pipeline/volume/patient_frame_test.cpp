@@ -98,14 +98,24 @@ TEST(VolumePatientFrame, CraniumGridToInv3MatchesTheSavedBoneSurface) {
   EXPECT_NEAR(a.max[2], b.max[2], 1.0);
   EXPECT_NEAR(a.min[2], b.min[2], 1.6);
 
-  // The CT sampled at the saved surface's vertices is near InVesalius' bone threshold (226 HU)
-  // under our rule, and far from it under the alternative "rows shifted, not flipped".
-  const double ours = median_hu(p->ct, *vtp, inv3_from_grid(p->ct));
+  // The CT sampled at the saved surface's vertices is at InVesalius' bone threshold (226 HU,
+  // mask_0's lower bound) under our rule (observed quartiles 222, 231, 246 HU), and far from it
+  // under the alternatives (medians: rows shifted instead of flipped 22, x mirrored 64,
+  // z mirrored 24 HU).
+  const Affine ours = inv3_from_grid(p->ct);
+  EXPECT_NEAR(median_hu(p->ct, *vtp, ours), 226.0, 30.0);
   Affine shifted;  // y_grid = y_vtp + (ny - 1) * sy
   shifted.m[7] = (p->ct.dims[1] - 1) * p->ct.spacing_mm[1];
-  const double other = median_hu(p->ct, *vtp, shifted);
-  EXPECT_NEAR(ours, 226.0, 150.0) << "median " << ours;
-  EXPECT_GT(std::abs(other - 226.0), 150.0) << "median " << other;
+  Affine x_mirrored = ours;
+  x_mirrored.m[0] = -1.0;
+  x_mirrored.m[3] = (p->ct.dims[0] - 1) * p->ct.spacing_mm[0];
+  Affine z_mirrored = ours;
+  z_mirrored.m[10] = -1.0;
+  z_mirrored.m[11] = (p->ct.dims[2] - 1) * p->ct.spacing_mm[2];
+  for (const Affine& other : {shifted, x_mirrored, z_mirrored}) {
+    const double median = median_hu(p->ct, *vtp, other);
+    EXPECT_GT(std::abs(median - 226.0), 120.0) << "median " << median;
+  }
 }
 
 TEST(VolumePatientFrame, CraniumNoseIsAnteriorAndSkullTopSuperior) {
