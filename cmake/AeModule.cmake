@@ -38,12 +38,23 @@ function(ae_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} ae_test_support GTest::gtest_main GTest::gmock ae_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name}
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES
-      TIMEOUT ${ARG_TIMEOUT}
-      LABELS "${ARG_LABELS}"
-      ENVIRONMENT "AE_SHARED_DATA=${AE_SHARED_DATA};AE_SOURCE_DIR=${PROJECT_SOURCE_DIR};AE_BIN_DIR=${PROJECT_BINARY_DIR}/bin;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;MESA_SHADER_CACHE_DISABLE=true")
+  # The same locations compiled in, for running a test binary by hand outside ctest.
+  target_compile_definitions(${name} PRIVATE
+    AE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AE_TEST_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+    AE_TEST_SHARED_DATA="${AE_SHARED_DATA}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  # gtest_discover_tests (CMake 3.25) splits list-valued PROPERTIES, so only the first variable of
+  # ENVIRONMENT would survive and an empty LABELS eats the next keyword. Set them in a CTest
+  # include file that runs after discovery, over the discovered test list.
+  set(env "AE_SHARED_DATA=${AE_SHARED_DATA};AE_SOURCE_DIR=${PROJECT_SOURCE_DIR};AE_BIN_DIR=${PROJECT_BINARY_DIR}/bin;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;MESA_SHADER_CACHE_DISABLE=true")
+  set(env_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_env.cmake")
+  set(content "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT \"${env}\")\n")
+  if(ARG_LABELS)
+    string(APPEND content "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n")
+  endif()
+  string(APPEND content "endif()\n")
+  file(WRITE "${env_file}" "${content}")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${env_file}")
 endfunction()
 
 # ae_add_bench(NAME SOURCES x_bench.cpp DEPS ...): a plain executable under build/bench, never in ctest.

@@ -16,9 +16,11 @@ namespace ae::test {
 /// The shared data folder: $AE_SHARED_DATA, else ../shared/data beside the checkout.
 inline std::filesystem::path shared_data_dir() {
   if (const char* env = std::getenv("AE_SHARED_DATA"); env != nullptr && *env != '\0') return env;
-  if (const char* src = std::getenv("AE_SOURCE_DIR"); src != nullptr && *src != '\0')
-    return std::filesystem::path(src) / ".." / "shared" / "data";
+#ifdef AE_TEST_SHARED_DATA
+  return AE_TEST_SHARED_DATA;  // the build's AE_SHARED_DATA, compiled in by ae_add_test
+#else
   return std::filesystem::path("..") / "shared" / "data";
+#endif
 }
 
 /// A path below the shared data folder, e.g. shared_data("spl-abdominal-atlas/Data").
@@ -26,8 +28,22 @@ inline std::filesystem::path shared_data(const std::string& relative) { return s
 
 /// The folder of the project's executables (edutainer, edutainerctl, ...), from $AE_BIN_DIR.
 inline std::filesystem::path bin_dir() {
-  const char* env = std::getenv("AE_BIN_DIR");
-  return env != nullptr ? std::filesystem::path(env) : std::filesystem::path("bin");
+  if (const char* env = std::getenv("AE_BIN_DIR"); env != nullptr && *env != '\0') return env;
+#ifdef AE_TEST_BIN_DIR
+  return AE_TEST_BIN_DIR;
+#else
+  return "bin";
+#endif
+}
+
+/// The project's source folder: $AE_SOURCE_DIR, else the one this test was built from.
+inline std::filesystem::path source_dir() {
+  if (const char* env = std::getenv("AE_SOURCE_DIR"); env != nullptr && *env != '\0') return env;
+#ifdef AE_TEST_SOURCE_DIR
+  return AE_TEST_SOURCE_DIR;
+#else
+  return ".";
+#endif
 }
 
 /// A fresh empty temporary folder for one test, removed by the destructor.
