@@ -206,8 +206,8 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       rows.push_back({primary, &light, l_ink, t, dark});
     }
 
-    // The layer's rule: dark under every light its ink needs; a yellow layer must also stay
-    // bright under green (color.md §4), which tells it from magenta under a leaky blue.
+    // The layer's rule: dark under every light its ink needs; under real inks a yellow layer must
+    // also stay bright under green (color.md §4), which tells it from magenta under a leaky blue.
     cv::Mat region = rows.front().dark.clone();
     std::vector<std::string> light_names;
     for (const auto& row : rows) {
@@ -215,7 +215,11 @@ Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& l
       light_names.push_back(row.light->name);
     }
     std::string rule = "dark under " + join(light_names, " and ");
-    if (layer.ink == Ink::yellow && light_for_primary.count("green") != 0) {
+    // Ideal block dyes: nothing but yellow absorbs blue, so the blue light alone decides; the
+    // extra rule would wrongly drop the parts of a yellow layer that lie behind a magenta one.
+    if (layer.ink == Ink::yellow && kind == InkModelKind::ideal) {
+      rule += " (ideal dyes: no other ink absorbs blue)";
+    } else if (layer.ink == Ink::yellow && light_for_primary.count("green") != 0) {
       const Light& green = light_for_primary.at("green");
       const double bright_t = 0.5 * (luminance(0, 0, cov[2], green, kind, options.model) +
                                      luminance(0, cov[2], 0, green, kind, options.model));

@@ -65,7 +65,7 @@ TEST(OpticsVerify, IdealModelRevealsEachShape_IoU099_ZeroLeak) {
     for (const auto& [other, leak] : f.leak_by_layer) EXPECT_DOUBLE_EQ(leak, 0.0) << other;
   }
   EXPECT_EQ(row(*v, "bones", "red").rule, "dark under red");
-  EXPECT_EQ(row(*v, "skin", "blue").rule, "dark under blue and bright under green (L >= 0.500)");
+  EXPECT_EQ(row(*v, "skin", "blue").rule, "dark under blue (ideal dyes: no other ink absorbs blue)");
   EXPECT_EQ(v->revealed.size(), 3U);
   EXPECT_EQ(v->model, "ideal");
 }
@@ -164,12 +164,29 @@ TEST(OpticsVerify, MixedInkRuleRejectsUnlistedCyan) {
   EXPECT_TRUE(v->pass);
 }
 
+// A yellow vessel behind a magenta muscle is dark under green too; with ideal dyes it is still
+// revealed in full by the blue light (the pelvis scene has exactly this).
+TEST(OpticsVerify, IdealYellowBehindMagentaIsRevealedInFull_IoU099) {
+  Synthetic s = synthetic_print();
+  cv::Mat muscle = blank_mask();
+  cv::rectangle(muscle, cv::Rect(60, 120, 120, 70), 255, cv::FILLED);  // over most of the triangle
+  std::vector<cv::Mat> channels;
+  cv::split(s.cmy, channels);
+  channels[1].setTo(1.0F, muscle);
+  cv::merge(channels, s.cmy);
+  s.layers[1].mask |= muscle;
+  auto v = verify_print(s.cmy, s.layers, lights({"red", "green", "blue"}), InkModelKind::ideal, {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_GE(row(*v, "skin", "blue").iou, 0.99);
+  EXPECT_TRUE(v->pass);
+}
+
 TEST(OpticsVerify, YellowWithoutGreenLightSaysTheCheckIsSkipped) {
   const Synthetic s = synthetic_print();
   const std::vector<LayerSpec> skin = {s.layers[2]};
-  auto v = verify_print(s.cmy, skin, lights({"blue"}), InkModelKind::ideal, {});
+  auto v = verify_print(s.cmy, skin, lights({"blue-led"}), InkModelKind::measured, {});
   ASSERT_TRUE(v.ok()) << v.error().message();
-  EXPECT_EQ(v->layers.front().rule, "dark under blue (no green light given: bright-under-green check skipped)");
+  EXPECT_EQ(v->layers.front().rule, "dark under blue-led (no green light given: bright-under-green check skipped)");
 }
 
 TEST(OpticsVerify, MissingStructureIsNotRevealed) {
