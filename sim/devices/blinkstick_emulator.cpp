@@ -16,8 +16,8 @@ std::size_t frame_leds(std::uint8_t id) { return std::size_t{8} << (id - 6); }
 
 }  // namespace
 
-BlinkStickEmulator::BlinkStickEmulator(const Clock& clock, BlinkStickOptions options)
-    : clock_{clock}, options_{std::move(options)} {
+BlinkStickEmulator::BlinkStickEmulator(const Clock& /*clock*/, BlinkStickOptions options)
+    : options_{std::move(options)} {
   replug();
 }
 

@@ -23,6 +23,7 @@ struct BlinkStickOptions {
 
 class BlinkStickEmulator final : public HidLink, public EmulatedDevice {
  public:
+  /// @param[in] clock  unused (no device-side timing); taken for a uniform constructor
   explicit BlinkStickEmulator(const Clock& clock, BlinkStickOptions options = {});
 
   [[nodiscard]] Status send_feature(std::span<const std::uint8_t> report) override;
@@ -43,7 +44,6 @@ class BlinkStickEmulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] int mode_writes() const { return mode_writes_; }
 
  private:
-  const Clock& clock_;
   BlinkStickOptions options_;
   PlugState plug_;
   std::vector<std::array<std::uint8_t, 3>> leds_;

@@ -33,6 +33,12 @@ Status DelcomEmulator::send_feature(std::span<const std::uint8_t> r) {
   AE_TRY(plug_.check(name(), "send feature report"), "hid feature report");
   if (r.size() != kReportSize)
     return fail("failed to parse delcom feature report: " + std::to_string(r.size()) + " bytes, expected 8");
+  if (r[0] == kReadFirmware || r[0] == kReadPorts) {
+    // Hosts may announce a read by sending the major command first (`0A 00 ...`); harmless.
+    for (std::size_t i = 1; i < r.size(); ++i)
+      if (r[i] != 0) return fail("failed to parse delcom read request: byte " + std::to_string(i) + " is not 0 (" + to_hex(r) + ")");
+    return ok();
+  }
   if (r[0] != kWrite)
     return fail("failed to parse delcom feature report: major command " + std::to_string(r[0]) + ", expected 101 (write)");
   const std::uint8_t minor = r[1], lsb = r[2], msb = r[3];

@@ -61,22 +61,43 @@ bool UdmxEmulator::signal_at(SimTime t) const {
 LightState UdmxEmulator::fixture_light_at(std::size_t index, SimTime t) const {
   const DmxFixture& f = options_.fixtures.at(index);
   if (!signal_at(t) && f.on_loss == DmxFixture::OnLoss::blackout) return {};
-  LightState s;
-  double master = 1.0;
+  // Roles R, G, B, W, D: coarse slot value and, for 16-bit channels, the fine slot.
+  static constexpr char kRoles[] = "RGBWD";
+  std::array<unsigned, 5> coarse{}, fine{};
+  std::array<bool, 5> present{}, has_fine{};
   for (std::size_t i = 0; i < f.layout.size(); ++i) {
     const std::size_t slot = f.address - 1U + i;
     if (slot >= kUniverse) break;
-    const double v = level8(universe_[slot]);
-    switch (f.layout[i]) {
-      case 'R': s.r = v; break;
-      case 'G': s.g = v; break;
-      case 'B': s.b = v; break;
-      case 'W': s.w = v; break;
-      case 'D': master = v; break;
-      default: break;
+    for (std::size_t r = 0; r < 5; ++r) {
+      if (f.layout[i] == kRoles[r]) {
+        coarse[r] = universe_[slot];
+        present[r] = true;
+      } else if (f.layout[i] == kRoles[r] - 'A' + 'a') {
+        fine[r] = universe_[slot];
+        has_fine[r] = true;
+      }
     }
   }
-  return {s.r * master, s.g * master, s.b * master, s.w * master};
+  auto level = [&](std::size_t r) {
+    if (!present[r]) return r == 4 ? 1.0 : 0.0;  // no dimmer slot: full
+    return has_fine[r] ? (coarse[r] * 256.0 + fine[r]) / 65535.0 : coarse[r] / 255.0;
+  };
+  const double master = level(4);
+  return {level(0) * master, level(1) * master, level(2) * master, level(3) * master};
+}
+
+DmxFixture fixture_from_profile(const fw::dmx::FixtureProfile& profile, std::uint16_t address, DmxFixture::OnLoss on_loss) {
+  DmxFixture f;
+  f.name = profile.name;
+  f.address = address;
+  f.on_loss = on_loss;
+  f.layout.assign(profile.footprint, '-');
+  for (const auto& c : profile.channels) {
+    const char letter = "RGBWD"[static_cast<std::size_t>(c.role)];
+    if (c.offset < f.layout.size()) f.layout[c.offset] = letter;
+    if (profile.resolution == 16 && c.offset + 1U < f.layout.size()) f.layout[c.offset + 1U] = static_cast<char>(letter - 'A' + 'a');
+  }
+  return f;
 }
 
 LightState UdmxEmulator::light_at(SimTime t) const {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware_iface/devices/udmx/dmx_fixture.h"
 #include "firmware_iface/link/usb_link.h"
 #include "sim/devices/fade.h"
 
@@ -25,10 +26,17 @@ struct DmxFixture {
   enum class OnLoss { hold, blackout };
   std::string name = "par";
   std::uint16_t address = 1;     ///< DMX start address, 1..512
-  /// One letter per slot from `address`: R, G, B, W colour, D master dimmer, '-' unused.
+  /// One letter per slot from `address`: R, G, B, W colour, D master dimmer, '-' unused; the
+  /// lower-case letter of a role is its fine slot (16-bit: "RrGgBb" = coarse, fine per colour).
   std::string layout = "RGB";
   OnLoss on_loss = OnLoss::blackout;
 };
+
+/// A fixture from a configs/devices/dmx-fixtures.toml profile (the profile is data; the slots are
+/// read back by this emulator's own layout parsing, not by fw::dmx::decode).
+/// @param[in] address  DMX start address, 1..512
+[[nodiscard]] DmxFixture fixture_from_profile(const fw::dmx::FixtureProfile& profile, std::uint16_t address,
+                                              DmxFixture::OnLoss on_loss = DmxFixture::OnLoss::blackout);
 
 struct UdmxOptions {
   std::vector<DmxFixture> fixtures{DmxFixture{}};

@@ -12,3 +12,5 @@ if(TARGET edutainer-sim)
   target_compile_definitions(simdev_cli_test PRIVATE "AE_SIM_EXECUTABLE=\"$<TARGET_FILE:edutainer-sim>\"")
 endif()
 target_compile_definitions(simdev_modbus_test PRIVATE "AE_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+# The firmware encoders against the emulators' independent parsing (needs the firmware_iface sources).
+ae_add_test(simdev_crosscheck_test SOURCES simdev_crosscheck_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)

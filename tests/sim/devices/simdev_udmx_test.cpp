@@ -75,6 +75,28 @@ TEST(SimdevUdmx, HostTimedInterfaceLosesDmxWithoutFrames) {
   EXPECT_NEAR(dev.light_at(1001ms).r, 0.0, 1e-9);
 }
 
+TEST(SimdevUdmx, SixteenBitProfileFromTheFixtureFile) {
+  // configs/devices/dmx-fixtures.toml "generic-rgbw-16bit": R, G, B, W coarse/fine at 0, 2, 4, 6.
+  fw::dmx::FixtureProfile p;
+  p.name = "generic-rgbw-16bit";
+  p.footprint = 8;
+  p.resolution = 16;
+  p.channels = {{fw::dmx::Role::r, 0}, {fw::dmx::Role::g, 2}, {fw::dmx::Role::b, 4}, {fw::dmx::Role::w, 6}};
+  const DmxFixture f = fixture_from_profile(p, 5);
+  EXPECT_EQ(f.layout, "RrGgBbWw");
+  VirtualClock clock;
+  UdmxOptions o;
+  o.fixtures = {f};
+  UdmxEmulator dev{clock, o};
+  // slots 5..12: R = 0x8000 (80 00), G = 0x0001 (00 01), B = 0xFFFF, W = 0
+  ASSERT_TRUE(dev.control_out(range(4, 8), Buf{0x80, 0x00, 0x00, 0x01, 0xFF, 0xFF, 0x00, 0x00}).ok());
+  const auto s = dev.light_at(clock.now());
+  EXPECT_NEAR(s.r, 32768 / 65535.0, 1e-12);
+  EXPECT_NEAR(s.g, 1 / 65535.0, 1e-12);  // a dark fade step 8-bit DMX cannot show
+  EXPECT_NEAR(s.b, 1.0, 1e-12);
+  EXPECT_EQ(s.w, 0.0);
+}
+
 TEST(SimdevUdmx, RejectsMalformedRequests) {
   VirtualClock clock;
   UdmxEmulator dev{clock, UdmxOptions{}};
