@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <future>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -85,7 +87,24 @@ struct Context {
   Gl gl;
   GLuint program = 0, fbo = 0, tex = 0;
   int tex_w = 0, tex_h = 0;
-  std::vector<float> readback;  // kept between calls: a fresh 100+ MB buffer per call costs more than the read
+  // Read-back buffer, kept between calls: first-touching a fresh 70 MB buffer costs more than the read.
+  std::unique_ptr<float[]> readback;
+  std::size_t readback_size = 0;
+
+  /// A buffer of at least n floats, its pages touched in parallel when it grows.
+  float* readback_buffer(std::size_t n) {
+    if (n > readback_size) {
+      readback.reset();
+      readback.reset(new float[n]);  // uninitialised on purpose
+      readback_size = n;
+      float* p = readback.get();
+      const auto pages = static_cast<int>((n * sizeof(float) + 4095) / 4096);
+      parallel_chunks(pages, [p, n](int begin, int end) {
+        for (std::size_t i = std::size_t(begin) * 1024; i < std::min(n, std::size_t(end) * 1024); i += 1024) p[i] = 0;
+      });
+    }
+    return readback.get();
+  }
   int max_side = 0;
   GLint loc_vp = -1, loc_eye = -1, loc_to_eye = -1, loc_persp = -1, loc_opacity = -1, loc_wmin = -1, loc_k = -1;
 };
@@ -248,11 +267,21 @@ std::array<float, 16> tile_matrix(const std::array<double, 16>& vp, int x0, int 
   return out;
 }
 
+/// Size the render target and the read-back buffer for the largest tile (allocations are kept).
+Status prepare_buffers(Context& c, const std::vector<PixelRect>& tiles, int s) {
+  int tile_w = 0, tile_h = 0;
+  for (const PixelRect& t : tiles) tile_w = std::max(tile_w, t.width), tile_h = std::max(tile_h, t.height);
+  const int w = tile_w * s + 2 * kPad, h = tile_h * s + 2 * kPad;
+  c.readback_buffer(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  return ensure_target(c, w, h);
+}
+
 Result<LayerImage> render_one(Context& c, const LayerGeometry& g, const scene::Camera& camera,
                               const RenderOptions& o, const std::vector<PixelRect>& tiles) {
-  std::vector<float>& readback = c.readback;
   const Gl& gl = c.gl;
-  LayerImage image{cv::Mat(o.height, o.width, CV_32FC1, cv::Scalar(0)), cv::Mat(o.height, o.width, CV_8UC1, cv::Scalar(0))};
+  // Not zero-filled: the tiles write every pixel, and the first touch of the pages then happens in
+  // the parallel resolve rather than serially here.
+  LayerImage image{cv::Mat(o.height, o.width, CV_32FC1), cv::Mat(o.height, o.width, CV_8UC1)};
   GLuint vao = 0, buffers[2] = {0, 0};
   gl.GenVertexArrays(1, &vao);
   gl.GenBuffers(2, buffers);
@@ -289,23 +318,55 @@ Result<LayerImage> render_one(Context& c, const LayerGeometry& g, const scene::C
     gl.UniformMatrix4fv(c.loc_vp, 1, GL_FALSE, m.data());
     if (!g.indices.empty())
       gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indices.size()), GL_UNSIGNED_INT, nullptr);
-    readback.resize(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    float* readback = c.readback_buffer(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    gl.ReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, readback.data());
+    gl.ReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, readback);
     if (const GLenum e = gl.GetError(); e != GL_NO_ERROR) {
       release();
       return fail("failed to draw a " + std::to_string(w) + " x " + std::to_string(h) + " tile: gl error " +
                   std::to_string(e));
     }
     // Bottom-up rows: the tile's top sample row is buffer row h - 1 - kPad.
-    const float* top_left = readback.data() + 2 * (static_cast<std::ptrdiff_t>(h - 1 - kPad) * w + kPad);
-    resolve_samples(top_left, -static_cast<std::ptrdiff_t>(w), s, t, image.density, image.mask);
+    const float* top_left = readback + 2 * (static_cast<std::ptrdiff_t>(h - 1 - kPad) * w + kPad);
+    parallel_chunks(t.height, [&](int begin, int end) {
+      const PixelRect rows{t.x0, t.y0 + begin, t.width, end - begin};
+      resolve_samples(top_left - 2 * static_cast<std::ptrdiff_t>(begin) * s * w, -static_cast<std::ptrdiff_t>(w), s, rows,
+                      image.density, image.mask);
+    });
   }
   release();
   return image;
 }
 
+std::future<void> g_warm_up;  // joined by its destructor at exit at the latest
+
 }  // namespace
+
+void warm_up_gl_async(int width, int height, int supersample) {
+  const std::lock_guard<std::mutex> lock(g_mutex);
+  if (g_context != nullptr || g_warm_up.valid()) return;
+  g_warm_up = std::async(std::launch::async, [width, height, supersample] {
+    // One small triangle through the real path: creates the context, compiles the programs and lets
+    // llvmpipe JIT the blend and read-back variants this state needs.
+    LayerGeometry g;
+    g.vertices = {-1, 0, -1, 0, 1, 0, 1, 0, -1, 0, 1, 0, 0, 0, 1, 0, 1, 0};
+    g.indices = {0, 1, 2};
+    RenderOptions o;
+    o.width = o.height = 8;
+    scene::Camera camera;
+    camera.ortho_half_height = 1;
+    (void)render_layers_gl({g}, camera, o);  // a failure shows again, with its message, on the real call
+    // Allocate (and first-touch) the page's buffers now, as the real call would.
+    if (width > 0 && height > 0 && supersample >= 1 && supersample <= 8) {
+      const std::lock_guard<std::mutex> relock(g_mutex);
+      if (g_context != nullptr && make_current(*g_context)) {
+        (void)prepare_buffers(*g_context, plan_tiles(width, height, supersample, g_context->max_side - 2 * kPad),
+                              supersample);
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+      }
+    }
+  });
+}
 
 Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry>& layers, const scene::Camera& camera,
                                                  const RenderOptions& options) {
@@ -317,10 +378,8 @@ Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry
 
   const std::vector<PixelRect> tiles =
       plan_tiles(options.width, options.height, options.supersample, c.max_side - 2 * kPad);
-  int tile_w = 0, tile_h = 0;
-  for (const PixelRect& t : tiles) tile_w = std::max(tile_w, t.width), tile_h = std::max(tile_h, t.height);
   std::vector<LayerImage> out;
-  Status target = ensure_target(c, tile_w * options.supersample + 2 * kPad, tile_h * options.supersample + 2 * kPad);
+  Status target = prepare_buffers(c, tiles, options.supersample);
   if (target) {
     gl.UseProgram(c.program);
     gl.Disable(GL_DEPTH_TEST);

@@ -20,4 +20,8 @@ namespace ae::render::detail {
                                                                const scene::Camera& camera,
                                                                const RenderOptions& options);
 
+/// Start context creation and shader compilation on a background thread (see warm_up_gl_async in
+/// render_layers.h).
+void warm_up_gl_async(int width, int height, int supersample);
+
 }  // namespace ae::render::detail

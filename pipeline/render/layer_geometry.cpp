@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <thread>
 
 namespace ae::render::detail {
 namespace {
@@ -59,6 +60,17 @@ Result<LayerGeometry> build_layer_geometry(const std::vector<const mesh::TriMesh
       for (std::uint32_t i : t) g.indices.push_back(base + i);
   }
   return g;
+}
+
+void parallel_chunks(int count, const std::function<void(int, int)>& fn) {
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 16);
+  const int chunks = std::clamp(count / 64, 1, threads);  // small jobs stay on the calling thread
+  std::vector<std::thread> pool;
+  for (int i = 1; i < chunks; ++i)
+    pool.emplace_back(fn, static_cast<int>(static_cast<long long>(count) * i / chunks),
+                      static_cast<int>(static_cast<long long>(count) * (i + 1) / chunks));
+  fn(0, count / chunks);
+  for (std::thread& t : pool) t.join();
 }
 
 void resolve_samples(const float* top_left, std::ptrdiff_t row_stride, int s, const PixelRect& rect, cv::Mat& density,

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -24,6 +25,10 @@ struct LayerGeometry {
 /// @param[in] meshes  the layer's meshes; null pointers and empty meshes are skipped
 /// @return the merged geometry, or an error naming the mesh with an out-of-range index
 [[nodiscard]] Result<LayerGeometry> build_layer_geometry(const std::vector<const mesh::TriMesh*>& meshes);
+
+/// Run fn(begin, end) over [0, count) split into contiguous chunks on up to all cores (the calling
+/// thread takes one chunk). Used to spread first-touch page faults and box filtering of large pages.
+void parallel_chunks(int count, const std::function<void(int, int)>& fn);
 
 /// A rectangle of output pixels (row 0 = top).
 struct PixelRect {

@@ -2,7 +2,9 @@
 #include "pipeline/render/render_layers.h"
 
 #include <cmath>
+#include <algorithm>
 #include <string>
+#include <thread>
 
 #include "pipeline/render/cpu_renderer.h"
 #include "pipeline/render/layer_geometry.h"
@@ -43,15 +45,32 @@ bool have_gl_backend() {
 #endif
 }
 
+void warm_up_gl_async(int width, int height, int supersample) {
+#ifdef AE_HAVE_OSMESA
+  detail::warm_up_gl_async(width, height, supersample);
+#else
+  (void)width, (void)height, (void)supersample;
+#endif
+}
+
 Result<std::vector<LayerImage>> render_layers(const std::vector<std::vector<const mesh::TriMesh*>>& layers,
                                               const scene::Camera& camera, const RenderOptions& options) {
   if (Status s = check(camera, options); !s) return s.error().context("failed to render layers");
+  // Merge and compute normals for the layers in parallel (a few layers, ~100 k triangles each).
+  std::vector<Result<detail::LayerGeometry>> built(layers.size(), detail::LayerGeometry{});
+  const std::size_t workers = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, layers.size() + 1);
+  auto build = [&](std::size_t first) {
+    for (std::size_t i = first; i < layers.size(); i += workers) built[i] = detail::build_layer_geometry(layers[i]);
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(build, w);
+  build(0);
+  for (std::thread& t : pool) t.join();
   std::vector<detail::LayerGeometry> geometry;
   geometry.reserve(layers.size());
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    Result<detail::LayerGeometry> g = detail::build_layer_geometry(layers[i]);
-    if (!g) return g.error().context("failed to render layer " + std::to_string(i));
-    geometry.push_back(std::move(*g));
+    if (!built[i]) return built[i].error().context("failed to render layer " + std::to_string(i));
+    geometry.push_back(std::move(built[i].value()));
   }
 #ifdef AE_HAVE_OSMESA
   if (options.backend == RenderOptions::Backend::gl) {

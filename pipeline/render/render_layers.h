@@ -71,4 +71,12 @@ struct LayerImage {
 /// True when the project was built with OSMesa (Backend::gl really renders with GL).
 [[nodiscard]] bool have_gl_backend();
 
+/// Optional: on a background thread, create the GL context, compile the shaders and, when the page
+/// size is given, allocate the page's render buffers (first-touching ~140 MB for A4 at 300 dpi
+/// costs ~0.3 s here), so this overlaps with work such as mesh loading. The next render_layers call
+/// waits for it. Returns at once; a no-op without OSMesa or when already done. Errors are not
+/// reported here: render_layers reports them.
+/// @param[in] width, height, supersample  the RenderOptions the print will use (0 = unknown)
+void warm_up_gl_async(int width = 0, int height = 0, int supersample = 2);
+
 }  // namespace ae::render

@@ -2,7 +2,9 @@
 // bench_render: the atlas pelvis scene (bones, muscles, vessels; ~370 k triangles) rendered as an
 // A4 300 dpi print (2480 x 3508, supersample 2) in the anterior orthographic view.
 //
-//   bench_render [--backend gl|cpu] [--width W --height H] [--supersample S] [--repeat N] [--out DIR]
+//   bench_render [--backend gl|cpu] [--width W --height H] [--supersample S] [--repeat N]
+//                [--async-warm-up] [--out DIR]
+// --async-warm-up calls render::warm_up_gl_async() before loading the meshes, as a print command can.
 //
 // Reports the cold first call (as one print command does it), then seconds per layer and in total
 // (best of N repeats, warm). Wall and process CPU time: on a loaded machine compare CPU time. LP_NUM_THREADS defaults to 2 here (the print target's budget), GALLIUM_DRIVER to llvmpipe.
@@ -35,10 +37,21 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+/// CPU time of the calling thread: the part of the work that cannot spread over llvmpipe's threads.
+double main_thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// Wall time on an idle machine, estimated from CPU times: the calling thread's work is serial,
+/// the rest (llvmpipe's rasteriser threads) spreads over `threads` cores.
+double idle_estimate(double cpu, double main, int threads) { return main + (cpu - main) / std::max(1, threads); }
+
 struct Timing {
-  double wall = 1e30, cpu = 1e30;
-  void keep_best(double w, double c) {
-    if (w < wall) wall = w, cpu = c;
+  double wall = 1e30, cpu = 1e30, main = 1e30;
+  void keep_best(double w, double c, double m) {
+    if (c < cpu) wall = w, cpu = c, main = m;
   }
 };
 
@@ -59,6 +72,7 @@ int main(int argc, char** argv) {
   options.height = 3508;
   int repeat = 3;
   std::string out_dir;
+  bool async_warm_up = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -73,11 +87,13 @@ int main(int argc, char** argv) {
       options.supersample = std::atoi(argv[++i]);
     } else if (a == "--repeat" && has_value) {
       repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--async-warm-up") {
+      async_warm_up = true;
     } else if (a == "--out" && has_value) {
       out_dir = argv[++i];
     } else {
       std::fprintf(stderr, "usage: bench_render [--backend gl|cpu] [--width W --height H] [--supersample S] "
-                           "[--repeat N] [--out DIR]\n");
+                           "[--repeat N] [--async-warm-up] [--out DIR]\n");
       return 2;
     }
   }
@@ -95,6 +111,9 @@ int main(int argc, char** argv) {
       {"vessels", {"Model_7_aorta.vtk", "Model_8_inferior_vena_cava.vtk", "*iliac_artery*.vtk", "*iliac_vein*.vtk"}},
   };
 
+  // As the print command can: create the GL context while the meshes load.
+  const auto t_start = Clock::now();
+  if (async_warm_up) ae::render::warm_up_gl_async(options.width, options.height, options.supersample);
   const auto t_load = Clock::now();
   std::vector<std::vector<ae::mesh::TriMesh>> meshes;
   std::size_t triangles = 0;
@@ -126,6 +145,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_render: %s\n", camera.error().message().c_str());
     return 1;
   }
+  const int lp_threads = std::max(1, std::atoi(std::getenv("LP_NUM_THREADS")));
   const char* backend = options.backend == ae::render::RenderOptions::Backend::gl ? "gl" : "cpu";
   std::printf("backend %s, %d x %d, supersample %d, LP_NUM_THREADS=%s, %.4f mm/px\n", backend, options.width,
               options.height, options.supersample, std::getenv("LP_NUM_THREADS"), camera->mm_per_pixel(options.height));
@@ -134,47 +154,52 @@ int main(int argc, char** argv) {
   // compiles the shaders and allocates the page-sized buffers.
   {
     const auto t0 = Clock::now();
-    const double c0 = cpu_seconds();
+    const double c0 = cpu_seconds(), m0 = main_thread_seconds();
     auto r = ae::render::render_layers(layers, *camera, options);
     if (!r) {
       std::fprintf(stderr, "bench_render: %s\n", r.error().message().c_str());
       return 1;
     }
-    std::printf("cold, first call (context, shaders, buffers, all %zu layers): %.3f s wall, %.3f s cpu\n",
-                layers.size(), seconds_since(t0), cpu_seconds() - c0);
+    const double cpu = cpu_seconds() - c0, main = main_thread_seconds() - m0;
+    std::printf("load + first render, from the start: %.3f s wall\n", seconds_since(t_start));
+    std::printf("cold, first call (context, shaders, buffers, all %zu layers): %.3f s wall, %.3f s cpu "
+                "(%.3f s on the calling thread; idle %d-core estimate %.3f s)\n",
+                layers.size(), seconds_since(t0), cpu, main, lp_threads, idle_estimate(cpu, main, lp_threads));
   }
 
   for (std::size_t i = 0; i < layers.size(); ++i) {
     Timing best;
     for (int k = 0; k < repeat; ++k) {
       const auto t0 = Clock::now();
-      const double c0 = cpu_seconds();
+      const double c0 = cpu_seconds(), m0 = main_thread_seconds();
       auto r = ae::render::render_layers({layers[i]}, *camera, options);
       if (!r) {
         std::fprintf(stderr, "bench_render: %s\n", r.error().message().c_str());
         return 1;
       }
-      best.keep_best(seconds_since(t0), cpu_seconds() - c0);
+      best.keep_best(seconds_since(t0), cpu_seconds() - c0, main_thread_seconds() - m0);
     }
     std::size_t tris = 0;
     for (const auto* m : layers[i]) tris += m->triangles.size();
-    std::printf("layer %-8s %7zu triangles: %.3f s wall, %.3f s cpu\n", defs[i].name, tris, best.wall, best.cpu);
+    std::printf("layer %-8s %7zu triangles: %.3f s wall, %.3f s cpu (%.3f calling thread; idle estimate %.3f s)\n",
+                defs[i].name, tris, best.wall, best.cpu, best.main, idle_estimate(best.cpu, best.main, lp_threads));
   }
   Timing total;
   std::vector<ae::render::LayerImage> images;
   for (int k = 0; k < repeat; ++k) {
     const auto t0 = Clock::now();
-    const double c0 = cpu_seconds();
+    const double c0 = cpu_seconds(), m0 = main_thread_seconds();
     auto r = ae::render::render_layers(layers, *camera, options);
     if (!r) {
       std::fprintf(stderr, "bench_render: %s\n", r.error().message().c_str());
       return 1;
     }
-    total.keep_best(seconds_since(t0), cpu_seconds() - c0);
+    total.keep_best(seconds_since(t0), cpu_seconds() - c0, main_thread_seconds() - m0);
     images = std::move(*r);
   }
-  std::printf("total, all %zu layers in one call: %.3f s wall, %.3f s cpu (best of %d)\n", layers.size(), total.wall,
-              total.cpu, repeat);
+  std::printf("total, all %zu layers in one call: %.3f s wall, %.3f s cpu (%.3f calling thread; idle estimate %.3f s; "
+              "best of %d)\n", layers.size(), total.wall, total.cpu, total.main,
+              idle_estimate(total.cpu, total.main, lp_threads), repeat);
 
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
