@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // edutainerctl: bring-up tool for the exhibition lights, without the daemon. Thin main: parse
 // arguments with CLI11, call the subcommand, return its exit code.
+// CLI11 2.1's inlined string splitting trips GCC 12's -Wnull-dereference (a false positive in
+// the library header, not in this file).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
 #include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
 
 #include <iostream>
 
