@@ -19,6 +19,10 @@
 #include "tests/sim/devices/child_process.h"
 #include "tests/support/shared_data.h"
 
+#ifndef AE_TEST_SOURCE_DIR
+#define AE_TEST_SOURCE_DIR "."  // the source tree, compiled in by CMake
+#endif
+
 namespace ae::test {
 namespace {
 
@@ -210,6 +214,43 @@ TEST_F(SimdevCli, FadeIsLoggedOverRealTime) {
   EXPECT_NEAR(first_full - first_lit, 0.4, 0.15);
   EXPECT_NEAR(s.back().r, 1.0, 1e-9);
   EXPECT_EQ(s.back().g, 0.0);
+}
+
+TEST_F(SimdevCli, LampMapFromTheSourceTreeOnAnyFreePort) {
+  if (!have_program("mbpoll")) GTEST_SKIP() << "mbpoll is not installed";
+  const char* src = std::getenv("AE_SOURCE_DIR");
+  const fs::path configs = fs::path(src != nullptr ? src : AE_TEST_SOURCE_DIR) / "configs" / "devices";
+  AE_SKIP_UNLESS_EXISTS(configs / "edutainer-lamp-modbus.toml");
+  // Port 0: the slave binds any free port and names it on stderr.
+  sim_proc_ = std::make_unique<Child>(std::vector<std::string>{sim_, "modbus", "--tcp", "127.0.0.1:0", "--map",
+                                                               "edutainer-lamp-modbus", "--maps-dir", configs.string(),
+                                                               "--log", log().string()},
+                                      dir_ / "sim.out", dir_ / "sim.err");
+  const std::regex re{R"(on tcp 127\.0\.0\.1:(\d+))"};
+  std::smatch m;
+  std::string err;
+  const auto end = std::chrono::steady_clock::now() + 5s;
+  while (std::chrono::steady_clock::now() < end) {
+    err = sim_proc_->err();
+    if (std::regex_search(err, m, re)) break;
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(std::regex_search(err, m, re)) << err;
+  const std::string p = m[1];
+  EXPECT_NE(err.find("edutainer lamp modbus emulator"), std::string::npos) << err;
+  // Holding 0-6: R, G, B, W, fade 0 ms, mode external, commit.
+  auto w = mbpoll({"-m", "tcp", "-p", p, "-a", "1", "-r", "1", "-t", "4", "-1", "127.0.0.1", "0", "65535", "0", "0", "0", "0", "1"});
+  ASSERT_EQ(w.code, 0) << w.out << w.err;
+  // Input 7-10 (references 8-11): the levels shown now.
+  auto r = mbpoll({"-m", "tcp", "-p", p, "-a", "1", "-r", "8", "-c", "4", "-t", "3", "-1", "127.0.0.1"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(mbpoll_values(r.out), (std::vector<long>{0, 65535, 0, 0}));
+  std::this_thread::sleep_for(100ms);
+  stop_sim();
+  const auto s = read_log(log());
+  ASSERT_GE(s.size(), 2U);
+  EXPECT_NEAR(s.back().g, 1.0, 1e-9);
+  EXPECT_EQ(s.back().r, 0.0);
 }
 
 // The pymodbus client script: each check prints one "ok <name>" or "fail <name> <detail>" line.
