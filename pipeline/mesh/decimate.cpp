@@ -8,6 +8,7 @@
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
 #include <cmath>
+#include <limits>
 
 #include "pipeline/mesh/check.h"
 #include "pipeline/mesh/parallel_for.h"
@@ -81,7 +82,11 @@ struct OmMesh : OpenMesh::TriMesh_ArrayKernelT<> {
 /// face around v0 (other than the two that vanish) would turn by more than the allowed angle.
 /// Unlike ModNormalFlipping it needs no stored face normals (both normals are computed from
 /// the positions, without square roots), and it runs only for collapses that are
-/// topologically legal.
+/// topologically legal and cheaper than the best one found so far for the same vertex:
+/// DecimaterT::heap_vertex evaluates the outgoing half-edges of one vertex in a row and keeps
+/// the strictly cheapest, so a dearer candidate is never chosen whatever the guard says.
+/// Runs of one vertex are told apart by v0; postprocess_collapse starts a new round, because
+/// the support vertices re-evaluated after a collapse may include the last vertex evaluated.
 template <typename MeshT>
 class ModQuadricNoFlipT : public OpenMesh::Decimater::ModQuadricT<MeshT> {
  public:
@@ -92,9 +97,19 @@ class ModQuadricNoFlipT : public OpenMesh::Decimater::ModQuadricT<MeshT> {
 
   void set_max_normal_deviation_deg(double deg) { min_cos_ = std::cos(deg * M_PI / 180.0); }
 
+  void postprocess_collapse(const CollapseInfo& ci) override {
+    Quadric::postprocess_collapse(ci);
+    run_vertex_ = typename Mesh::VertexHandle();
+  }
+
   float collapse_priority(const CollapseInfo& ci) override {
     const float prio = Quadric::collapse_priority(ci);
     if (prio < 0.0f) return prio;
+    if (ci.v0 != run_vertex_) {
+      run_vertex_ = ci.v0;
+      run_best_ = std::numeric_limits<float>::max();
+    }
+    if (prio >= run_best_) return prio;  // cannot win: heap_vertex keeps the strictly cheapest
     const Mesh& m = Base::mesh();
     const auto p1 = m.point(ci.v1);
     for (auto fit = m.cvf_iter(ci.v0); fit.is_valid(); ++fit) {
@@ -116,11 +131,14 @@ class ModQuadricNoFlipT : public OpenMesh::Decimater::ModQuadricT<MeshT> {
       // cos(angle) = d / (|b| |a|) must be at least min_cos_ (min_cos_ >= 0 here).
       if (d <= 0.0 || d * d < min_cos_ * min_cos_ * b2 * a2) return Base::ILLEGAL_COLLAPSE;
     }
+    run_best_ = prio;
     return prio;
   }
 
  private:
   double min_cos_ = 0.5;  // 60 degrees
+  typename Mesh::VertexHandle run_vertex_;
+  float run_best_ = std::numeric_limits<float>::max();
 };
 
 Result<std::size_t> target_count(std::size_t n, const DecimateTarget& t) {
