@@ -36,15 +36,18 @@ TEST(VolumeHeadExample, MissingFileIsNamed) {
 TEST(VolumeHeadExample, CraniumThreeLayersInThePatientFrame) {
   AE_SKIP_UNLESS_EXISTS(std::filesystem::path(kCraniumInv3));
   HeadExampleOptions options;
-  options.bone_triangles = 60000;
-  options.skin_triangles = 40000;
+  // Decimate the bone and the airways (the slow part is OpenMesh's decimater; the skin is kept
+  // whole to keep the test short).
+  options.bone_triangles = 200000;
+  options.skin_triangles = 0;
   options.airway_triangles = 20000;
   auto ex = load_head_example(kCraniumInv3, options);
   ASSERT_TRUE(ex.ok()) << ex.error().message();
-  EXPECT_LE(ex->bone.triangles.size(), 60000u * 101 / 100);
-  EXPECT_LE(ex->skin.triangles.size(), 40000u * 101 / 100);
+  EXPECT_LE(ex->bone.triangles.size(), 200000u * 101 / 100);
+  EXPECT_GT(ex->bone.triangles.size(), 190000u);
+  EXPECT_GT(ex->skin.triangles.size(), 280000u);  // 280,251 saved, a few degenerate ones dropped
+  EXPECT_LE(ex->skin.triangles.size(), 280251u);
   EXPECT_LE(ex->airways.triangles.size(), 20000u * 101 / 100);
-  EXPECT_GT(ex->bone.triangles.size(), 50000u);
   // The bone is open where the scan ends; all are manifold and consistently wound.
   EXPECT_TRUE(ex->bone_check.manifold) << mesh::describe(ex->bone_check);
   EXPECT_TRUE(ex->skin_check.manifold) << mesh::describe(ex->skin_check);
