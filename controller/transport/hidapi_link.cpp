@@ -74,6 +74,23 @@ Result<std::vector<HidDeviceInfo>> hid_enumerate_devices(std::span<const UsbId> 
   return out;
 }
 
+std::string presence_key(const HidDeviceInfo& d) {
+  std::string key = to_string(d.id) + "/" + d.serial;
+  if (d.serial.empty()) key += "#" + std::to_string(d.interface_number);
+  return key;
+}
+
+Result<std::vector<std::string>> hid_presence_keys(std::span<const UsbId> filter) {
+  auto devices = hid_enumerate_devices(filter);
+  if (!devices) return devices.error();
+  std::vector<std::string> keys;
+  for (const auto& d : *devices) {
+    std::string key = presence_key(d);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(std::move(key));
+  }
+  return keys;
+}
+
 Result<std::unique_ptr<HidapiLink>> HidapiLink::open(const HidOpenSpec& spec, std::string name) {
   const std::string what = "failed to open " + name;
   const UsbId filter[] = {spec.id};

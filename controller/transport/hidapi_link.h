@@ -36,6 +36,14 @@ struct HidDeviceInfo {
 /// The HID interfaces whose VID:PID is in `filter` (all interfaces when `filter` is empty).
 [[nodiscard]] Result<std::vector<HidDeviceInfo>> hid_enumerate_devices(std::span<const UsbId> filter);
 
+/// The stable identity of a HID device for rescans: "27b8:01ed/2000ab12" (VID:PID/serial; the
+/// interface number is appended for multi-interface devices without a serial), never the path.
+[[nodiscard]] std::string presence_key(const HidDeviceInfo& device);
+
+/// The presence keys of the devices in `filter`, one per device: feed to a PresenceTracker,
+/// e.g. PresenceTracker{[ids] { return hid_presence_keys(ids); }, 2s} (hidapi has no hot-plug).
+[[nodiscard]] Result<std::vector<std::string>> hid_presence_keys(std::span<const UsbId> filter);
+
 /// What to open: VID:PID plus optional serial and usage page; `path` only for diagnostics tools.
 struct HidOpenSpec {
   UsbId id;

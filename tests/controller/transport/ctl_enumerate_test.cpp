@@ -22,6 +22,21 @@ TEST(CtlEnumerate, HidapiFindsNoSuchDeviceAndSaysWhichIsMissing) {
             "failed to open hid 1209:fffe AE0001: no hid device 1209:fffe serial AE0001 is connected");
 }
 
+TEST(CtlEnumerate, PresenceKeysUseSerialsNotPaths) {
+  HidDeviceInfo d;
+  d.id = {0x27B8, 0x01ED};
+  d.serial = "2000ab12";
+  d.path = "/dev/hidraw3";
+  EXPECT_EQ(presence_key(d), "27b8:01ed/2000ab12");
+  d.serial.clear();
+  d.interface_number = 1;
+  EXPECT_EQ(presence_key(d), "27b8:01ed/#1");
+  const UsbId filter[] = {kNoSuchDevice};
+  auto keys = hid_presence_keys(filter);
+  ASSERT_TRUE(keys.ok());
+  EXPECT_TRUE(keys->empty());
+}
+
 TEST(CtlEnumerate, LibusbContextEnumeratesOrFailsClearly) {
   auto ctx = UsbContext::create();
   if (!ctx) {
