@@ -26,13 +26,25 @@ namespace {
 struct OmMesh : OpenMesh::TriMesh_ArrayKernelT<> {
   // Same reason: the decimater's legality test calls these for every candidate.
   [[nodiscard]] OpenMesh::SmartHalfedgeHandle find_halfedge(VertexHandle from, VertexHandle to) const {
-    for (auto it = cvoh_iter(from); it.is_valid(); ++it)
-      if (to_vertex_handle(*it) == to) return make_smart(*it, this);
+    const HalfedgeHandle start = halfedge_handle(from);
+    if (start.is_valid()) {
+      HalfedgeHandle h = start;
+      do {
+        if (to_vertex_handle(h) == to) return make_smart(h, this);
+        h = next_halfedge_handle(opposite_halfedge_handle(h));  // next outgoing half-edge
+      } while (h != start);
+    }
     return make_smart(HalfedgeHandle(), this);
   }
   [[nodiscard]] unsigned valence(VertexHandle v) const {
     unsigned n = 0;
-    for (auto it = cvv_iter(v); it.is_valid(); ++it) ++n;
+    const HalfedgeHandle start = halfedge_handle(v);
+    if (!start.is_valid()) return 0;
+    HalfedgeHandle h = start;
+    do {
+      ++n;
+      h = next_halfedge_handle(opposite_halfedge_handle(h));
+    } while (h != start);
     return n;
   }
 
@@ -59,18 +71,25 @@ struct OmMesh : OpenMesh::TriMesh_ArrayKernelT<> {
     constexpr int kMaxValence = 64;
     VertexHandle ring1[kMaxValence];
     int n1 = 0;
-    for (auto it = cvv_iter(v1); it.is_valid(); ++it) {
+    // Hand-rolled circulation (next outgoing = next(opposite(h))): the circulators cost more.
+    const HalfedgeHandle s1 = halfedge_handle(v1);
+    HalfedgeHandle h = s1;
+    do {
       if (n1 == kMaxValence) return false;  // keep such rare vertices as they are
-      ring1[n1++] = *it;
-    }
+      ring1[n1++] = to_vertex_handle(h);
+      h = next_halfedge_handle(opposite_halfedge_handle(h));
+    } while (h != s1);
     int n0 = 0;
-    for (auto it = cvv_iter(v0); it.is_valid(); ++it) {
+    const HalfedgeHandle s0 = halfedge_handle(v0);
+    h = s0;
+    do {
       ++n0;
-      const VertexHandle w = *it;
+      const VertexHandle w = to_vertex_handle(h);
+      h = next_halfedge_handle(opposite_halfedge_handle(h));
       if (w == vl || w == vr) continue;
       for (int k = 0; k < n1; ++k)
         if (ring1[k] == w) return false;
-    }
+    } while (h != s0);
     if (n0 == 3 && n1 == 3 && vl.is_valid() && vr.is_valid()) return false;  // a closed tetrahedron
     if (is_boundary(v0) && is_boundary(v1) && !is_boundary(v0v1) && !is_boundary(v1v0)) return false;
     return true;
