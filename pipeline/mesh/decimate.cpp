@@ -130,26 +130,26 @@ class ModQuadricNoFlipT : public OpenMesh::Decimater::ModQuadricT<MeshT> {
     }
     if (prio >= run_best_) return prio;  // cannot win: heap_vertex keeps the strictly cheapest
     const Mesh& m = Base::mesh();
+    const auto p0 = m.point(ci.v0);
     const auto p1 = m.point(ci.v1);
-    for (auto fit = m.cvf_iter(ci.v0); fit.is_valid(); ++fit) {
-      const auto f = *fit;
-      if (f == ci.fl || f == ci.fr) continue;
-      typename Mesh::Point q[3];
-      int k = 0;
-      int moved = -1;
-      for (auto vit = m.cfv_iter(f); vit.is_valid() && k < 3; ++vit, ++k) {
-        q[k] = m.point(*vit);
-        if (*vit == ci.v0) moved = k;
+    // Faces around v0 are (v0, to(h), to(next(h))) for each outgoing half-edge h.
+    const auto start = m.halfedge_handle(ci.v0);
+    auto h = start;
+    do {
+      const auto f = m.face_handle(h);
+      if (f.is_valid() && f != ci.fl && f != ci.fr) {
+        const auto& a = m.point(m.to_vertex_handle(h));
+        const auto& b = m.point(m.to_vertex_handle(m.next_halfedge_handle(h)));
+        const auto before = cross(a - p0, b - p0);
+        const auto after = cross(a - p1, b - p1);
+        const double d = dot(before, after);
+        const double b2 = sqrnorm(before), a2 = sqrnorm(after);
+        if (a2 <= 0.0) return Base::ILLEGAL_COLLAPSE;  // the face would have no area
+        // cos(angle) = d / (|b| |a|) must be at least min_cos_ (min_cos_ >= 0 here).
+        if (d <= 0.0 || d * d < min_cos_ * min_cos_ * b2 * a2) return Base::ILLEGAL_COLLAPSE;
       }
-      const auto before = cross(q[1] - q[0], q[2] - q[0]);
-      q[moved] = p1;
-      const auto after = cross(q[1] - q[0], q[2] - q[0]);
-      const double d = dot(before, after);
-      const double b2 = sqrnorm(before), a2 = sqrnorm(after);
-      if (a2 <= 0.0) return Base::ILLEGAL_COLLAPSE;  // the face would have no area
-      // cos(angle) = d / (|b| |a|) must be at least min_cos_ (min_cos_ >= 0 here).
-      if (d <= 0.0 || d * d < min_cos_ * min_cos_ * b2 * a2) return Base::ILLEGAL_COLLAPSE;
-    }
+      h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
+    } while (h != start);
     run_best_ = prio;
     return prio;
   }
