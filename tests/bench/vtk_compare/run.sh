@@ -17,7 +17,7 @@ AE_SHARED_DATA="$data" "$build/bin/edutainer" print2d -q "$root/configs/examples
 ours_end=$(date +%s.%N)
 ours=$(awk -v a="$ours_start" -v b="$ours_end" 'BEGIN{print b-a}')
 
-vtk_line=$(xvfb-run -a -s "-screen 0 1280x1024x24" python3 "$here/seed_vtk_depth_peeling.py" "$data" 2480 3508 "$tmp/vtk.png")
+vtk_line=$(xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 "$here/seed_vtk_depth_peeling.py" "$data" 2480 3508 "$tmp/vtk.png")
 vtk=$(echo "$vtk_line" | sed -E 's/.*vtk_depth_peeling_s=([0-9.]+).*/\1/')
 
 printf 'edutainer_print2d_s=%.3f (load to PDF, previews and verification included)\n' "$ours"
