@@ -24,6 +24,10 @@ packages=(
   # tools the tests and docs use to look at outputs
   poppler-utils
 )
+# The benchmarks' side-by-side comparison with the seed paper's VTK stack (not needed for tests).
+if [[ ${AE_SETUP_BENCH:-0} == 1 ]]; then
+  packages+=(python3-vtk9 xvfb xauth)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -40,6 +44,11 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all Debian packages present"
+fi
+
+# The group that the generated udev rule (configs/udev/70-edutainer-lights.rules) gives the lights to.
+if [[ $(id -u) -eq 0 ]] && ! getent group edutainer-lights > /dev/null; then
+  groupadd --system edutainer-lights && echo "setup: created the system group edutainer-lights"
 fi
 
 jobs=$(nproc)
