@@ -150,6 +150,22 @@ Bits dilate_box(const Bits& in, const std::array<int, 3>& d, const std::array<in
 
 }  // namespace
 
+Mask head_mask(const Volume& ct, float tissue_hu) {
+  Mask m;
+  m.dims = ct.dims;
+  m.spacing_mm = ct.spacing_mm;
+  m.origin_mm = ct.origin_mm;
+  m.in.assign(ct.count(), 0);
+  if (ct.voxels.size() != ct.count()) return m;
+  for (std::size_t v = 0; v < m.in.size(); ++v) m.in[v] = static_cast<float>(ct.voxels[v]) >= tissue_hu ? 1 : 0;
+  std::vector<std::size_t> sizes;
+  const std::vector<std::uint32_t> label = label_components(m.in, ct.dims, sizes);
+  if (sizes.size() < 2) return m;
+  const auto head = static_cast<std::uint32_t>(std::max_element(sizes.begin() + 1, sizes.end()) - sizes.begin());
+  for (std::size_t v = 0; v < m.in.size(); ++v) m.in[v] = label[v] == head ? 1 : 0;
+  return m;
+}
+
 Result<Mask> airway_mask(const Volume& ct, const AirwayOptions& options, AirwayReport* report) {
   const std::string what = "failed to find the airways";
   if (ct.voxels.size() != ct.count() || ct.count() == 0) return fail(what + ": empty or inconsistent volume");
@@ -159,14 +175,12 @@ Result<Mask> airway_mask(const Volume& ct, const AirwayOptions& options, AirwayR
   AirwayReport rep;
 
   // 1. The head: largest 6-connected component of tissue and bone.
-  Bits body(n, 0);
-  for (std::size_t v = 0; v < n; ++v) body[v] = static_cast<float>(ct.voxels[v]) >= options.air_below_hu ? 1 : 0;
+  Mask head = head_mask(ct, options.air_below_hu);
+  Bits& body = head.in;
+  rep.body_voxels = static_cast<std::size_t>(std::count(body.begin(), body.end(), std::uint8_t{1}));
+  if (rep.body_voxels == 0) return fail(what + ": no tissue above " + std::to_string(options.air_below_hu) + " HU");
   std::vector<std::size_t> sizes;
-  std::vector<std::uint32_t> label = label_components(body, d, sizes);
-  if (sizes.size() < 2) return fail(what + ": no tissue above " + std::to_string(options.air_below_hu) + " HU");
-  const auto head = static_cast<std::uint32_t>(std::max_element(sizes.begin() + 1, sizes.end()) - sizes.begin());
-  for (std::size_t v = 0; v < n; ++v) body[v] = label[v] == head ? 1 : 0;
-  rep.body_voxels = sizes[head];
+  std::vector<std::uint32_t> label;
 
   // 2. Fill each axial slice (after an optional closing that seals small openings).
   Bits filled = body;

@@ -51,6 +51,12 @@ struct AirwayReport {
   double airway_mm3 = 0.0;               // kept voxels x voxel volume
 };
 
+/// The head (step 1): the largest 6-connected component of voxels >= tissue_hu.
+/// @param[in] ct         CT volume in HU
+/// @param[in] tissue_hu  threshold between air and tissue
+/// @return the mask on the CT grid (all 0 when no voxel reaches the threshold)
+[[nodiscard]] Mask head_mask(const Volume& ct, float tissue_hu = -400.0f);
+
 /// The airway mask (steps 1-3).
 /// @param[in]  ct       CT volume in HU
 /// @param[in]  options  thresholds and filters

@@ -2,6 +2,8 @@
 #include "pipeline/volume/head_example.h"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 #include <utility>
 
 #include "pipeline/mesh/decimate.h"
@@ -22,8 +24,67 @@ constexpr const char* kAttribution =
     "Renato Archer (CTI), GPL-2; Debian package invesalius-examples. Airways extracted by "
     "Anatomical Edutainer.";
 
-Result<mesh::TriMesh> finish(mesh::TriMesh m, std::size_t budget, float tolerance, const std::string& name) {
-  m = make_manifold(mesh::remove_degenerate(mesh::weld(m, tolerance)));
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+// Drop the connected pieces of a welded surface (inv3 frame) whose vertices lie mostly away from
+// the head: InVesalius' surfaces include the head rest, which is dense plastic.
+mesh::TriMesh keep_head_parts(const mesh::TriMesh& m, const Mask& head, std::size_t& dropped) {
+  constexpr int kReach = 2;  // voxels: surface vertices sit on the head's boundary
+  std::vector<std::uint32_t> parent(m.positions.size());
+  for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  for (const mesh::Triangle& t : m.triangles) {
+    const std::uint32_t a = find_root(parent, t[0]);
+    parent[find_root(parent, t[1])] = a;
+    parent[find_root(parent, t[2])] = a;
+  }
+  const auto near_head = [&head](const mesh::Vec3f& p) {
+    // inv3 -> grid index: x / sx, -y / sy, z / sz.
+    const std::array<double, 3> g = {p[0] / head.spacing_mm[0], -p[1] / head.spacing_mm[1], p[2] / head.spacing_mm[2]};
+    std::array<int, 3> c{};
+    for (std::size_t a = 0; a < 3; ++a) c[a] = static_cast<int>(std::lround(g[a]));
+    for (int dk = -kReach; dk <= kReach; ++dk)
+      for (int dj = -kReach; dj <= kReach; ++dj)
+        for (int di = -kReach; di <= kReach; ++di) {
+          const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+          if (i < 0 || j < 0 || k < 0 || i >= head.dims[0] || j >= head.dims[1] || k >= head.dims[2]) continue;
+          const std::size_t at = (static_cast<std::size_t>(k) * static_cast<std::size_t>(head.dims[1]) + static_cast<std::size_t>(j)) *
+                                     static_cast<std::size_t>(head.dims[0]) + static_cast<std::size_t>(i);
+          if (head.in[at] != 0) return true;
+        }
+    return false;
+  };
+  std::vector<std::size_t> near(m.positions.size(), 0);
+  std::vector<std::size_t> total(m.positions.size(), 0);
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    const std::uint32_t r = find_root(parent, v);
+    ++total[r];
+    if (near_head(m.positions[v])) ++near[r];
+  }
+  mesh::TriMesh out;
+  out.source = m.source;
+  out.positions = m.positions;
+  std::vector<std::uint8_t> counted(m.positions.size(), 0);
+  dropped = 0;
+  for (const mesh::Triangle& t : m.triangles) {
+    const std::uint32_t r = find_root(parent, t[0]);
+    if (2 * near[r] >= total[r]) {
+      out.triangles.push_back(t);
+    } else if (counted[r] == 0) {
+      counted[r] = 1;
+      ++dropped;
+    }
+  }
+  return out;
+}
+
+Result<mesh::TriMesh> finish(mesh::TriMesh m, std::size_t budget, const std::string& name) {
+  m = make_manifold(mesh::remove_degenerate(m));
   m.source = name;
   if (budget > 0 && m.triangles.size() > budget) {
     auto small = mesh::decimate(m, mesh::DecimateTarget{budget, std::nullopt});
@@ -55,18 +116,24 @@ Result<HeadExample> load_head_example(const std::filesystem::path& inv3, const H
   const std::size_t skin_index = volume[1] >= volume[0] ? 1 : 0;
 
   HeadExample ex;
+  const Mask head = head_mask(project->ct, options.airways.air_below_hu);
   const Affine from_inv3 = patient_from_inv3(*project);
-  auto bone = finish(to_patient_frame(std::move(surfaces[1 - skin_index]), from_inv3), options.bone_triangles,
-                     options.weld_tolerance_mm, "bone");
+  std::array<mesh::TriMesh, 2> layers;  // bone, skin: welded, head rest dropped, patient frame
+  for (std::size_t s = 0; s < 2; ++s) {
+    mesh::TriMesh m = mesh::weld(surfaces[s == 0 ? 1 - skin_index : skin_index], options.weld_tolerance_mm);
+    if (options.drop_loose_parts) m = keep_head_parts(m, head, s == 0 ? ex.bone_parts_dropped : ex.skin_parts_dropped);
+    layers[s] = to_patient_frame(std::move(m), from_inv3);
+  }
+  auto bone = finish(std::move(layers[0]), options.bone_triangles, "bone");
   if (!bone.ok()) return bone.error().context(what);
-  auto skin = finish(to_patient_frame(std::move(surfaces[skin_index]), from_inv3), options.skin_triangles,
-                     options.weld_tolerance_mm, "skin");
+  auto skin = finish(std::move(layers[1]), options.skin_triangles, "skin");
   if (!skin.ok()) return skin.error().context(what);
 
   auto airways = extract_airways(project->ct, options.airways, &ex.airway_stats);
   if (!airways.ok()) return airways.error().context(what);
-  auto air = finish(to_patient_frame(std::move(airways).value(), patient_from_grid(*project)), options.airway_triangles,
-                    options.weld_tolerance_mm, "airways");
+  auto air = finish(mesh::weld(to_patient_frame(std::move(airways).value(), patient_from_grid(*project)),
+                               options.weld_tolerance_mm),
+                    options.airway_triangles, "airways");
   if (!air.ok()) return air.error().context(what);
 
   ex.bone = std::move(bone).value();

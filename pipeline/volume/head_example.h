@@ -23,6 +23,8 @@ struct HeadExampleOptions {
   std::size_t skin_triangles = 80000;    // (bone 399,757 and skin 280,251 in the project)
   std::size_t airway_triangles = 30000;
   float weld_tolerance_mm = 1e-4f;
+  bool drop_loose_parts = true;          // drop surface pieces lying mostly outside the head
+                                         // (InVesalius' bone and skin include the head rest)
   AirwayOptions airways;
 };
 
@@ -30,6 +32,8 @@ struct HeadExample {
   mesh::TriMesh bone, skin, airways;       // patient frame, mm, welded, outward
   mesh::MeshReport bone_check, skin_check, airways_check;  // check() of the returned meshes
   AirwayReport airway_stats;
+  std::size_t bone_parts_dropped = 0;      // connected pieces removed by drop_loose_parts
+  std::size_t skin_parts_dropped = 0;
   std::string attribution;                 // credit line to print with the example
 };
 

@@ -45,8 +45,11 @@ TEST(VolumeHeadExample, CraniumThreeLayersInThePatientFrame) {
   ASSERT_TRUE(ex.ok()) << ex.error().message();
   EXPECT_LE(ex->bone.triangles.size(), 200000u * 101 / 100);
   EXPECT_GT(ex->bone.triangles.size(), 190000u);
-  EXPECT_GT(ex->skin.triangles.size(), 280000u);  // 280,251 saved, a few degenerate ones dropped
-  EXPECT_LE(ex->skin.triangles.size(), 280251u);
+  // 280,251 saved, less the head rest (and small loose pieces) that InVesalius included.
+  EXPECT_GT(ex->skin.triangles.size(), 150000u);
+  EXPECT_LT(ex->skin.triangles.size(), 280251u);
+  EXPECT_GE(ex->bone_parts_dropped, 1u);
+  EXPECT_GE(ex->skin_parts_dropped, 1u);
   EXPECT_LE(ex->airways.triangles.size(), 20000u * 101 / 100);
   // The bone is open where the scan ends; all are manifold and consistently wound.
   EXPECT_TRUE(ex->bone_check.manifold) << mesh::describe(ex->bone_check);
