@@ -14,6 +14,7 @@ cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
   if (d.empty() || d.type() != CV_32FC1 || m.type() != CV_8UC1 || d.size() != m.size()) return {};
 
   std::vector<float> inside;
+  inside.reserve(static_cast<std::size_t>(cv::countNonZero(m)));
   for (int y = 0; y < d.rows; ++y) {
     const float* dr = d.ptr<float>(y);
     const std::uint8_t* mr = m.ptr<std::uint8_t>(y);
@@ -31,18 +32,23 @@ cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
   const float floor_ = static_cast<float>(std::clamp(options.floor, 0.0, 1.0));
   const float gamma = static_cast<float>(options.gamma);
   const float inv_dp = dp > 1e-12 ? static_cast<float>(1.0 / dp) : 0.0f;
-  cv::Mat out(d.size(), CV_32FC1, cv::Scalar(0));
-  for (int y = 0; y < d.rows; ++y) {
-    const float* dr = d.ptr<float>(y);
-    const std::uint8_t* mr = m.ptr<std::uint8_t>(y);
-    float* o = out.ptr<float>(y);
-    for (int x = 0; x < d.cols; ++x) {
-      if (mr[x] == 0) continue;
-      const float r = std::max(dr[x], 0.0f) * inv_dp;
-      const float v = floor_ + (1.0f - floor_) * std::pow(r, gamma);
-      o[x] = std::clamp(v, 0.0f, 1.0f);
+  cv::Mat out(d.size(), CV_32FC1);  // every pixel written below (parallel first touch)
+  cv::parallel_for_(cv::Range(0, d.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const float* dr = d.ptr<float>(y);
+      const std::uint8_t* mr = m.ptr<std::uint8_t>(y);
+      float* o = out.ptr<float>(y);
+      for (int x = 0; x < d.cols; ++x) {
+        if (mr[x] == 0) {
+          o[x] = 0.0f;
+          continue;
+        }
+        const float r = std::max(dr[x], 0.0f) * inv_dp;
+        const float v = floor_ + (1.0f - floor_) * (r > 0 ? std::pow(r, gamma) : 0.0f);
+        o[x] = std::clamp(v, 0.0f, 1.0f);
+      }
     }
-  }
+  });
   return out;
 }
 

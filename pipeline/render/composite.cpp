@@ -3,45 +3,67 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 
 namespace ae::render {
+
+// Pages are large (A4 at 300 dpi: 8.7 Mpx, 104 MB per 3-channel float image) and first-touching
+// fresh memory is costly, so each function allocates its output once and fills it in one parallel
+// pass over rows, without temporaries.
 
 cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers) {
   if (layers.empty() || layers.front().coverage == nullptr) return {};
   const cv::Size size = layers.front().coverage->size();
-  for (const InkedCoverage& l : layers)
-    if (l.coverage == nullptr || l.coverage->type() != CV_32FC1 || l.coverage->size() != size) return {};
-
-  cv::Mat reflect(size, CV_32FC3, cv::Scalar(1, 1, 1));
+  std::vector<std::array<float, 3>> components;
   for (const InkedCoverage& l : layers) {
-    const std::array<float, 3> k = optics::process_components(l.ink);
-    for (int y = 0; y < size.height; ++y) {
-      const float* c = l.coverage->ptr<float>(y);
-      auto* r = reflect.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < size.width; ++x) {
-        const float cov = std::clamp(c[x], 0.0f, 1.0f);
-        for (int ch = 0; ch < 3; ++ch) r[x][ch] *= 1.0f - cov * k[static_cast<std::size_t>(ch)];
-      }
-    }
+    if (l.coverage == nullptr || l.coverage->type() != CV_32FC1 || l.coverage->size() != size) return {};
+    components.push_back(optics::process_components(l.ink));
   }
-  cv::Mat amount;
-  cv::subtract(cv::Scalar(1, 1, 1), reflect, amount);
+  cv::Mat amount(size, CV_32FC3);
+  cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      auto* out = amount.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < size.width; ++x) out[x] = cv::Vec3f(1, 1, 1);  // reflectance so far
+      for (std::size_t i = 0; i < layers.size(); ++i) {
+        const float* c = layers[i].coverage->ptr<float>(y);
+        const std::array<float, 3>& k = components[i];
+        for (int x = 0; x < size.width; ++x) {
+          const float cov = std::clamp(c[x], 0.0f, 1.0f);
+          for (int ch = 0; ch < 3; ++ch) out[x][ch] *= 1.0f - cov * k[static_cast<std::size_t>(ch)];
+        }
+      }
+      for (int x = 0; x < size.width; ++x)
+        for (int ch = 0; ch < 3; ++ch) out[x][ch] = 1.0f - out[x][ch];  // amount = 1 − reflectance
+    }
+  });
   return amount;
 }
 
 cv::Mat cmy_to_rgb(const cv::Mat& cmy) {
   if (cmy.type() != CV_32FC3) return {};
-  cv::Mat rgb;
-  cv::subtract(cv::Scalar(1, 1, 1), cmy, rgb);
+  cv::Mat rgb(cmy.size(), CV_32FC3);
+  cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const auto* in = cmy.ptr<cv::Vec3f>(y);
+      auto* out = rgb.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < cmy.cols; ++x) out[x] = cv::Vec3f(1 - in[x][0], 1 - in[x][1], 1 - in[x][2]);
+    }
+  });
   return rgb;
 }
 
 cv::Mat rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order) {
-  if (rgb8_in_rgb_order.type() != CV_8UC3) return {};
-  cv::Mat f;
-  rgb8_in_rgb_order.convertTo(f, CV_32FC3, 1.0 / 255.0);
-  cv::Mat cmy;
-  cv::subtract(cv::Scalar(1, 1, 1), f, cmy);
+  const cv::Mat& rgb = rgb8_in_rgb_order;
+  if (rgb.type() != CV_8UC3) return {};
+  cv::Mat cmy(rgb.size(), CV_32FC3);
+  cv::parallel_for_(cv::Range(0, rgb.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const auto* in = rgb.ptr<cv::Vec3b>(y);
+      auto* out = cmy.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < rgb.cols; ++x)
+        for (int ch = 0; ch < 3; ++ch) out[x][ch] = 1.0f - static_cast<float>(in[x][ch]) / 255.0f;
+    }
+  });
   return cmy;
 }
 

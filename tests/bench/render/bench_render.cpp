@@ -21,6 +21,8 @@
 
 #include "pipeline/mesh/layer_files.h"
 #include "pipeline/mesh/load_meshes.h"
+#include "pipeline/render/brighten.h"
+#include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
 #include "pipeline/scene/camera.h"
 
@@ -200,6 +202,21 @@ int main(int argc, char** argv) {
   std::printf("total, all %zu layers in one call: %.3f s wall, %.3f s cpu (%.3f calling thread; idle estimate %.3f s; "
               "best of %d)\n", layers.size(), total.wall, total.cpu, total.main,
               idle_estimate(total.cpu, total.main, lp_threads), repeat);
+
+  // The compositing stage of a print: brighten each layer, multiply the inks, convert to RGB.
+  {
+    const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
+    std::vector<cv::Mat> coverage;
+    for (const ae::render::LayerImage& img : images) coverage.push_back(ae::render::brighten(img, {}));
+    const double t_brighten = seconds_since(t0);
+    const ae::optics::Ink inks[] = {ae::optics::Ink::cyan, ae::optics::Ink::magenta, ae::optics::Ink::yellow};
+    std::vector<ae::render::InkedCoverage> inked;
+    for (std::size_t i = 0; i < coverage.size(); ++i) inked.push_back({&coverage[i], inks[i % 3]});
+    const cv::Mat rgb = ae::render::cmy_to_rgb(ae::render::composite_cmy(inked));
+    std::printf("brighten %.3f s, composite + cmy_to_rgb %.3f s wall (%.3f s cpu in all), %d x %d\n", t_brighten,
+                seconds_since(t0) - t_brighten, cpu_seconds() - c0, rgb.cols, rgb.rows);
+  }
 
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
