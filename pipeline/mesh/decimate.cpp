@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "pipeline/mesh/check.h"
 #include "pipeline/mesh/parallel_for.h"
@@ -243,8 +244,15 @@ Result<TriMesh> decimate(const TriMesh& mesh, const DecimateTarget& target) {
 
 Result<std::vector<TriMesh>> decimate_all(const std::vector<TriMesh>& meshes, const DecimateTarget& target,
                                           unsigned threads) {
+  // Largest first, so that no big mesh starts last and leaves the other threads idle.
+  std::vector<std::size_t> order(meshes.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return meshes[a].triangles.size() > meshes[b].triangles.size();
+  });
   std::vector<TriMesh> out(meshes.size());
-  Status st = detail::parallel_for(meshes.size(), threads, [&](std::size_t i) -> Status {
+  Status st = detail::parallel_for(meshes.size(), threads, [&](std::size_t k) -> Status {
+    const std::size_t i = order[k];
     auto r = decimate(meshes[i], target);
     if (!r) return r.error();
     out[i] = std::move(r).value();

@@ -28,11 +28,11 @@ struct DecimateTarget {
 ///         collapses could not reach
 [[nodiscard]] Result<TriMesh> decimate(const TriMesh& mesh, const DecimateTarget& target);
 
-/// Decimate many meshes in parallel, each to the same target (a ratio is per mesh).
+/// Decimate many meshes in parallel (largest first), each to the same target (a ratio is per mesh).
 /// @param[in] meshes   inputs
 /// @param[in] target   as for decimate
 /// @param[in] threads  worker threads, 0 = hardware concurrency
-/// @return results in input order, or the first (lowest index) error
+/// @return results in input order, or the error of a failing mesh (the largest one that failed)
 [[nodiscard]] Result<std::vector<TriMesh>> decimate_all(const std::vector<TriMesh>& meshes,
                                                         const DecimateTarget& target, unsigned threads = 0);
 
