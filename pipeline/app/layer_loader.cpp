@@ -8,12 +8,8 @@
 #include "pipeline/mesh/decimate.h"
 #include "pipeline/mesh/layer_files.h"
 #include "pipeline/mesh/load_meshes.h"
-#include "pipeline/mesh/read_vtp.h"
-#include "pipeline/mesh/remove_degenerate.h"
-#include "pipeline/mesh/weld.h"
-#include "pipeline/volume/airways.h"
+#include "pipeline/volume/head_example.h"
 #include "pipeline/volume/inv3.h"
-#include "pipeline/volume/patient_frame.h"
 
 namespace ae::app {
 
@@ -44,20 +40,17 @@ class Inv3Cache {
 Result<mesh::TriMesh> load_inv3_mesh(const scene::Inv3Source& source, Inv3Cache& cache) {
   auto project = cache.get(source.file);
   if (!project) return project.error();
-  const volume::Inv3Project& p = **project;
-  const auto frame = volume::patient_from_inv3(p);
+  // Full resolution: the renderer is fast enough, and a print deserves every triangle; the
+  // recipe's decimate keys reduce them when asked.
+  volume::HeadExampleOptions options;
+  options.airway_triangles = 0;
   if (source.surface) {
-    const int index = *source.surface;
-    if (index < 0 || std::size_t(index) >= p.surface_vtp.size())
-      return fail(fmt::format("\"{}\" has no surface {} (it has {})", source.file.string(), index, p.surface_vtp.size()));
-    auto surface = mesh::read_vtp_buffer(p.surface_vtp[std::size_t(index)],
-                                         fmt::format("{}#surface_{}.vtp", source.file.string(), index));
-    if (!surface) return surface.error();
-    return volume::to_patient_frame(mesh::weld(*surface), frame);
+    if (*source.surface < 0) return fail(fmt::format("\"{}\": surface {} does not exist", source.file.string(), *source.surface));
+    return volume::inv3_surface(**project, std::size_t(*source.surface), source.file.string(), options);
   }
-  auto airways = volume::extract_airways(p.ct, volume::AirwayOptions{});
+  auto airways = volume::inv3_airways(**project, options);
   if (!airways) return airways.error().context(fmt::format("failed to extract the airways from \"{}\"", source.file.string()));
-  return volume::to_patient_frame(std::move(airways).value(), frame);
+  return airways;
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <functional>
 #include <opencv2/core.hpp>
 
 #include "pipeline/app/layer_loader.h"
+#include "pipeline/app/run_in_parallel.h"
 #include "pipeline/app/report.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/write_cmyk_pdf.h"
@@ -69,6 +71,10 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
 
   auto layout = print::layout_page(recipe.page);
   if (!layout) return layout.error().context("failed to lay out the page");
+  // Context creation, shader compilation and the first page-sized buffers cost about a second;
+  // they overlap with mesh loading instead of adding to it.
+  if (recipe.render.backend == render::RenderOptions::Backend::gl)
+    render::warm_up_gl_async(layout->image_area_px.width, layout->image_area_px.height, recipe.render.supersample);
 
   auto layers = load_layers(recipe, progress);
   if (!layers) return layers.error();
@@ -102,6 +108,9 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   const cv::Mat cmy = place_on_page(render::composite_cmy(inked), *layout, cv::Scalar::all(0));
   std::vector<cv::Mat> masks;
   for (const render::LayerImage& image : *rendered) masks.push_back(place_on_page(image.mask, *layout, cv::Scalar::all(0)));
+  inked.clear();
+  coverage.clear();
+  rendered->clear();  // page-sized float images: release them before verification allocates more
   progress.end();
 
   progress.begin("verifying under simulated light");
@@ -110,6 +119,7 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
   auto verdicts = verify_all(cmy, specs, thresholds);
   if (!verdicts) return verdicts.error().context("failed to verify the print");
+  for (optics::Verdict* v : {&verdicts->ideal, &verdicts->measured_led, &verdicts->measured_gel}) v->revealed.clear();
   progress.end();
 
   progress.begin("writing outputs");
@@ -121,20 +131,31 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
     return outputs->stage(name);
   };
   const print::Legend legend = make_legend(recipe, *camera, *layout);
-  AE_TRY(print::write_cmyk_pdf(stage("print.pdf"), cmy, *layout, recipe.page, legend), "failed to write print.pdf");
-  AE_TRY(print::write_png_rgb(stage("print.png"), render::cmy_to_rgb(cmy), recipe.page.dpi), "failed to write print.png");
+  // Each output is independent: encode them on all cores (PNG and Flate dominate this step).
+  std::vector<std::function<Status()>> tasks;
+  tasks.emplace_back([&, path = stage("print.pdf")] {
+    return print::write_cmyk_pdf(path, cmy, *layout, recipe.page, legend).context("failed to write print.pdf");
+  });
+  tasks.emplace_back([&, path = stage("print.png")] {
+    return print::write_png_rgb(path, render::cmy_to_rgb(cmy), recipe.page.dpi).context("failed to write print.png");
+  });
   for (const auto& [primary, light_name] : kPreviewLights) {
-    auto light = optics::light_by_name(light_name);
-    if (!light) return light.error();
     const std::string name = fmt::format("preview-{}.png", primary);
-    auto preview = optics::preview_rgb(cmy, *light, optics::InkModelKind::measured);
-    if (!preview) return preview.error().context("failed to make " + name);
-    AE_TRY(print::write_png_rgb(stage(name), *preview, recipe.page.dpi), "failed to write " + name);
+    tasks.emplace_back([&, name, light_name = std::string(light_name), path = stage(name)]() -> Status {
+      auto light = optics::light_by_name(light_name);
+      if (!light) return light.error();
+      auto preview = optics::preview_rgb(cmy, *light, optics::InkModelKind::measured);
+      if (!preview) return preview.error().context("failed to make " + name);
+      return print::write_png_rgb(path, *preview, recipe.page.dpi).context("failed to write " + name);
+    });
   }
   for (std::size_t i = 0; i < masks.size(); ++i) {
     const std::string name = fmt::format("mask-{}.png", recipe.layers[i].name);
-    AE_TRY(print::write_png_gray(stage(name), masks[i]), "failed to write " + name);
+    tasks.emplace_back([&, i, name, path = stage(name)] {
+      return print::write_png_gray(path, masks[i]).context("failed to write " + name);
+    });
   }
+  AE_TRY(run_in_parallel(tasks, 2), "failed to write the outputs");
   Print2dResult result;
   result.out_dir = out_dir;
   result.verdict = verdicts->judged(recipe.verify.model);

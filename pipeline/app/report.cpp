@@ -31,6 +31,8 @@ Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerS
       {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
       {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
   };
+  // One after another: each set's reveals already run on every core, and glibc serves a second
+  // thread's page-sized images from fresh mappings, which costs more than it saves.
   for (const Run& run : runs) {
     auto verdict = verify_under(cmy, layers, run.model, run.lights, thresholds);
     if (!verdict) return verdict.error();

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <iostream>
 
@@ -131,6 +133,13 @@ int run_verify(const std::string& dir, const std::string& model, std::optional<d
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Page-sized images (35 to 140 MB each) come and go many times in a print run. glibc serves
+  // them with fresh mmaps and returns them on free, so every one pays its page faults again;
+  // keeping freed memory in the heap for reuse makes the run several times faster.
+  ::mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  ::mallopt(M_ARENA_MAX, 1);  // other threads too: their arenas would map large blocks afresh
+
   CLI::App cli{"Anatomical Edutainer: anatomical meshes to prints that reveal their structures under coloured light"};
   cli.require_subcommand(1);
 

@@ -97,6 +97,26 @@ Result<mesh::TriMesh> finish(mesh::TriMesh m, std::size_t budget, const std::str
 
 }  // namespace
 
+Result<mesh::TriMesh> inv3_surface(const Inv3Project& project, std::size_t index, const std::string& name,
+                                   const HeadExampleOptions& options) {
+  const std::string label = name + ":surface_" + std::to_string(index) + ".vtp";
+  if (index >= project.surface_vtp.size())
+    return fail("failed to read " + label + ": the project has " + std::to_string(project.surface_vtp.size()) + " surfaces");
+  auto surface = mesh::read_vtp_buffer(project.surface_vtp[index], label);
+  if (!surface.ok()) return surface.error();
+  mesh::TriMesh m = mesh::weld(*surface, options.weld_tolerance_mm);
+  std::size_t dropped = 0;
+  if (options.drop_loose_parts) m = keep_head_parts(m, head_mask(project.ct, options.airways.air_below_hu), dropped);
+  return finish(to_patient_frame(std::move(m), patient_from_inv3(project)), 0, label);
+}
+
+Result<mesh::TriMesh> inv3_airways(const Inv3Project& project, const HeadExampleOptions& options, AirwayReport* report) {
+  auto airways = extract_airways(project.ct, options.airways, report);
+  if (!airways.ok()) return airways.error();
+  return finish(mesh::weld(to_patient_frame(std::move(airways).value(), patient_from_grid(project)), options.weld_tolerance_mm),
+                options.airway_triangles, "airways");
+}
+
 Result<HeadExample> load_head_example(const std::filesystem::path& inv3, const HeadExampleOptions& options) {
   const std::string what = "failed to load the head example " + inv3.string();
   auto project = read_inv3(inv3);

@@ -12,6 +12,7 @@
 #include "pipeline/mesh/check.h"
 #include "pipeline/mesh/tri_mesh.h"
 #include "pipeline/volume/airways.h"
+#include "pipeline/volume/inv3.h"
 
 namespace ae::volume {
 
@@ -36,6 +37,18 @@ struct HeadExample {
   std::size_t skin_parts_dropped = 0;
   std::string attribution;                 // credit line to print with the example
 };
+
+/// One stored surface of a project as a print layer: welded, cleaned, made manifold, pieces
+/// lying mostly outside the head dropped (when asked), in the patient frame.
+/// @param[in] project  a read project (read_inv3)
+/// @param[in] index    surface number (surface_<index>.vtp)
+/// @param[in] name     file name for messages ("Cranium.inv3")
+[[nodiscard]] Result<mesh::TriMesh> inv3_surface(const Inv3Project& project, std::size_t index, const std::string& name,
+                                                 const HeadExampleOptions& options = {});
+
+/// The airways of a project's CT as a print layer: extracted, welded, in the patient frame.
+[[nodiscard]] Result<mesh::TriMesh> inv3_airways(const Inv3Project& project, const HeadExampleOptions& options = {},
+                                                 AirwayReport* report = nullptr);
 
 /// Load the example.
 /// @param[in] inv3     path of Cranium.inv3 (kCraniumInv3) or another head CT project with a

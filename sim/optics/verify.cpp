@@ -134,18 +134,20 @@ Overlap tolerant_overlap(const cv::Mat& a, const cv::Mat& b) {
 }
 
 double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side) {
-  cv::Mat ref, img;
-  reference.convertTo(ref, CV_32F, 255.0);
-  image.convertTo(img, CV_32F, 255.0);
+  // Downscale first, then scale to 0–255: the page-sized copies would cost more than the SSIM.
+  cv::Mat ref = reference, img = image;
   const int side = std::max(ref.cols, ref.rows);
   if (max_side > 0 && side > max_side) {
     const double f = static_cast<double>(max_side) / side;
     const cv::Size size(std::max(1, static_cast<int>(std::lround(ref.cols * f))),
                         std::max(1, static_cast<int>(std::lround(ref.rows * f))));
-    cv::resize(ref, ref, size, 0, 0, cv::INTER_AREA);
-    cv::resize(img, img, size, 0, 0, cv::INTER_AREA);
+    cv::resize(reference, ref, size, 0, 0, cv::INTER_AREA);
+    cv::resize(image, img, size, 0, 0, cv::INTER_AREA);
   }
-  return cv::quality::QualitySSIM::compute(ref, img, cv::noArray())[0];
+  cv::Mat ref255, img255;  // never in place: without a resize ref and img share the caller's pixels
+  ref.convertTo(ref255, CV_32F, 255.0);
+  img.convertTo(img255, CV_32F, 255.0);
+  return cv::quality::QualitySSIM::compute(ref255, img255, cv::noArray())[0];
 }
 
 Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
