@@ -108,6 +108,8 @@ struct BadInput {
   const char* expected_message;
 };
 
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+
 class Print2dBadInput : public Print2dCli, public ::testing::WithParamInterface<BadInput> {};
 
 TEST_P(Print2dBadInput, ClearErrorNamingTheFileAndNothingLeftBehind) {
