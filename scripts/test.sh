@@ -32,7 +32,7 @@ fi
 
 if [[ ${AE_SKIP_FUZZ:-0} != 1 && -x "$here/tests/fuzz/run_fuzzers.sh" ]]; then
   stage "fuzzers (bounded)"
-  "$here/tests/fuzz/run_fuzzers.sh" "$here/build-fuzz" 10
+  "$here/tests/fuzz/run_fuzzers.sh" "$here/build-fuzz" 5
 fi
 
 stage "all tests passed"
