@@ -84,13 +84,19 @@ Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind
   const Primaries primaries = model_primaries(light, kind);
   const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
   cv::Mat out(cmy.size(), CV_32FC1);
+  const auto paper = static_cast<float>(neugebauer_mix(primaries, 0.0, 0.0, 0.0, n));
   // Rows in parallel: an A4 page at 300 dpi is 8.7 Mpx, and a print set reveals it a dozen times.
   cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
     for (int r = rows.start; r < rows.end; ++r) {
       const auto* in = cmy.ptr<cv::Vec3f>(r);
       auto* dst = out.ptr<float>(r);
-      for (int col = 0; col < cmy.cols; ++col)
-        dst[col] = static_cast<float>(neugebauer_mix(primaries, clamp01(in[col][0]), clamp01(in[col][1]), clamp01(in[col][2]), n));
+      for (int col = 0; col < cmy.cols; ++col) {
+        const cv::Vec3f& p = in[col];
+        // Bare paper is most of a page: its value is the first primary, no mixing needed.
+        dst[col] = p[0] <= 0.0F && p[1] <= 0.0F && p[2] <= 0.0F
+                       ? paper
+                       : static_cast<float>(neugebauer_mix(primaries, clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), n));
+      }
     }
   });
   return out;
@@ -104,11 +110,23 @@ Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind
   const Primaries primaries = model_primaries(light, kind);
   const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
   const auto& encode = srgb_table();
+  cv::Vec3f paper;
+  {
+    std::array<double, 3> rgb{};
+    if (white && kind == InkModelKind::ideal) rgb = {1.0, 1.0, 1.0};
+    else if (white) for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks[i], 0, 0, 0, n);
+    else for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(primaries, 0, 0, 0, n) * light.tint[i];
+    for (std::size_t i = 0; i < 3; ++i) paper[static_cast<int>(i)] = encode_srgb_fast(encode, rgb[i]);
+  }
   cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
     for (int r = rows.start; r < rows.end; ++r) {
       const auto* in = cmy.ptr<cv::Vec3f>(r);
       auto* dst = out.ptr<cv::Vec3f>(r);
       for (int col = 0; col < cmy.cols; ++col) {
+        if (in[col][0] <= 0.0F && in[col][1] <= 0.0F && in[col][2] <= 0.0F) {
+          dst[col] = paper;
+          continue;
+        }
         const double c = clamp01(in[col][0]), m = clamp01(in[col][1]), y = clamp01(in[col][2]);
         std::array<double, 3> rgb{};
         if (white && kind == InkModelKind::ideal) {

@@ -113,6 +113,33 @@ std::map<std::string, double> ghosts_under(const std::string& primary, const cv:
   return out;
 }
 
+// The part of the page where anything is: ink in the print or a layer's mask, padded so that the
+// ±1 px tolerance and the SSIM window see paper around it. Outside it every figure is paper on
+// paper, so the checks run on this crop alone (a page is mostly margin and background).
+cv::Rect content_box(const cv::Mat& cmy, const std::vector<LayerSpec>& layers) {
+  int top = cmy.rows, bottom = -1, left = cmy.cols, right = -1;
+  for (int r = 0; r < cmy.rows; ++r) {
+    const auto* p = cmy.ptr<cv::Vec3f>(r);
+    for (int c = 0; c < cmy.cols; ++c) {
+      if (p[c][0] > 0.0F || p[c][1] > 0.0F || p[c][2] > 0.0F) {
+        top = std::min(top, r);
+        bottom = r;
+        left = std::min(left, c);
+        right = std::max(right, c);
+      }
+    }
+  }
+  cv::Rect box = bottom < 0 ? cv::Rect() : cv::Rect(left, top, right - left + 1, bottom - top + 1);
+  for (const LayerSpec& layer : layers) {
+    const cv::Rect m = cv::boundingRect(layer.mask);
+    if (m.area() > 0) box = box.area() > 0 ? (box | m) : m;
+  }
+  if (box.area() == 0) return {0, 0, cmy.cols, cmy.rows};
+  constexpr int kPad = 16;
+  const cv::Rect padded(box.x - kPad, box.y - kPad, box.width + 2 * kPad, box.height + 2 * kPad);
+  return padded & cv::Rect(0, 0, cmy.cols, cmy.rows);
+}
+
 }  // namespace
 
 std::vector<std::string> revealing_primaries(Ink ink) {
@@ -150,10 +177,15 @@ double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side) {
   return cv::quality::QualitySSIM::compute(ref255, img255, cv::noArray())[0];
 }
 
-Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
+Result<Verdict> verify_print(const cv::Mat& cmy_page, const std::vector<LayerSpec>& layers_page,
                              const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
                              const Thresholds& thresholds, const VerifyOptions& options) {
-  if (auto s = check_inputs(cmy, layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
+  if (auto s = check_inputs(cmy_page, layers_page, light_for_primary); !s.ok())
+    return s.error().context("failed to verify print");
+  const cv::Rect box = content_box(cmy_page, layers_page);
+  const cv::Mat cmy = cmy_page(box);
+  std::vector<LayerSpec> layers = layers_page;
+  for (LayerSpec& layer : layers) layer.mask = layer.mask(box);
 
   Verdict verdict;
   verdict.model = std::string(name(kind));

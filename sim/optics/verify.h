@@ -63,7 +63,8 @@ struct Verdict {
   bool pass = false;
   /// "bones not revealed under red-gel: IoU 0.71 < 0.90", "skin leaks under green-led: 0.31 > 0.15"
   std::vector<std::string> failures;
-  /// Revealed image per light name (CV_32FC1, paper = 1); not part of the JSON.
+  /// Revealed image per light name (CV_32FC1, paper = 1), cropped to the part of the page with ink
+  /// or masks (padded by 16 px; the figures are computed on that crop); not part of the JSON.
   std::map<std::string, cv::Mat> revealed;
 };
 
