@@ -70,7 +70,9 @@ Result<std::string> with_phys(const std::vector<std::uint8_t>& png, int dpi) {
 Result<std::string> encode(const cv::Mat& bgr8, int dpi) {
   std::vector<std::uint8_t> png;
   try {
-    if (!cv::imencode(".png", bgr8, png, {cv::IMWRITE_PNG_COMPRESSION, 1}))
+    // Fast zlib level with run-length matching: prints are large flat areas of paper and ink,
+    // so this is both quicker and smaller than the default strategy.
+    if (!cv::imencode(".png", bgr8, png, {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE}))
       return fail("failed to encode png: opencv refused the image");
   } catch (const cv::Exception& e) {
     return fail(fmt::format("failed to encode png: {}", e.what()));
