@@ -51,7 +51,7 @@ print::Legend make_legend(const scene::Recipe& recipe, const scene::Camera& came
   legend.attribution = recipe.attribution;
   for (const scene::LayerRecipe& layer : recipe.layers) {
     const auto c = optics::process_components(layer.ink);
-    legend.entries.push_back({light_words(layer.ink), fmt::format("{} ({})", layer.name, optics::name(layer.ink)), c});
+    legend.entries.push_back({light_words(layer.ink), layer.name, c});  // the legend adds the ink name
   }
   legend.notes = recipe.warnings;
   if (recipe.view.projection == scene::Projection::orthographic) {
