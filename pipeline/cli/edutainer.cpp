@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include <malloc.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "pipeline/app/print2d.h"
@@ -132,7 +134,22 @@ int run_verify(const std::string& dir, const std::string& model, std::optional<d
 
 }  // namespace
 
+// Page-sized images are touched for the first time many times in a run, and with 4 KB pages the
+// page faults cost more than the rendering (perf: a fifth of the run in the fault handler).
+// glibc backs its heap with transparent huge pages when asked through its tunable, which must be
+// set before the process starts: so the first start sets it and runs itself again. A user's own
+// GLIBC_TUNABLES is left alone, and if the re-run fails the program just goes on.
+namespace {
+void run_again_with_huge_pages(char** argv) {
+  if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
+  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  ::execv("/proc/self/exe", argv);
+  ::unsetenv("GLIBC_TUNABLES");
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  run_again_with_huge_pages(argv);
   // Page-sized images (35 to 140 MB each) come and go many times in a print run. glibc serves
   // them with fresh mmaps and returns them on free, so every one pays its page faults again;
   // keeping freed memory in the heap for reuse makes the run several times faster.
