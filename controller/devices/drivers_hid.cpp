@@ -23,11 +23,7 @@ class HidDriverBase : public Driver {
   const std::string& name() const override { return spec_.name; }
   const Capabilities& capabilities() const override { return caps_; }
   Status open() override {
-    slot_.close();
-    auto opened = links_.open_hid(spec_.target, spec_.name);
-    if (!opened) return opened.error();
-    slot_.set(std::move(*opened));
-    return ok();
+    return slot_.reopen(links_.open_hid(spec_.target, spec_.name));
   }
   void close() override { slot_.close(); }
   bool is_open() const override { return slot_.is_open(); }

@@ -31,10 +31,7 @@ class ModbusMapDriver final : public Driver {
   const std::string& name() const override { return name_; }
   const Capabilities& capabilities() const override { return caps_; }
   Status open() override {
-    slot_.close();
-    auto opened = links_.open_modbus(endpoint_, name_);
-    if (!opened) return opened.error();
-    slot_.set(std::move(*opened));
+    if (Status opened = slot_.reopen(links_.open_modbus(endpoint_, name_)); !opened.ok()) return opened;
     if (map_.signature && opt_.modbus_check_signature) {
       // A wrong unit id or product answers, but not with this signature: say so at open.
       auto regs = slot_.link().read_input(map_.signature->address, map_.signature->register_count());
@@ -95,11 +92,7 @@ class LampModbusDriver final : public Driver {
   const std::string& name() const override { return name_; }
   const Capabilities& capabilities() const override { return caps_; }
   Status open() override {
-    slot_.close();
-    auto opened = links_.open_modbus(endpoint_, name_);
-    if (!opened) return opened.error();
-    slot_.set(std::move(*opened));
-    return ok();
+    return slot_.reopen(links_.open_modbus(endpoint_, name_));
   }
   void close() override { slot_.close(); }
   bool is_open() const override { return slot_.is_open(); }
@@ -138,11 +131,7 @@ class UdmxDriver final : public Driver {
   const std::string& name() const override { return name_; }
   const Capabilities& capabilities() const override { return caps_; }
   Status open() override {
-    slot_.close();
-    auto opened = links_.open_usb(target_, name_);
-    if (!opened) return opened.error();
-    slot_.set(std::move(*opened));
-    return ok();
+    return slot_.reopen(links_.open_usb(target_, name_));
   }
   void close() override { slot_.close(); }
   bool is_open() const override { return slot_.is_open(); }

@@ -55,6 +55,14 @@ class LinkSlot {
   [[nodiscard]] bool is_open() const { return opened_.link != nullptr && opened_.alive(); }
   void close() { opened_ = {}; }
   void set(Opened<Link> opened) { opened_ = std::move(opened); }
+  /// Drop the current link and keep the newly opened one, or pass on why it could not be opened
+  /// (every driver's open() is this, around its own LinkProvider call).
+  [[nodiscard]] Status reopen(Result<Opened<Link>> opened) {
+    close();
+    if (!opened) return opened.error();
+    set(std::move(opened).value());
+    return ok();
+  }
   [[nodiscard]] Link& link() { return *opened_.link; }
 
  private:
