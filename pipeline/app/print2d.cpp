@@ -73,8 +73,10 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   if (!layout) return layout.error().context("failed to lay out the page");
   // Context creation, shader compilation and the first page-sized buffers cost about a second;
   // they overlap with mesh loading instead of adding to it.
-  if (recipe.render.backend == render::RenderOptions::Backend::gl)
-    render::warm_up_gl_async(layout->image_area_px.width, layout->image_area_px.height, recipe.render.supersample);
+  const render::GlWarmUp warm_up =  // waits on every return path, the early errors too
+      recipe.render.backend == render::RenderOptions::Backend::gl
+          ? render::warm_up_gl_async(layout->image_area_px.width, layout->image_area_px.height, recipe.render.supersample)
+          : render::GlWarmUp{};
 
   auto layers = load_layers(recipe, progress);
   if (!layers) return layers.error();

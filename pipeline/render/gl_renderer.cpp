@@ -368,6 +368,12 @@ void warm_up_gl_async(int width, int height, int supersample) {
   });
 }
 
+void wait_for_gl_warm_up() {
+  // Only the thread that started the warm-up reads or replaces g_warm_up; the worker takes
+  // g_mutex, so waiting must not hold it.
+  if (g_warm_up.valid()) g_warm_up.wait();
+}
+
 Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry>& layers, const scene::Camera& camera,
                                                  const RenderOptions& options) {
   const std::lock_guard<std::mutex> lock(g_mutex);

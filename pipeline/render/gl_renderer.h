@@ -24,4 +24,7 @@ namespace ae::render::detail {
 /// render_layers.h).
 void warm_up_gl_async(int width, int height, int supersample);
 
+/// Block until a warm-up started by warm_up_gl_async has finished (at once when none runs).
+void wait_for_gl_warm_up();
+
 }  // namespace ae::render::detail

@@ -45,13 +45,22 @@ bool have_gl_backend() {
 #endif
 }
 
-void warm_up_gl_async(int width, int height, int supersample) {
+GlWarmUp warm_up_gl_async(int width, int height, int supersample) {
 #ifdef AE_HAVE_OSMESA
   detail::warm_up_gl_async(width, height, supersample);
 #else
   (void)width, (void)height, (void)supersample;
 #endif
+  return {};
 }
+
+void GlWarmUp::wait() {
+#ifdef AE_HAVE_OSMESA
+  detail::wait_for_gl_warm_up();
+#endif
+}
+
+GlWarmUp::~GlWarmUp() { wait(); }
 
 Result<std::vector<LayerImage>> render_layers(const std::vector<std::vector<const mesh::TriMesh*>>& layers,
                                               const scene::Camera& camera, const RenderOptions& options) {

@@ -76,7 +76,19 @@ struct LayerImage {
 /// costs ~0.3 s here), so this overlaps with work such as mesh loading. The next render_layers call
 /// waits for it. Returns at once; a no-op without OSMesa or when already done. Errors are not
 /// reported here: render_layers reports them.
+/// Keep the returned guard for as long as the work it overlaps: its destructor waits for the
+/// warm-up, because a process that exits while the thread is inside Mesa has Mesa's exit handlers
+/// tear llvmpipe down under it (seen as crashes and hangs when loading failed early).
 /// @param[in] width, height, supersample  the RenderOptions the print will use (0 = unknown)
-void warm_up_gl_async(int width = 0, int height = 0, int supersample = 2);
+class GlWarmUp {
+ public:
+  GlWarmUp() = default;
+  GlWarmUp(const GlWarmUp&) = delete;
+  GlWarmUp& operator=(const GlWarmUp&) = delete;
+  ~GlWarmUp();
+  /// Block until the background work is done (also safe when none was started).
+  void wait();
+};
+[[nodiscard]] GlWarmUp warm_up_gl_async(int width = 0, int height = 0, int supersample = 2);
 
 }  // namespace ae::render

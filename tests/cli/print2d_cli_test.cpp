@@ -89,7 +89,7 @@ TEST_F(Print2dCli, VerifyFailsAndNamesTheLayerWhenAMaskDoesNotMatch) {
   fs::rename(out / "mask-vessels.png", out / "mask-bones.png");
   fs::rename(tmp / "swap.png", out / "mask-vessels.png");
   const auto verify = run_command(edutainer() + " verify " + quote(out.string()));
-  EXPECT_NE(verify.exit_code, 0) << verify.output;
+  EXPECT_GT(verify.exit_code, 0) << verify.output;
   EXPECT_THAT(verify.output, HasSubstr("bones"));
 }
 
@@ -122,7 +122,7 @@ TEST_P(Print2dBadInput, ClearErrorNamingTheFileAndNothingLeftBehind) {
   const fs::path out = tmp / "out";
   const auto run = run_command(edutainer() + " print2d -q --layer skin:magenta:" + (tmp / "outer.obj").string() +
                                " --layer bad:cyan:" + file.string() + " --dpi 72 --out " + quote(out.string()));
-  EXPECT_NE(run.exit_code, 0) << run.output;
+  EXPECT_GT(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr(bad.file_name));
   EXPECT_THAT(run.output, HasSubstr(bad.expected_message));
   EXPECT_TRUE(folder_is_empty_or_missing(out)) << "outputs left behind";
@@ -148,7 +148,7 @@ TEST_F(Print2dCli, MissingFileIsNamed) {
   const fs::path out = tmp / "out";
   const auto run = run_command(edutainer() + " print2d -q --layer bones:cyan:" + (tmp / "nowhere.vtk").string() +
                                " --out " + quote(out.string()));
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_GT(run.exit_code, 0);
   EXPECT_THAT(run.output, HasSubstr("nowhere.vtk"));
   EXPECT_TRUE(folder_is_empty_or_missing(out));
 }
@@ -156,14 +156,14 @@ TEST_F(Print2dCli, MissingFileIsNamed) {
 TEST_F(Print2dCli, UnknownInkIsNamed) {
   const auto run = run_command(edutainer() + " print2d -q --layer bones:black:" + (tmp / "inner.obj").string() +
                                " --out " + quote((tmp / "out").string()));
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_GT(run.exit_code, 0);
   EXPECT_THAT(run.output, HasSubstr("unknown ink \"black\""));
   EXPECT_TRUE(folder_is_empty_or_missing(tmp / "out"));
 }
 
 TEST_F(Print2dCli, EmptyLayerIsNamed) {
   const auto run = run_command(edutainer() + " print2d -q --layer bones:cyan: --out " + quote((tmp / "out").string()));
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_GT(run.exit_code, 0);
   EXPECT_THAT(run.output, HasSubstr("layer \"bones\" is empty"));
 }
 
@@ -171,7 +171,7 @@ TEST_F(Print2dCli, RecipeTypoIsNamedWithItsLine) {
   const fs::path recipe = tmp / "typo.toml";
   std::ofstream(recipe) << "[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"inner.obj\"]\n\n[page]\ndpii = 300\n";
   const auto run = run_command(edutainer() + " print2d " + quote(recipe.string()) + " --out " + quote((tmp / "out").string()));
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_GT(run.exit_code, 0);
   EXPECT_THAT(run.output, HasSubstr("typo.toml:7:1"));
   EXPECT_THAT(run.output, HasSubstr("did you mean \"dpi\""));
   EXPECT_TRUE(folder_is_empty_or_missing(tmp / "out"));
@@ -184,7 +184,7 @@ TEST_F(Print2dCli, AFailedRunKeepsThePreviousOutputs) {
   std::ofstream(tmp / "broken.obj") << "v 0 0 0\nf 1 2 3\n";
   const auto run = run_command(edutainer() + " print2d -q --layer b:cyan:" + (tmp / "broken.obj").string() +
                                " --dpi 72 --out " + quote(out.string()));
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_GT(run.exit_code, 0);
   EXPECT_EQ(fs::last_write_time(out / "print.pdf"), before);
   EXPECT_TRUE(fs::exists(out / "mask-bones.png"));
 }

@@ -11,7 +11,7 @@
 namespace ae::test {
 
 struct CommandResult {
-  int exit_code = -1;
+  int exit_code = -1;  // -1 when killed by a signal: so a test expecting failure checks for > 0
   std::string output;  // stdout and stderr together
 };
 

@@ -115,7 +115,9 @@ int main(int argc, char** argv) {
 
   // As the print command can: create the GL context while the meshes load.
   const auto t_start = Clock::now();
-  if (async_warm_up) ae::render::warm_up_gl_async(options.width, options.height, options.supersample);
+  const ae::render::GlWarmUp warm_up = async_warm_up
+                                           ? ae::render::warm_up_gl_async(options.width, options.height, options.supersample)
+                                           : ae::render::GlWarmUp{};
   const auto t_load = Clock::now();
   std::vector<std::vector<ae::mesh::TriMesh>> meshes;
   std::size_t triangles = 0;
