@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/app/report.h"
+#include "pipeline/print/read_png.h"
 #include "pipeline/render/composite.h"
 
 namespace ae::app {
@@ -24,30 +24,22 @@ Result<nlohmann::json> read_report(const std::filesystem::path& file) {
   return report;
 }
 
-Result<cv::Mat> read_image(const std::filesystem::path& file, int flags) {
-  cv::Mat image = cv::imread(file.string(), flags);
-  if (image.empty()) return fail(fmt::format("failed to read image \"{}\"", file.string()));
-  return image;
-}
-
 }  // namespace
 
 Result<VerifyOutcome> verify_print_dir(const std::filesystem::path& dir, const VerifyOverrides& overrides) {
   auto report = read_report(dir / "report.json");
   if (!report) return report.error();
 
-  auto print_bgr = read_image(dir / "print.png", cv::IMREAD_COLOR);
-  if (!print_bgr) return print_bgr.error();
-  cv::Mat print_rgb;
-  cv::cvtColor(*print_bgr, print_rgb, cv::COLOR_BGR2RGB);
-  const cv::Mat cmy = render::rgb8_to_cmy(print_rgb);
+  auto print_rgb = print::read_png(dir / "print.png", print::PngPixels::rgb);
+  if (!print_rgb) return print_rgb.error();
+  const cv::Mat cmy = render::rgb8_to_cmy(*print_rgb);
 
   std::vector<optics::LayerSpec> layers;
   for (const auto& entry : (*report)["layers"]) {
     const std::string name = entry.value("name", "");
     const auto ink = optics::parse_ink(entry.value("ink", ""));
     if (name.empty() || !ink) return fail(fmt::format("failed to read \"{}\": a layer without a valid name and ink", (dir / "report.json").string()));
-    auto mask = read_image(dir / entry.value("mask", "mask-" + name + ".png"), cv::IMREAD_GRAYSCALE);
+    auto mask = print::read_png(dir / entry.value("mask", "mask-" + name + ".png"), print::PngPixels::gray);
     if (!mask) return mask.error().context(fmt::format("failed to verify layer \"{}\"", name));
     if (mask->size() != cmy.size())
       return fail(fmt::format("mask of layer \"{}\" is {}x{} but print.png is {}x{}", name, mask->cols, mask->rows, cmy.cols, cmy.rows));

@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# Print output: page layout, legend, DeviceCMYK PDF (libharu), PNG previews, atomic output sets.
+# Print output: page layout, legend, DeviceCMYK PDF (libharu), PNG previews and masks (libpng), atomic output sets.
 ae_add_module(print
   SOURCES
     hpdf_doc.cpp
     legend.cpp
     output_set.cpp
     page.cpp
+    read_png.cpp
     winansi.cpp
     write_cmyk_pdf.cpp
     write_png.cpp
-  DEPS hpdf::hpdf opencv::opencv ZLIB::ZLIB fmt::fmt ae::firmware_iface)
+  DEPS hpdf::hpdf opencv::opencv PNG::PNG ZLIB::ZLIB fmt::fmt ae::firmware_iface)

@@ -1,84 +1,104 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// OpenCV's PNG encoder (libpng with adaptive filters) makes the pixels; it cannot store a
-// resolution, so a pHYs chunk is spliced in after IHDR. That is 9 bytes plus a CRC from zlib and
-// avoids a second PNG code path or a direct libpng dependency.
+// PNG encoding through libpng, which stores the resolution (pHYs) itself. Rows are converted
+// from float one at a time, so no page-sized 8-bit copy is made.
 #include "pipeline/print/write_png.h"
 
-#include <array>
+#include <png.h>
+#include <zlib.h>
+
 #include <cmath>
+#include <csetjmp>
 #include <cstdint>
-#include <span>
-#include <vector>
+#include <cstring>
+#include <new>
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <zlib.h>
 
-#include "firmware_iface/core/bytes.h"
 #include "pipeline/print/output_set.h"
 
 namespace ae::print {
 
 namespace {
 
-constexpr std::array<std::uint8_t, 8> kPngSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+// libpng reports errors through a callback that must not return; the message is kept here and
+// the callback jumps back to encode_rows' setjmp.
+struct PngError {
+  char message[200] = "unknown libpng error";
+};
 
-// One PNG chunk: length, type, data, CRC-32 over type and data (PNG spec §5.3).
-void append_chunk(ByteWriter& out, const char (&type)[5], std::span<const std::uint8_t> data) {
-  ByteWriter body;
-  for (int i = 0; i < 4; ++i) body.u8(static_cast<std::uint8_t>(type[i]));
-  body.bytes(data);
-  const auto crc = ::crc32(0L, body.view().data(), static_cast<uInt>(body.size()));
-  out.u32be(static_cast<std::uint32_t>(data.size())).bytes(body.view()).u32be(static_cast<std::uint32_t>(crc));
+[[noreturn]] void on_png_error(png_structp png, png_const_charp message) {
+  auto* error = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(error->message, sizeof error->message, "%s", message);
+  png_longjmp(png, 1);
 }
 
-// Rewrite the chunk list with our pHYs right after IHDR (any pHYs already there is dropped).
-Result<std::string> with_phys(const std::vector<std::uint8_t>& png, int dpi) {
-  ByteReader in{png};
-  for (std::uint8_t expected : kPngSignature) {
-    auto b = in.u8();
-    if (!b.ok() || *b != expected) return fail("failed to add the resolution: the encoder did not return a png");
-  }
-  ByteWriter out;
-  out.bytes(kPngSignature);
-  bool seen_ihdr = false;
-  while (in.remaining() > 0) {
-    const std::size_t start = in.offset();
-    auto length = in.u32be();
-    if (!length.ok()) return length.error().context("failed to add the resolution: bad chunk");
-    auto rest = in.skip(std::size_t{4} + *length + 4);  // type, data, crc
-    if (!rest.ok()) return rest.error().context("failed to add the resolution: bad chunk");
-    const auto chunk = std::span<const std::uint8_t>(png).subspan(start, in.offset() - start);
-    const std::string type(chunk.begin() + 4, chunk.begin() + 8);
-    if (type == "pHYs") continue;
-    out.bytes(chunk);
-    if (type == "IHDR" && !seen_ihdr) {
-      seen_ihdr = true;
-      const auto ppm = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
-      ByteWriter phys;
-      phys.u32be(ppm).u32be(ppm).u8(1);  // x, y pixels per unit; unit 1 = metre
-      append_chunk(out, "pHYs", phys.view());
-    }
-  }
-  if (!seen_ihdr) return fail("failed to add the resolution: no IHDR chunk");
-  const auto bytes = out.view();
-  return std::string(bytes.begin(), bytes.end());
-}
+void on_png_warning(png_structp, png_const_charp) {}  // nothing libpng warns about here matters to a print
 
-Result<std::string> encode(const cv::Mat& bgr8, int dpi) {
-  std::vector<std::uint8_t> png;
+void append_to_string(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
   try {
-    // Fast zlib level with run-length matching: prints are large flat areas of paper and ink,
-    // so this is both quicker and smaller than the default strategy.
-    if (!cv::imencode(".png", bgr8, png, {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE}))
-      return fail("failed to encode png: opencv refused the image");
-  } catch (const cv::Exception& e) {
-    return fail(fmt::format("failed to encode png: {}", e.what()));
+    out->append(reinterpret_cast<const char*>(data), length);
+  } catch (const std::bad_alloc&) {
+    png_error(png, "out of memory");  // an exception must not unwind through libpng's C frames
   }
-  if (dpi == 0) return std::string(png.begin(), png.end());
-  return with_phys(png, dpi);
+}
+
+void flush_nothing(png_structp) {}
+
+// One row of `image` as 8-bit samples in `row8` (1 x width, 8-bit, same channels): 8-bit rows as
+// they are, float rows scaled by 255, rounded and clamped; NaN becomes 0 (the conversion's
+// saturating rounding maps it there on every platform OpenCV supports; a test holds it).
+void convert_row(const cv::Mat& image, int y, cv::Mat& row8) {
+  if (image.depth() == CV_8U) image.row(y).copyTo(row8);
+  else image.row(y).convertTo(row8, CV_8U, 255.0);
+}
+
+// `image` is CV_8UC1, CV_8UC3, CV_32FC1 or CV_32FC3 (R, G, B order), checked by the caller.
+Status encode_rows(const cv::Mat& image, int dpi, std::string& out) {
+  PngError error;
+  cv::Mat row8(1, image.cols, CV_MAKETYPE(CV_8U, image.channels()));  // made before setjmp: see below
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
+  if (png == nullptr) return fail("failed to encode png: libpng could not start");
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return fail("failed to encode png: libpng could not start");
+  }
+  // No object with a destructor may be created between here and the last png_ call: a longjmp
+  // back here would skip it.
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return fail(fmt::format("failed to encode png: {}", error.message));
+  }
+  png_set_write_fn(png, &out, append_to_string, flush_nothing);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols), static_cast<png_uint_32>(image.rows), 8,
+               image.channels() == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (dpi > 0) {
+    const auto ppm = static_cast<png_uint_32>(std::lround(dpi / 0.0254));  // pixels per metre
+    png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
+  }
+  // Prints are large flat areas of paper and ink: the fast zlib level with run-length matching
+  // after the "up" filter is both quicker and smaller than the defaults here.
+  png_set_compression_level(png, 1);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_write_info(png, info);
+  for (int y = 0; y < image.rows; ++y) {
+    convert_row(image, y, row8);
+    png_write_row(png, row8.ptr());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return ok();
+}
+
+Result<std::string> encode(const cv::Mat& image, int dpi) {
+  std::string out;
+  out.reserve(image.total() / 16 + 1024);
+  if (Status s = encode_rows(image, dpi, out); !s) return s.error();
+  return out;
 }
 
 Status check_image(const cv::Mat& image, int dpi) {
@@ -93,24 +113,14 @@ Result<std::string> encode_png_rgb(const cv::Mat& rgb, int dpi) {
   AE_TRY(check_image(rgb, dpi), "failed to encode rgb png");
   if (rgb.type() != CV_32FC3)
     return fail(fmt::format("failed to encode rgb png: expected a CV_32FC3 image, got type {}", rgb.type()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::patchNaNs(bgr, 0.0);
-  cv::Mat bgr8;
-  bgr.convertTo(bgr8, CV_8U, 255.0);  // saturating, rounds to nearest
-  return encode(bgr8, dpi);
+  return encode(rgb, dpi);
 }
 
 Result<std::string> encode_png_gray(const cv::Mat& gray, int dpi) {
   AE_TRY(check_image(gray, dpi), "failed to encode grey png");
-  if (gray.type() == CV_8UC1) return encode(gray, dpi);
-  if (gray.type() != CV_32FC1)
+  if (gray.type() != CV_8UC1 && gray.type() != CV_32FC1)
     return fail(fmt::format("failed to encode grey png: expected CV_8UC1 or CV_32FC1, got type {}", gray.type()));
-  cv::Mat g = gray.clone();
-  cv::patchNaNs(g, 0.0);
-  cv::Mat g8;
-  g.convertTo(g8, CV_8U, 255.0);
-  return encode(g8, dpi);
+  return encode(gray, dpi);
 }
 
 Status write_png_rgb(const std::filesystem::path& file, const cv::Mat& rgb, int dpi) {

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// PNG output: channel order, rounding, the pHYs resolution chunk, grey masks, errors.
+// PNG output and input: channel order, rounding, the pHYs resolution chunk, grey masks, errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include <zlib.h>
 
 #include "pdf_inspect.h"
+#include "pipeline/print/read_png.h"
 #include "pipeline/print/write_png.h"
 #include "tests/support/shared_data.h"
 
@@ -58,6 +60,7 @@ TEST(PrintPng, RgbRoundTripsInRgbOrder) {
   rgb.at<cv::Vec3f>(0, 1) = {0, 0.5F, 0};      // half green: 127.5 rounds to 128
   rgb.at<cv::Vec3f>(0, 2) = {0, 0, 1};         // blue
   rgb.at<cv::Vec3f>(1, 0) = {1.5F, -1, 0.2F};  // clamped; 0.2 * 255 = 51
+  rgb.at<cv::Vec3f>(1, 1) = {std::nanf(""), 1, std::nanf("")};  // NaN becomes 0
   auto png = encode_png_rgb(rgb, 300);
   ASSERT_TRUE(png.ok()) << png.error().message();
   const cv::Mat bgr = decode(*png, cv::IMREAD_UNCHANGED);
@@ -66,6 +69,49 @@ TEST(PrintPng, RgbRoundTripsInRgbOrder) {
   EXPECT_EQ(bgr.at<cv::Vec3b>(0, 1), cv::Vec3b(0, 128, 0));
   EXPECT_EQ(bgr.at<cv::Vec3b>(0, 2), cv::Vec3b(255, 0, 0));
   EXPECT_EQ(bgr.at<cv::Vec3b>(1, 0), cv::Vec3b(51, 0, 255));
+  EXPECT_EQ(bgr.at<cv::Vec3b>(1, 1), cv::Vec3b(0, 255, 0));
+}
+
+TEST(PrintPng, ReadsBackWhatItWrote) {
+  ae::test::TempDir dir;
+  cv::Mat rgb(37, 53, CV_32FC3);
+  cv::randu(rgb, 0.0, 1.0);
+  ASSERT_TRUE(write_png_rgb(dir / "rgb.png", rgb, 300).ok());
+  auto back = read_png(dir / "rgb.png", PngPixels::rgb);
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  ASSERT_EQ(back->type(), CV_8UC3);
+  cv::Mat expected;
+  rgb.convertTo(expected, CV_8U, 255.0);
+  EXPECT_EQ(cv::norm(*back, expected, cv::NORM_INF), 0);  // R, G, B order, as written
+
+  cv::Mat mask(19, 23, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(3, 4, 10, 7)).setTo(255);
+  ASSERT_TRUE(write_png_gray(dir / "mask.png", mask, 300).ok());
+  auto grey = read_png(dir / "mask.png", PngPixels::gray);
+  ASSERT_TRUE(grey.ok()) << grey.error().message();
+  ASSERT_EQ(grey->type(), CV_8UC1);
+  EXPECT_EQ(cv::norm(*grey, mask, cv::NORM_INF), 0);
+}
+
+TEST(PrintPng, ReadErrorsNameTheFile) {
+  ae::test::TempDir dir;
+  auto missing = read_png(dir / "absent.png", PngPixels::gray);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message().find("absent.png"), std::string::npos);
+
+  std::ofstream(dir / "garbage.png", std::ios::binary) << "not a png at all";
+  auto garbage = read_png(dir / "garbage.png", PngPixels::rgb);
+  ASSERT_FALSE(garbage.ok());
+  EXPECT_NE(garbage.error().message().find("garbage.png"), std::string::npos);
+
+  cv::Mat rgb(64, 64, CV_32FC3);
+  cv::randu(rgb, 0.0, 1.0);
+  auto png = encode_png_rgb(rgb, 0);
+  ASSERT_TRUE(png.ok());
+  std::ofstream(dir / "cut.png", std::ios::binary) << png->substr(0, png->size() / 2);
+  auto cut = read_png(dir / "cut.png", PngPixels::rgb);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().message().find("cut.png"), std::string::npos);
 }
 
 TEST(PrintPng, StoresTheDpiInPhys) {
