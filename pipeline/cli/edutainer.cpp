@@ -4,9 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <malloc.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -14,6 +11,7 @@
 #include "pipeline/app/print2d.h"
 #include "pipeline/app/progress.h"
 #include "pipeline/app/verify_dir.h"
+#include "pipeline/cli/page_image_heap.h"
 #include "pipeline/scene/recipe.h"
 
 namespace {
@@ -134,28 +132,8 @@ int run_verify(const std::string& dir, const std::string& model, std::optional<d
 
 }  // namespace
 
-// Page-sized images are touched for the first time many times in a run, and with 4 KB pages the
-// page faults cost more than the rendering (perf: a fifth of the run in the fault handler).
-// glibc backs its heap with transparent huge pages when asked through its tunable, which must be
-// set before the process starts: so the first start sets it and runs itself again. A user's own
-// GLIBC_TUNABLES is left alone, and if the re-run fails the program just goes on.
-namespace {
-void run_again_with_huge_pages(char** argv) {
-  if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
-  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
-  ::execv("/proc/self/exe", argv);
-  ::unsetenv("GLIBC_TUNABLES");
-}
-}  // namespace
-
 int main(int argc, char** argv) {
-  run_again_with_huge_pages(argv);
-  // Page-sized images (35 to 140 MB each) come and go many times in a print run. glibc serves
-  // them with fresh mmaps and returns them on free, so every one pays its page faults again;
-  // keeping freed memory in the heap for reuse makes the run several times faster.
-  ::mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  ::mallopt(M_ARENA_MAX, 1);  // other threads too: their arenas would map large blocks afresh
+  cli::prepare_heap_for_page_images();
 
   CLI::App cli{"Anatomical Edutainer: anatomical meshes to prints that reveal their structures under coloured light"};
   cli.require_subcommand(1);

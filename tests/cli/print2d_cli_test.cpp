@@ -142,7 +142,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"GarbageObj", "garbage.obj", binary_garbage(), "garbage.obj"},
         BadInput{"NanCoordinates", "nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n", "nan.obj"},
         BadInput{"EmptyMesh", "empty.stl", "solid empty\nendsolid empty\n", "empty.stl"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST_F(Print2dCli, MissingFileIsNamed) {
   const fs::path out = tmp / "out";
