@@ -138,17 +138,21 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   tasks.emplace_back([&, path = stage("print.pdf")] {
     return print::write_cmyk_pdf(path, cmy, *layout, recipe.page, legend).context("failed to write print.pdf");
   });
+  // PNGs are made row by row from the page's ink amounts: no page-sized RGB copies.
   tasks.emplace_back([&, path = stage("print.png")] {
-    return print::write_png_rgb(path, render::cmy_to_rgb(cmy), recipe.page.dpi).context("failed to write print.png");
+    return print::write_png_rows(path, cmy.cols, cmy.rows, 3, recipe.page.dpi, [&](int y, std::uint8_t* row) {
+             render::cmy_row_to_rgb8(cmy.ptr<cv::Vec3f>(y), cmy.cols, row);
+           }).context("failed to write print.png");
   });
   for (const auto& [primary, light_name] : kPreviewLights) {
     const std::string name = fmt::format("preview-{}.png", primary);
     tasks.emplace_back([&, name, light_name = std::string(light_name), path = stage(name)]() -> Status {
       auto light = optics::light_by_name(light_name);
       if (!light) return light.error();
-      auto preview = optics::preview_rgb(cmy, *light, optics::InkModelKind::measured);
-      if (!preview) return preview.error().context("failed to make " + name);
-      return print::write_png_rgb(path, *preview, recipe.page.dpi).context("failed to write " + name);
+      const optics::PreviewPainter painter(*light, optics::InkModelKind::measured);  // cmy was checked by verify_all
+      return print::write_png_rows(path, cmy.cols, cmy.rows, 3, recipe.page.dpi, [&](int y, std::uint8_t* row) {
+               painter.paint_row(cmy.ptr<cv::Vec3f>(y), cmy.cols, row);
+             }).context("failed to write " + name);
     });
   }
   for (std::size_t i = 0; i < masks.size(); ++i) {

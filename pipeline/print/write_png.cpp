@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <new>
+#include <vector>
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
@@ -46,18 +47,10 @@ void append_to_string(png_structp png, png_bytep data, png_size_t length) {
 
 void flush_nothing(png_structp) {}
 
-// One row of `image` as 8-bit samples in `row8` (1 x width, 8-bit, same channels): 8-bit rows as
-// they are, float rows scaled by 255, rounded and clamped; NaN becomes 0 (the conversion's
-// saturating rounding maps it there on every platform OpenCV supports; a test holds it).
-void convert_row(const cv::Mat& image, int y, cv::Mat& row8) {
-  if (image.depth() == CV_8U) image.row(y).copyTo(row8);
-  else image.row(y).convertTo(row8, CV_8U, 255.0);
-}
-
-// `image` is CV_8UC1, CV_8UC3, CV_32FC1 or CV_32FC3 (R, G, B order), checked by the caller.
-Status encode_rows(const cv::Mat& image, int dpi, std::string& out) {
+// Rows come from `row` into a buffer made before setjmp (see below). `out` receives the file.
+Status encode_rows(int width, int height, int channels, int dpi, const PngRowSource& row, std::string& out) {
   PngError error;
-  cv::Mat row8(1, image.cols, CV_MAKETYPE(CV_8U, image.channels()));  // made before setjmp: see below
+  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(width) * static_cast<std::size_t>(channels));
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
   if (png == nullptr) return fail("failed to encode png: libpng could not start");
   png_infop info = png_create_info_struct(png);
@@ -65,15 +58,15 @@ Status encode_rows(const cv::Mat& image, int dpi, std::string& out) {
     png_destroy_write_struct(&png, nullptr);
     return fail("failed to encode png: libpng could not start");
   }
-  // No object with a destructor may be created between here and the last png_ call: a longjmp
-  // back here would skip it.
+  // No object with a destructor may be alive in a libpng call between here and the end: a
+  // longjmp back here would skip its destructor.
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     return fail(fmt::format("failed to encode png: {}", error.message));
   }
   png_set_write_fn(png, &out, append_to_string, flush_nothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols), static_cast<png_uint_32>(image.rows), 8,
-               image.channels() == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (dpi > 0) {
     const auto ppm = static_cast<png_uint_32>(std::lround(dpi / 0.0254));  // pixels per metre
@@ -85,19 +78,26 @@ Status encode_rows(const cv::Mat& image, int dpi, std::string& out) {
   png_set_compression_strategy(png, Z_RLE);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
-  for (int y = 0; y < image.rows; ++y) {
-    convert_row(image, y, row8);
-    png_write_row(png, row8.ptr());
+  for (int y = 0; y < height; ++y) {
+    row(y, buffer.data());
+    png_write_row(png, buffer.data());
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return ok();
 }
 
+// 8-bit rows as they are; float rows scaled by 255, rounded and clamped, NaN to 0 (the
+// conversion's saturating rounding maps it there on every platform OpenCV supports; a test holds it).
 Result<std::string> encode(const cv::Mat& image, int dpi) {
   std::string out;
   out.reserve(image.total() / 16 + 1024);
-  if (Status s = encode_rows(image, dpi, out); !s) return s.error();
+  const PngRowSource row = [&image](int y, std::uint8_t* dst) {
+    cv::Mat row8(1, image.cols, CV_MAKETYPE(CV_8U, image.channels()), dst);
+    if (image.depth() == CV_8U) image.row(y).copyTo(row8);
+    else image.row(y).convertTo(row8, CV_8U, 255.0);
+  };
+  if (Status s = encode_rows(image.cols, image.rows, image.channels(), dpi, row, out); !s) return s.error();
   return out;
 }
 
@@ -121,6 +121,23 @@ Result<std::string> encode_png_gray(const cv::Mat& gray, int dpi) {
   if (gray.type() != CV_8UC1 && gray.type() != CV_32FC1)
     return fail(fmt::format("failed to encode grey png: expected CV_8UC1 or CV_32FC1, got type {}", gray.type()));
   return encode(gray, dpi);
+}
+
+Result<std::string> encode_png_rows(int width, int height, int channels, int dpi, const PngRowSource& row) {
+  if (width <= 0 || height <= 0) return fail(fmt::format("failed to encode png: {} x {} pixels", width, height));
+  if (channels != 1 && channels != 3) return fail(fmt::format("failed to encode png: {} channels (1 or 3)", channels));
+  if (dpi < 0) return fail(fmt::format("failed to encode png: dpi {} is negative", dpi));
+  std::string out;
+  out.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) / 16 + 1024);
+  if (Status s = encode_rows(width, height, channels, dpi, row, out); !s) return s.error();
+  return out;
+}
+
+Status write_png_rows(const std::filesystem::path& file, int width, int height, int channels, int dpi,
+                      const PngRowSource& row) {
+  auto png = encode_png_rows(width, height, channels, dpi, row);
+  if (!png.ok()) return png.error().context("failed to write " + file.string());
+  return write_file_atomically(file, *png);
 }
 
 Status write_png_rgb(const std::filesystem::path& file, const cv::Mat& rgb, int dpi) {

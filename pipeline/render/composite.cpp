@@ -52,6 +52,11 @@ cv::Mat cmy_to_rgb(const cv::Mat& cmy) {
   return rgb;
 }
 
+void cmy_row_to_rgb8(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8) {
+  for (int x = 0; x < count; ++x, rgb8 += 3)
+    for (int i = 0; i < 3; ++i) rgb8[i] = cv::saturate_cast<std::uint8_t>((1.0F - cmy[x][i]) * 255.0F);
+}
+
 cv::Mat rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order) {
   const cv::Mat& rgb = rgb8_in_rgb_order;
   if (rgb.type() != CV_8UC3) return {};

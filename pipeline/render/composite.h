@@ -8,6 +8,8 @@
 // so with R,G,B = 1 − C,M,Y the light image is the product of the layers' filters, in float.
 #pragma once
 
+#include <cstdint>
+
 #include <opencv2/core.hpp>
 
 #include <vector>
@@ -29,6 +31,11 @@ struct InkedCoverage {
 /// @param[in] cmy  CV_32FC3 (C, M, Y) in [0, 1]
 /// @return CV_32FC3 (R, G, B) = 1 − (C, M, Y); empty for another type
 [[nodiscard]] cv::Mat cmy_to_rgb(const cv::Mat& cmy);
+
+/// One row of cmy_to_rgb as 8-bit R, G, B (× 255, rounded, clamped), for streamed PNG output.
+/// @param[in]  cmy    `count` pixels of (C, M, Y)
+/// @param[out] rgb8   3 × count bytes
+void cmy_row_to_rgb8(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8);
 
 /// For the verifier that reads print.png back (convert OpenCV's BGR to RGB before calling).
 /// @param[in] rgb8_in_rgb_order  CV_8UC3 (R, G, B)

@@ -102,45 +102,58 @@ Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind
   return out;
 }
 
+PreviewPainter::PreviewPainter(const Light& light, InkModelKind kind, const ModelOptions& options)
+    : white_(light.reveals == "white"),
+      ideal_(kind == InkModelKind::ideal),
+      n_(kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0),
+      primaries_(model_primaries(light, kind)),
+      tint_(light.tint) {
+  if (white_ && !ideal_) blocks_ = block_primaries();
+  paper_ = pixel(0.0, 0.0, 0.0);
+}
+
+cv::Vec3f PreviewPainter::pixel(double c, double m, double y) const {
+  const auto& encode = srgb_table();
+  std::array<double, 3> rgb{};
+  if (white_ && ideal_) {
+    rgb = {1.0 - c, 1.0 - m, 1.0 - y};
+  } else if (white_) {
+    for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks_[i], c, m, y, n_);
+  } else {
+    const double l = neugebauer_mix(primaries_, c, m, y, n_);
+    for (std::size_t i = 0; i < 3; ++i) rgb[i] = l * tint_[i];
+  }
+  cv::Vec3f out;
+  for (std::size_t i = 0; i < 3; ++i) out[static_cast<int>(i)] = encode_srgb_fast(encode, rgb[i]);
+  return out;
+}
+
+void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, cv::Vec3f* rgb) const {
+  for (int i = 0; i < count; ++i)
+    rgb[i] = cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F  // bare paper: most of a page
+                 ? paper_
+                 : pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
+}
+
+void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8) const {
+  const auto to8 = [](float v) { return cv::saturate_cast<std::uint8_t>(v * 255.0F); };  // as convertTo rounds
+  const std::array<std::uint8_t, 3> paper8 = {to8(paper_[0]), to8(paper_[1]), to8(paper_[2])};
+  for (int i = 0; i < count; ++i, rgb8 += 3) {
+    if (cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F) {
+      rgb8[0] = paper8[0], rgb8[1] = paper8[1], rgb8[2] = paper8[2];
+      continue;
+    }
+    const cv::Vec3f v = pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
+    rgb8[0] = to8(v[0]), rgb8[1] = to8(v[1]), rgb8[2] = to8(v[2]);
+  }
+}
+
 Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
   if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to preview under {}", light.name));
   cv::Mat out(cmy.size(), CV_32FC3);
-  const bool white = light.reveals == "white";
-  const auto blocks = white && kind == InkModelKind::measured ? block_primaries() : std::array<Primaries, 3>{};
-  const Primaries primaries = model_primaries(light, kind);
-  const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
-  const auto& encode = srgb_table();
-  cv::Vec3f paper;
-  {
-    std::array<double, 3> rgb{};
-    if (white && kind == InkModelKind::ideal) rgb = {1.0, 1.0, 1.0};
-    else if (white) for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks[i], 0, 0, 0, n);
-    else for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(primaries, 0, 0, 0, n) * light.tint[i];
-    for (std::size_t i = 0; i < 3; ++i) paper[static_cast<int>(i)] = encode_srgb_fast(encode, rgb[i]);
-  }
+  const PreviewPainter painter(light, kind, options);
   cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
-    for (int r = rows.start; r < rows.end; ++r) {
-      const auto* in = cmy.ptr<cv::Vec3f>(r);
-      auto* dst = out.ptr<cv::Vec3f>(r);
-      for (int col = 0; col < cmy.cols; ++col) {
-        if (in[col][0] <= 0.0F && in[col][1] <= 0.0F && in[col][2] <= 0.0F) {
-          dst[col] = paper;
-          continue;
-        }
-        const double c = clamp01(in[col][0]), m = clamp01(in[col][1]), y = clamp01(in[col][2]);
-        std::array<double, 3> rgb{};
-        if (white && kind == InkModelKind::ideal) {
-          rgb = {1.0 - c, 1.0 - m, 1.0 - y};
-        } else if (white) {
-          for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks[i], c, m, y, n);
-        } else {
-          const double l = neugebauer_mix(primaries, c, m, y, n);
-          for (std::size_t i = 0; i < 3; ++i) rgb[i] = l * light.tint[i];
-        }
-        for (std::size_t i = 0; i < 3; ++i)
-          dst[col][static_cast<int>(i)] = encode_srgb_fast(encode, rgb[i]);
-      }
-    }
+    for (int r = rows.start; r < rows.end; ++r) painter.paint_row(cmy.ptr<cv::Vec3f>(r), cmy.cols, out.ptr<cv::Vec3f>(r));
   });
   return out;
 }

@@ -5,6 +5,8 @@
 //    from spectra) mixed with Demichel weights, optionally with a Yule–Nielsen n.
 #pragma once
 
+#include <cstdint>
+
 #include <opencv2/core.hpp>
 
 #include "firmware_iface/core/result.h"
@@ -40,9 +42,28 @@ struct ModelOptions {
 /// the colours of the print: ideal (1−C, 1−M, 1−Y), measured the luminance under the ideal red,
 /// green and blue block lights' measured primaries, per channel.
 /// @return CV_32FC3 in R, G, B order, sRGB-encoded (IEC 61966-2-1) in [0, 1]: × 255 for an 8-bit PNG
-///         (OpenCV's imwrite wants B, G, R: convert with cv::COLOR_RGB2BGR)
 [[nodiscard]] Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind,
                                           const ModelOptions& options = {});
+
+/// preview_rgb one row at a time, for writers that stream a page (no page-sized float copy).
+/// Does not check its input: the caller has (NaN ink gives an unspecified colour).
+class PreviewPainter {
+ public:
+  PreviewPainter(const Light& light, InkModelKind kind, const ModelOptions& options = {});
+  /// `count` pixels of C, M, Y ink amounts to sRGB-encoded R, G, B in [0, 1], as preview_rgb.
+  void paint_row(const cv::Vec3f* cmy, int count, cv::Vec3f* rgb) const;
+  /// The same as 8-bit R, G, B (value × 255, rounded): 3 × count bytes.
+  void paint_row(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8) const;
+
+ private:
+  [[nodiscard]] cv::Vec3f pixel(double c, double m, double y) const;
+  bool white_, ideal_;
+  double n_;
+  Primaries primaries_;
+  std::array<Primaries, 3> blocks_{};
+  std::array<float, 3> tint_;
+  cv::Vec3f paper_;
+};
 
 /// sRGB encoding of a linear value in [0, 1].
 [[nodiscard]] double srgb_encode(double linear);

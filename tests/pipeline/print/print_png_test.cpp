@@ -93,6 +93,24 @@ TEST(PrintPng, ReadsBackWhatItWrote) {
   EXPECT_EQ(cv::norm(*grey, mask, cv::NORM_INF), 0);
 }
 
+TEST(PrintPng, RowsMadeOnDemand) {
+  auto png = encode_png_rows(5, 4, 3, 300, [](int y, std::uint8_t* row) {
+    for (int x = 0; x < 5; ++x) row[3 * x] = std::uint8_t(10 * y), row[3 * x + 1] = std::uint8_t(x), row[3 * x + 2] = 200;
+  });
+  ASSERT_TRUE(png.ok()) << png.error().message();
+  const cv::Mat bgr = decode(*png, cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(bgr.size(), cv::Size(5, 4));
+  EXPECT_EQ(bgr.at<cv::Vec3b>(3, 2), cv::Vec3b(200, 2, 30));
+  const auto list = chunks(*png);
+  ASSERT_GE(list.size(), 2U);
+  EXPECT_EQ(list[1].type, "pHYs");
+
+  const auto fill = [](int, std::uint8_t*) {};
+  EXPECT_FALSE(encode_png_rows(0, 4, 3, 300, fill).ok());
+  EXPECT_FALSE(encode_png_rows(5, 4, 2, 300, fill).ok());
+  EXPECT_FALSE(encode_png_rows(5, 4, 1, -3, fill).ok());
+}
+
 TEST(PrintPng, ReadErrorsNameTheFile) {
   ae::test::TempDir dir;
   auto missing = read_png(dir / "absent.png", PngPixels::gray);

@@ -48,6 +48,16 @@ TEST(Composite, MismatchedOrEmptyInputsGiveEmptyImage) {
   EXPECT_TRUE(composite_cmy({{nullptr, optics::Ink::cyan}}).empty());
 }
 
+TEST(Composite, CmyRowsTo8BitMatchTheFloatConversion) {
+  cv::Mat cmy(5, 33, CV_32FC3);
+  cv::randu(cmy, -0.1, 1.1);
+  cv::Mat expected;
+  cmy_to_rgb(cmy).convertTo(expected, CV_8U, 255.0);
+  cv::Mat rows(cmy.size(), CV_8UC3);
+  for (int y = 0; y < cmy.rows; ++y) cmy_row_to_rgb8(cmy.ptr<cv::Vec3f>(y), cmy.cols, rows.ptr<std::uint8_t>(y));
+  EXPECT_EQ(cv::norm(rows, expected, cv::NORM_INF), 0);
+}
+
 TEST(Composite, CmyToRgbAndBack) {
   const cv::Mat cmy(1, 1, CV_32FC3, cv::Scalar(0.2, 0.6, 1.0));  // C, M, Y
   const cv::Vec3f rgb = cmy_to_rgb(cmy).at<cv::Vec3f>(0, 0);

@@ -133,5 +133,28 @@ TEST(OpticsInkModel, BadPrintsAreErrors) {
   EXPECT_EQ(nan.error().message(), "failed to reveal under red: print contains NaN or infinite ink amounts");
 }
 
+TEST(OpticsInkModel, PreviewRowsMatchTheWholePreview) {
+  cv::Mat cmy(7, 41, CV_32FC3);
+  cv::randu(cmy, -0.2, 1.2);                                 // out of range is clamped
+  cmy(cv::Rect(0, 0, 41, 2)).setTo(cv::Scalar::all(0));       // bare paper takes the fast path
+  for (const char* name : {"red-led", "green-gel", "white"}) {
+    for (InkModelKind kind : {InkModelKind::ideal, InkModelKind::measured}) {
+      auto whole = preview_rgb(cmy, named(name), kind);
+      ASSERT_TRUE(whole.ok());
+      cv::Mat whole8;
+      whole->convertTo(whole8, CV_8U, 255.0);
+      const PreviewPainter painter(named(name), kind);
+      cv::Mat rows8(cmy.size(), CV_8UC3);
+      cv::Mat rowsf(cmy.size(), CV_32FC3);
+      for (int y = 0; y < cmy.rows; ++y) {
+        painter.paint_row(cmy.ptr<cv::Vec3f>(y), cmy.cols, rows8.ptr<std::uint8_t>(y));
+        painter.paint_row(cmy.ptr<cv::Vec3f>(y), cmy.cols, rowsf.ptr<cv::Vec3f>(y));
+      }
+      EXPECT_EQ(cv::norm(rows8, whole8, cv::NORM_INF), 0) << name;
+      EXPECT_EQ(cv::norm(rowsf, *whole, cv::NORM_INF), 0) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ae::optics
