@@ -121,7 +121,6 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
   auto verdicts = verify_all(cmy, specs, thresholds);
   if (!verdicts) return verdicts.error().context("failed to verify the print");
-  for (optics::Verdict* v : {&verdicts->ideal, &verdicts->measured_led, &verdicts->measured_gel}) v->revealed.clear();
   progress.end();
 
   progress.begin("writing outputs");

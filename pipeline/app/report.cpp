@@ -24,6 +24,10 @@ Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optic
 
 Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                             const optics::Thresholds& thresholds) {
+  optics::VerifyOptions options;
+  options.keep_revealed = false;  // only the figures go into the report
+  auto prepared = optics::prepare_print(cmy, layers, options);
+  if (!prepared) return prepared.error();
   Verdicts out;
   struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
   const Run runs[] = {
@@ -31,10 +35,11 @@ Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerS
       {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
       {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
   };
-  // One after another: each set's reveals already run on every core, and glibc serves a second
-  // thread's page-sized images from fresh mappings, which costs more than it saves.
+  // One after another: each set's reveals already run on every core.
   for (const Run& run : runs) {
-    auto verdict = verify_under(cmy, layers, run.model, run.lights, thresholds);
+    auto light_map = optics::light_map(run.lights);
+    if (!light_map) return light_map.error();
+    auto verdict = optics::verify_print(*prepared, *light_map, run.model, thresholds);
     if (!verdict) return verdict.error();
     *run.verdict = std::move(verdict).value();
   }

@@ -53,8 +53,7 @@ std::string join(const std::vector<std::string>& items, std::string_view sep) {
   return out;
 }
 
-Status check_inputs(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
-                    const std::map<std::string, Light>& lights) {
+Status check_print_and_layers(const cv::Mat& cmy, const std::vector<LayerSpec>& layers) {
   if (cmy.empty()) return fail("print is empty");
   if (cmy.type() != CV_32FC3)
     return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got depth {} with {} channels", cmy.depth(),
@@ -71,11 +70,17 @@ Status check_inputs(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
     if (layer.mask.size() != cmy.size())
       return fail(fmt::format("{}: mask is {}x{} but the print is {}x{}", where, layer.mask.cols, layer.mask.rows,
                               cmy.cols, cmy.rows));
+  }
+  return ok();
+}
+
+Status check_lights(const std::vector<LayerSpec>& layers, const std::map<std::string, Light>& lights) {
+  for (const auto& layer : layers) {
     for (const auto& primary : revealing_primaries(layer.ink)) {
       if (lights.count(primary) == 0) {
         std::vector<std::string> have;
         for (const auto& [key, light] : lights) have.push_back(key);
-        return fail(fmt::format("{} ({}) needs a {} light (have: {})", where, name(layer.ink), primary,
+        return fail(fmt::format("layer \"{}\" ({}) needs a {} light (have: {})", layer.name, name(layer.ink), primary,
                                 have.empty() ? "none" : join(have, ", ")));
       }
     }
@@ -84,6 +89,29 @@ Status check_inputs(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
     if (light.reveals != key)
       return fail(fmt::format("light \"{}\" is given as the {} light but reveals {}", light.name, key, light.reveals));
   return ok();
+}
+
+// SSIM's size for an image: area-downscaled so the longer side is at most max_side (0 = as is).
+cv::Size ssim_size(cv::Size size, int max_side) {
+  const int side = std::max(size.width, size.height);
+  if (max_side <= 0 || side <= max_side) return size;
+  const double f = static_cast<double>(max_side) / side;
+  return {std::max(1, static_cast<int>(std::lround(size.width * f))), std::max(1, static_cast<int>(std::lround(size.height * f)))};
+}
+
+cv::Mat resized_to(const cv::Mat& image, cv::Size size) {
+  if (image.size() == size) return image;
+  cv::Mat out;
+  cv::resize(image, out, size, 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+// Mean SSIM of two same-size CV_32FC1 images in [0, 1], on the 0–255 scale SSIM's constants assume.
+double ssim255(const cv::Mat& reference, const cv::Mat& image) {
+  cv::Mat ref255, img255;  // never in place: the inputs may share the caller's pixels
+  reference.convertTo(ref255, CV_32F, 255.0);
+  image.convertTo(img255, CV_32F, 255.0);
+  return cv::quality::QualitySSIM::compute(ref255, img255, cv::noArray())[0];
 }
 
 // Ghost contrast of each layer not meant to show under a light (README.md, "Leak").
@@ -162,49 +190,61 @@ Overlap tolerant_overlap(const cv::Mat& a, const cv::Mat& b) {
 
 double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side) {
   // Downscale first, then scale to 0–255: the page-sized copies would cost more than the SSIM.
-  cv::Mat ref = reference, img = image;
-  const int side = std::max(ref.cols, ref.rows);
-  if (max_side > 0 && side > max_side) {
-    const double f = static_cast<double>(max_side) / side;
-    const cv::Size size(std::max(1, static_cast<int>(std::lround(ref.cols * f))),
-                        std::max(1, static_cast<int>(std::lround(ref.rows * f))));
-    cv::resize(reference, ref, size, 0, 0, cv::INTER_AREA);
-    cv::resize(image, img, size, 0, 0, cv::INTER_AREA);
-  }
-  cv::Mat ref255, img255;  // never in place: without a resize ref and img share the caller's pixels
-  ref.convertTo(ref255, CV_32F, 255.0);
-  img.convertTo(img255, CV_32F, 255.0);
-  return cv::quality::QualitySSIM::compute(ref255, img255, cv::noArray())[0];
+  const cv::Size size = ssim_size(reference.size(), max_side);
+  return ssim255(resized_to(reference, size), resized_to(image, size));
 }
 
-Result<Verdict> verify_print(const cv::Mat& cmy_page, const std::vector<LayerSpec>& layers_page,
-                             const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
-                             const Thresholds& thresholds, const VerifyOptions& options) {
-  if (auto s = check_inputs(cmy_page, layers_page, light_for_primary); !s.ok())
-    return s.error().context("failed to verify print");
-  const cv::Rect box = content_box(cmy_page, layers_page);
-  const cv::Mat cmy = cmy_page(box);
-  std::vector<LayerSpec> layers = layers_page;
-  for (LayerSpec& layer : layers) layer.mask = layer.mask(box);
+Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<LayerSpec>& layers_page,
+                                    const VerifyOptions& options) {
+  if (auto s = check_print_and_layers(cmy_page, layers_page); !s.ok()) return s.error().context("failed to verify print");
+  if (!cv::checkRange(cmy_page)) return fail("failed to verify print: print contains NaN or infinite ink amounts");
+  PreparedPrint p;
+  p.box = content_box(cmy_page, layers_page);
+  p.cmy = cmy_page(p.box);
+  p.options = options;
+  p.ssim_size = ssim_size(p.box.size(), options.ssim_max_side);
+  std::vector<cv::Mat> channels;
+  cv::split(p.cmy, channels);
+  for (const LayerSpec& page_layer : layers_page) {
+    LayerSpec layer = page_layer;
+    layer.mask = page_layer.mask(p.box);
+    p.masks.push_back(binary(layer.mask));
+    p.wide_masks.push_back(dilated(p.masks.back()));
+    const auto comps = process_components(layer.ink);
+    std::array<double, 3> cov{};
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      if (comps[ch] > 0) cov[ch] = median_in(channels[ch], p.masks.back());
+    p.coverage.push_back(cov);
+    // The ideal revealed image is 1 outside the mask and the ink's luminance inside, so its
+    // area-downscaled copy is 1 + (luminance − 1) × (the mask's downscaled fill): one resize per layer.
+    cv::Mat fill;
+    p.masks.back().convertTo(fill, CV_32F, 1.0 / 255.0);
+    p.ssim_fill.push_back(resized_to(fill, p.ssim_size));
+    p.layers.push_back(std::move(layer));
+  }
+  return p;
+}
+
+Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::string, Light>& light_for_primary,
+                             InkModelKind kind, const Thresholds& thresholds) {
+  if (auto s = check_lights(prepared.layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
+  const cv::Mat& cmy = prepared.cmy;
+  const std::vector<LayerSpec>& layers = prepared.layers;
+  const std::vector<cv::Mat>& masks = prepared.masks;
+  const std::vector<cv::Mat>& wide_masks = prepared.wide_masks;
+  const VerifyOptions& options = prepared.options;
 
   Verdict verdict;
   verdict.model = std::string(name(kind));
   verdict.thresholds = thresholds;
-  std::map<std::string, cv::Mat> by_primary;  // revealed image per primary
+  std::map<std::string, cv::Mat> by_primary;        // revealed image per primary
+  std::map<std::string, cv::Mat> by_primary_small;  // the same at SSIM's size
   for (const auto& [primary, light] : light_for_primary) {
     auto image = reveal(cmy, light, kind, options.model);
     if (!image) return image.error().context("failed to verify print");
     by_primary[primary] = *image;
-    verdict.revealed[light.name] = *image;
-  }
-
-  std::vector<cv::Mat> channels;
-  cv::split(cmy, channels);
-  std::vector<cv::Mat> masks;
-  std::vector<cv::Mat> wide_masks;  // ±1 px
-  for (const auto& layer : layers) {
-    masks.push_back(binary(layer.mask));
-    wide_masks.push_back(dilated(masks.back()));
+    by_primary_small[primary] = resized_to(*image, prepared.ssim_size);
+    if (options.keep_revealed) verdict.revealed[light.name] = *image;
   }
 
   std::map<std::string, std::map<std::string, double>> ghosts;  // per primary
@@ -219,10 +259,7 @@ Result<Verdict> verify_print(const cv::Mat& cmy_page, const std::vector<LayerSpe
   for (std::size_t li = 0; li < layers.size(); ++li) {
     const LayerSpec& layer = layers[li];
     const cv::Mat& mask = masks[li];
-    const auto comps = process_components(layer.ink);
-    std::array<double, 3> cov{};  // typical C, M, Y of this layer's own inks inside its mask
-    for (std::size_t ch = 0; ch < 3; ++ch)
-      if (comps[ch] > 0) cov[ch] = median_in(channels[ch], mask);
+    const std::array<double, 3>& cov = prepared.coverage[li];  // typical C, M, Y of the layer's own inks
 
     struct Row {
       std::string primary;
@@ -298,9 +335,8 @@ Result<Verdict> verify_print(const cv::Mat& cmy_page, const std::vector<LayerSpe
       const Overlap single = tolerant_overlap(row.dark & care, mask);
       f.iou_single = single.iou;
       f.dice_single = single.dice;
-      cv::Mat expected(cmy.size(), CV_32FC1, cv::Scalar(1.0));
-      expected.setTo(row.ink_luminance, mask);
-      f.ssim = ssim01(expected, by_primary[row.primary], options.ssim_max_side);
+      cv::Mat expected_small = prepared.ssim_fill[li] * (row.ink_luminance - 1.0) + 1.0;
+      f.ssim = ssim255(expected_small, by_primary_small[row.primary]);
       f.leak_by_layer = ghosts[row.primary];
       f.revealed = revealed;
       for (const auto& [other, ghost] : f.leak_by_layer) {
@@ -316,6 +352,15 @@ Result<Verdict> verify_print(const cv::Mat& cmy_page, const std::vector<LayerSpe
   verdict.failures = std::move(failures);
   verdict.pass = verdict.failures.empty();
   return verdict;
+}
+
+Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
+                             const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
+                             const Thresholds& thresholds, const VerifyOptions& options) {
+  if (auto s = check_lights(layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
+  auto prepared = prepare_print(cmy, layers, options);
+  if (!prepared) return prepared.error();
+  return verify_print(*prepared, light_for_primary, kind, thresholds);
 }
 
 }  // namespace ae::optics

@@ -3,6 +3,7 @@
 // still show? Pure functions over images; the rules are spelled out in README.md.
 #pragma once
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ struct VerifyOptions {
   /// (0 = full size). It keeps an A4 page at 300 dpi to well under a second; IoU, Dice and leaks
   /// always use full resolution.
   int ssim_max_side = 1024;
+  /// Keep each light's revealed image in Verdict::revealed (a print run that only needs the
+  /// figures turns this off: three light sets' images would stay alive until the end).
+  bool keep_revealed = true;
 };
 
 /// Figures for one layer under one of the lights meant to reveal it (mixed inks have two rows).
@@ -80,6 +84,29 @@ struct Verdict {
 [[nodiscard]] Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
                                            const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
                                            const Thresholds& thresholds, const VerifyOptions& options = {});
+
+/// What a verification needs that depends on the print and its layers only, not on the lights:
+/// made once by prepare_print and used for several light sets (a print run checks three).
+struct PreparedPrint {
+  cv::Rect box;                                 ///< the part of the page with ink or masks, padded by 16 px
+  cv::Mat cmy;                                  ///< the print cropped to box (shares the caller's pixels)
+  std::vector<LayerSpec> layers;                ///< masks cropped to box
+  std::vector<cv::Mat> masks;                   ///< binary (0 / 255) masks, cropped
+  std::vector<cv::Mat> wide_masks;              ///< the same dilated by ±1 px
+  std::vector<std::array<double, 3>> coverage;  ///< median C, M, Y of each layer's own inks inside its mask
+  cv::Size ssim_size;                           ///< the crop's size after SSIM's downscale
+  std::vector<cv::Mat> ssim_fill;               ///< each mask's area fraction (0–1) at ssim_size
+  VerifyOptions options;
+};
+
+/// Check a print and its layers and make their light-independent parts.
+/// @return as verify_print's errors for the print and layers (type, size, names, NaN ink)
+[[nodiscard]] Result<PreparedPrint> prepare_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
+                                                  const VerifyOptions& options = {});
+
+/// verify_print for a prepared print (same figures).
+[[nodiscard]] Result<Verdict> verify_print(const PreparedPrint& print, const std::map<std::string, Light>& light_for_primary,
+                                           InkModelKind kind, const Thresholds& thresholds);
 
 /// The primaries ("red", "green", "blue") whose lights reveal an ink: cyan → red, blue → red, green.
 [[nodiscard]] std::vector<std::string> revealing_primaries(Ink ink);
