@@ -107,7 +107,8 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   for (const render::LayerImage& image : *rendered) coverage.push_back(render::brighten(image, recipe.brighten));
   std::vector<render::InkedCoverage> inked;
   for (std::size_t i = 0; i < coverage.size(); ++i) inked.push_back({&coverage[i], recipe.layers[i].ink});
-  const cv::Mat cmy = place_on_page(render::composite_cmy(inked), *layout, cv::Scalar::all(0));
+  cv::Mat cmy(layout->height_px, layout->width_px, CV_32FC3, cv::Scalar::all(0));  // margins are bare paper
+  if (!render::composite_cmy_into(inked, cmy(area))) return fail("failed to composite the layers: their images disagree");
   std::vector<cv::Mat> masks;
   for (const render::LayerImage& image : *rendered) masks.push_back(place_on_page(image.mask, *layout, cv::Scalar::all(0)));
   inked.clear();

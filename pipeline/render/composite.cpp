@@ -11,31 +11,38 @@ namespace ae::render {
 // fresh memory is costly, so each function allocates its output once and fills it in one parallel
 // pass over rows, without temporaries.
 
-cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers) {
-  if (layers.empty() || layers.front().coverage == nullptr) return {};
+bool composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out) {
+  if (layers.empty() || layers.front().coverage == nullptr) return false;
   const cv::Size size = layers.front().coverage->size();
+  if (out.type() != CV_32FC3 || out.size() != size) return false;
   std::vector<std::array<float, 3>> components;
   for (const InkedCoverage& l : layers) {
-    if (l.coverage == nullptr || l.coverage->type() != CV_32FC1 || l.coverage->size() != size) return {};
+    if (l.coverage == nullptr || l.coverage->type() != CV_32FC1 || l.coverage->size() != size) return false;
     components.push_back(optics::process_components(l.ink));
   }
-  cv::Mat amount(size, CV_32FC3);
   cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
-      auto* out = amount.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < size.width; ++x) out[x] = cv::Vec3f(1, 1, 1);  // reflectance so far
+      auto* amount = out.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < size.width; ++x) amount[x] = cv::Vec3f(1, 1, 1);  // reflectance so far
       for (std::size_t i = 0; i < layers.size(); ++i) {
         const float* c = layers[i].coverage->ptr<float>(y);
         const std::array<float, 3>& k = components[i];
         for (int x = 0; x < size.width; ++x) {
           const float cov = std::clamp(c[x], 0.0f, 1.0f);
-          for (int ch = 0; ch < 3; ++ch) out[x][ch] *= 1.0f - cov * k[static_cast<std::size_t>(ch)];
+          for (int ch = 0; ch < 3; ++ch) amount[x][ch] *= 1.0f - cov * k[static_cast<std::size_t>(ch)];
         }
       }
       for (int x = 0; x < size.width; ++x)
-        for (int ch = 0; ch < 3; ++ch) out[x][ch] = 1.0f - out[x][ch];  // amount = 1 − reflectance
+        for (int ch = 0; ch < 3; ++ch) amount[x][ch] = 1.0f - amount[x][ch];  // amount = 1 − reflectance
     }
   });
+  return true;
+}
+
+cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers) {
+  if (layers.empty() || layers.front().coverage == nullptr) return {};
+  cv::Mat amount(layers.front().coverage->size(), CV_32FC3);
+  if (!composite_cmy_into(layers, amount)) return {};
   return amount;
 }
 

@@ -28,6 +28,11 @@ struct InkedCoverage {
 ///         is null, not CV_32FC1, or of a different size than the first
 [[nodiscard]] cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers);
 
+/// composite_cmy into an existing image, e.g. the image area of a page (a view into it).
+/// @param[out] out  CV_32FC3 of the coverages' size; its pixels are overwritten
+/// @return false, leaving `out` untouched, for the inputs composite_cmy rejects or a wrong `out`
+[[nodiscard]] bool composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out);
+
 /// @param[in] cmy  CV_32FC3 (C, M, Y) in [0, 1]
 /// @return CV_32FC3 (R, G, B) = 1 − (C, M, Y); empty for another type
 [[nodiscard]] cv::Mat cmy_to_rgb(const cv::Mat& cmy);

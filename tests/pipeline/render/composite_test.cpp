@@ -48,6 +48,16 @@ TEST(Composite, MismatchedOrEmptyInputsGiveEmptyImage) {
   EXPECT_TRUE(composite_cmy({{nullptr, optics::Ink::cyan}}).empty());
 }
 
+TEST(Composite, IntoAViewOfAPage) {
+  const cv::Mat a = constant(0.5f, 3, 4);  // 3 wide, 4 high
+  cv::Mat page(10, 8, CV_32FC3, cv::Scalar::all(0));
+  ASSERT_TRUE(composite_cmy_into({{&a, optics::Ink::cyan}}, page(cv::Rect(2, 3, 3, 4))));
+  const cv::Mat whole = composite_cmy({{&a, optics::Ink::cyan}});
+  EXPECT_EQ(cv::norm(page(cv::Rect(2, 3, 3, 4)), whole, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::sum(page)[0], cv::sum(whole)[0]);  // nothing outside the view
+  EXPECT_FALSE(composite_cmy_into({{&a, optics::Ink::cyan}}, page(cv::Rect(0, 0, 3, 3))));  // wrong size
+}
+
 TEST(Composite, CmyRowsTo8BitMatchTheFloatConversion) {
   cv::Mat cmy(5, 33, CV_32FC3);
   cv::randu(cmy, -0.1, 1.1);
