@@ -102,17 +102,23 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   if (!rendered) return rendered.error().context("failed to render");
   progress.end();
 
+  // The renderer's page-sized buffers go back to the heap now, for what follows to reuse: fresh
+  // memory costs its page faults, reused memory does not.
+  render::release_render_buffers();
+
   progress.begin("compositing");
-  std::vector<cv::Mat> coverage;
-  for (const render::LayerImage& image : *rendered) coverage.push_back(render::brighten(image, recipe.brighten));
   std::vector<render::InkedCoverage> inked;
-  for (std::size_t i = 0; i < coverage.size(); ++i) inked.push_back({&coverage[i], recipe.layers[i].ink});
+  for (std::size_t i = 0; i < rendered->size(); ++i) {
+    render::LayerImage& image = (*rendered)[i];
+    if (!render::brighten_in_place(image, recipe.brighten))
+      return fail(fmt::format("failed to brighten layer \"{}\": its rendered image is empty", recipe.layers[i].name));
+    inked.push_back({&image.density, recipe.layers[i].ink});  // density now holds the ink coverage
+  }
   cv::Mat cmy(layout->height_px, layout->width_px, CV_32FC3, cv::Scalar::all(0));  // margins are bare paper
   if (!render::composite_cmy_into(inked, cmy(area))) return fail("failed to composite the layers: their images disagree");
   std::vector<cv::Mat> masks;
   for (const render::LayerImage& image : *rendered) masks.push_back(place_on_page(image.mask, *layout, cv::Scalar::all(0)));
   inked.clear();
-  coverage.clear();
   rendered->clear();  // page-sized float images: release them before verification allocates more
   progress.end();
 

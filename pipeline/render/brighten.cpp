@@ -8,10 +8,18 @@
 
 namespace ae::render {
 
-cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
+namespace {
+
+bool valid(const LayerImage& layer) {
   const cv::Mat& d = layer.density;
   const cv::Mat& m = layer.mask;
-  if (d.empty() || d.type() != CV_32FC1 || m.type() != CV_8UC1 || d.size() != m.size()) return {};
+  return !d.empty() && d.type() == CV_32FC1 && m.type() == CV_8UC1 && d.size() == m.size();
+}
+
+// `out` may be layer.density itself: each pixel is read once, then written.
+void brighten_into(const LayerImage& layer, const BrightenOptions& options, cv::Mat& out) {
+  const cv::Mat& d = layer.density;
+  const cv::Mat& m = layer.mask;
 
   std::vector<float> inside;
   inside.reserve(static_cast<std::size_t>(cv::countNonZero(m)));
@@ -32,7 +40,6 @@ cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
   const float floor_ = static_cast<float>(std::clamp(options.floor, 0.0, 1.0));
   const float gamma = static_cast<float>(options.gamma);
   const float inv_dp = dp > 1e-12 ? static_cast<float>(1.0 / dp) : 0.0f;
-  cv::Mat out(d.size(), CV_32FC1);  // every pixel written below (parallel first touch)
   cv::parallel_for_(cv::Range(0, d.rows), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       const float* dr = d.ptr<float>(y);
@@ -49,7 +56,21 @@ cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
       }
     }
   });
+}
+
+}  // namespace
+
+cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
+  if (!valid(layer)) return {};
+  cv::Mat out(layer.density.size(), CV_32FC1);  // every pixel written (parallel first touch)
+  brighten_into(layer, options, out);
   return out;
+}
+
+bool brighten_in_place(LayerImage& layer, const BrightenOptions& options) {
+  if (!valid(layer)) return false;
+  brighten_into(layer, options, layer.density);
+  return true;
 }
 
 }  // namespace ae::render

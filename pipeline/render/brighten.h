@@ -34,4 +34,8 @@ struct BrightenOptions {
 ///         when the layer has no density); an empty Mat when the inputs are empty or mismatched
 [[nodiscard]] cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options);
 
+/// brighten, with the coverage written over layer.density (saves a page-sized image per layer).
+/// @return false, leaving the layer untouched, when brighten would return an empty Mat
+[[nodiscard]] bool brighten_in_place(LayerImage& layer, const BrightenOptions& options);
+
 }  // namespace ae::render

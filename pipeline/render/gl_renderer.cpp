@@ -368,6 +368,21 @@ void warm_up_gl_async(int width, int height, int supersample) {
   });
 }
 
+void release_gl_buffers() {
+  wait_for_gl_warm_up();  // it may be allocating them right now
+  const std::lock_guard<std::mutex> lock(g_mutex);
+  if (g_context == nullptr || !make_current(*g_context)) return;
+  Context& c = *g_context;
+  c.readback.reset();
+  c.readback_size = 0;
+  if (c.tex_w > 0) {
+    c.gl.BindTexture(GL_TEXTURE_2D, c.tex);
+    c.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, 1, 1, 0, GL_RG, GL_FLOAT, nullptr);  // storage freed
+    c.tex_w = c.tex_h = 0;  // the next ensure_target makes it again
+  }
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+}
+
 void wait_for_gl_warm_up() {
   // Only the thread that started the warm-up reads or replaces g_warm_up; the worker takes
   // g_mutex, so waiting must not hold it.

@@ -24,6 +24,9 @@ namespace ae::render::detail {
 /// render_layers.h).
 void warm_up_gl_async(int width, int height, int supersample);
 
+/// See release_render_buffers in render_layers.h.
+void release_gl_buffers();
+
 /// Block until a warm-up started by warm_up_gl_async has finished (at once when none runs).
 void wait_for_gl_warm_up();
 

@@ -45,6 +45,12 @@ bool have_gl_backend() {
 #endif
 }
 
+void release_render_buffers() {
+#ifdef AE_HAVE_OSMESA
+  detail::release_gl_buffers();
+#endif
+}
+
 GlWarmUp warm_up_gl_async(int width, int height, int supersample) {
 #ifdef AE_HAVE_OSMESA
   detail::warm_up_gl_async(width, height, supersample);

@@ -68,6 +68,11 @@ struct LayerImage {
     const std::vector<std::vector<const mesh::TriMesh*>>& layers, const scene::Camera& camera,
     const RenderOptions& options);
 
+/// Free the GL renderer's page-sized buffers (render target and read-back, ~110 MB at A4 300 dpi)
+/// until the next render_layers call, which makes them again. For a program that renders once
+/// and then needs the memory for something else. A no-op without OSMesa or before any rendering.
+void release_render_buffers();
+
 /// True when the project was built with OSMesa (Backend::gl really renders with GL).
 [[nodiscard]] bool have_gl_backend();
 
