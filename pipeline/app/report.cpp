@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <functional>
 
+#include "pipeline/app/run_in_parallel.h"
 #include "sim/optics/light.h"
 
 namespace ae::app {
@@ -35,14 +37,20 @@ Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerS
       {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
       {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
   };
-  // One after another: each set's reveals already run on every core.
+  // Two sets at a time: a set's reveals run on every core, but its mask figures and SSIM run on
+  // one, which leaves the other core to the next set.
+  std::vector<std::function<Status()>> jobs;
   for (const Run& run : runs) {
-    auto light_map = optics::light_map(run.lights);
-    if (!light_map) return light_map.error();
-    auto verdict = optics::verify_print(*prepared, *light_map, run.model, thresholds);
-    if (!verdict) return verdict.error();
-    *run.verdict = std::move(verdict).value();
+    jobs.emplace_back([&prepared, &thresholds, &run]() -> Status {
+      auto light_map = optics::light_map(run.lights);
+      if (!light_map) return light_map.error();
+      auto verdict = optics::verify_print(*prepared, *light_map, run.model, thresholds);
+      if (!verdict) return verdict.error();
+      *run.verdict = std::move(verdict).value();
+      return ok();
+    });
   }
+  if (Status s = run_in_parallel(jobs, 2); !s) return s.error();
   return out;
 }
 
