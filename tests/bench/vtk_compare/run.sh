@@ -22,4 +22,6 @@ vtk=$(echo "$vtk_line" | sed -E 's/.*vtk_depth_peeling_s=([0-9.]+).*/\1/')
 
 printf 'edutainer_print2d_s=%.3f (load to PDF, previews and verification included)\n' "$ours"
 echo "$vtk_line"
-awk -v v="$vtk" -v o="$ours" 'BEGIN{printf "speedup=%.1f\n", v/o}'
+vtk_with_import=$(echo "$vtk_line" | sed -E 's/.*with_import_s=([0-9.]+).*/\1/')
+awk -v v="$vtk" -v w="$vtk_with_import" -v o="$ours" \
+  'BEGIN{printf "speedup=%.1f (vtk work only) speedup_with_import=%.1f (vtk work and its imports)\n", v/o, w/o}'

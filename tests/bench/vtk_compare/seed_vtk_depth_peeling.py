@@ -6,12 +6,17 @@ depth peeling (occlusion ratio 0.1, at most 10 peels), white background, one sha
 the renders multiplied. Written from the description, not from the seed code (which has no licence).
 
 Usage: seed_vtk_depth_peeling.py DATA_DIR WIDTH HEIGHT OUT.png
-Prints one line: vtk_depth_peeling_s=... load_s=... render_s=... composite_s=...
+Prints one line: vtk_depth_peeling_s=... load_s=... render_s=... composite_s=... with_import_s=...
+(with_import_s also counts importing numpy and VTK, as a command of this stack would pay them;
+only the interpreter's own start, a few tens of ms, is outside it).
 """
+import time
+
+process_started = time.perf_counter()
+
 import glob
 import os
 import sys
-import time
 
 import numpy as np
 import vtk
@@ -97,4 +102,5 @@ writer.Write()
 done = time.perf_counter()
 
 print(f"vtk_depth_peeling_s={done - started:.3f} load_s={loaded - started:.3f} "
-      f"render_s={rendered - loaded:.3f} composite_s={done - rendered:.3f}")
+      f"render_s={rendered - loaded:.3f} composite_s={done - rendered:.3f} "
+      f"with_import_s={done - process_started:.3f}")
