@@ -10,6 +10,14 @@
 #include <cstdint>
 #include <cstdlib>
 
+#if defined(__SANITIZE_ADDRESS__)  // GCC
+#define AE_ASAN_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)  // Clang
+#define AE_ASAN_ALLOCATOR 1
+#endif
+#endif
+
 namespace ae::cli {
 
 namespace {
@@ -18,7 +26,7 @@ constexpr int kKeepInHeap = 1 << 30;                      // blocks below this c
 }  // namespace
 
 void prepare_heap_for_page_images(std::size_t huge_bytes) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(AE_ASAN_ALLOCATOR)
   (void)huge_bytes;
 #else
   ::mallopt(M_MMAP_THRESHOLD, kKeepInHeap);
