@@ -122,15 +122,15 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   rendered->clear();  // page-sized float images: release them before verification allocates more
   progress.end();
 
-  progress.begin("verifying under simulated light");
+  progress.begin("verifying under simulated light and writing outputs");
   std::vector<optics::LayerSpec> specs;
   for (std::size_t i = 0; i < masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, masks[i]});
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
-  auto verdicts = verify_all(cmy, specs, thresholds);
-  if (!verdicts) return verdicts.error().context("failed to verify the print");
-  progress.end();
+  optics::VerifyOptions verify_options;
+  verify_options.keep_revealed = false;  // only the figures go into the report
+  auto prepared = optics::prepare_print(cmy, specs, verify_options);
+  if (!prepared) return prepared.error().context("failed to verify the print");
 
-  progress.begin("writing outputs");
   auto outputs = print::OutputSet::open(out_dir);
   if (!outputs) return outputs.error();
   std::vector<std::string> files;
@@ -139,8 +139,12 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
     return outputs->stage(name);
   };
   const print::Legend legend = make_legend(recipe, *camera, *layout);
-  // Each output is independent: encode them on all cores (PNG and Flate dominate this step).
+  // The three verifications and the outputs only read the page: they share both cores, longest
+  // first. The verifications' single-threaded parts would otherwise leave a core idle.
+  Verdicts verdicts;
   std::vector<std::function<Status()>> tasks;
+  for (auto& job : verification_jobs(*prepared, thresholds, verdicts))
+    tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
   tasks.emplace_back([&, path = stage("print.pdf")] {
     return print::write_cmyk_pdf(path, cmy, *layout, recipe.page, legend).context("failed to write print.pdf");
   });
@@ -155,7 +159,7 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
     tasks.emplace_back([&, name, light_name = std::string(light_name), path = stage(name)]() -> Status {
       auto light = optics::light_by_name(light_name);
       if (!light) return light.error();
-      const optics::PreviewPainter painter(*light, optics::InkModelKind::measured);  // cmy was checked by verify_all
+      const optics::PreviewPainter painter(*light, optics::InkModelKind::measured);  // cmy was checked by prepare_print
       return print::write_png_rows(path, cmy.cols, cmy.rows, 3, recipe.page.dpi, [&](int y, std::uint8_t* row) {
                painter.paint_row(cmy.ptr<cv::Vec3f>(y), cmy.cols, row);
              }).context("failed to write " + name);
@@ -167,12 +171,12 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
       return print::write_png_gray(path, masks[i]).context("failed to write " + name);
     });
   }
-  AE_TRY(run_in_parallel(tasks, 2), "failed to write the outputs");
+  if (Status s = run_in_parallel(tasks, 2); !s) return s.error();
   Print2dResult result;
   result.out_dir = out_dir;
-  result.verdict = verdicts->judged(recipe.verify.model);
+  result.verdict = verdicts.judged(recipe.verify.model);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const nlohmann::json report = make_report(recipe, *layers, *camera, *layout, *verdicts, result.seconds);
+  const nlohmann::json report = make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds);
   AE_TRY(write_text_file(stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
   AE_TRY(outputs->commit(), "failed to publish the outputs in " + out_dir.string());
   progress.end();

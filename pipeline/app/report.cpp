@@ -24,6 +24,28 @@ Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optic
   return optics::verify_print(cmy, layers, *light_map, model, thresholds);
 }
 
+std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
+                                                       const optics::Thresholds& thresholds, Verdicts& out) {
+  struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
+  const Run runs[] = {
+      {&out.ideal, optics::InkModelKind::ideal, judging_lights(optics::InkModelKind::ideal)},
+      {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
+      {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
+  };
+  std::vector<std::function<Status()>> jobs;
+  for (const Run& run : runs) {
+    jobs.emplace_back([&print, thresholds, run]() -> Status {
+      auto light_map = optics::light_map(run.lights);
+      if (!light_map) return light_map.error();
+      auto verdict = optics::verify_print(print, *light_map, run.model, thresholds);
+      if (!verdict) return verdict.error();
+      *run.verdict = std::move(verdict).value();
+      return ok();
+    });
+  }
+  return jobs;
+}
+
 Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                             const optics::Thresholds& thresholds) {
   optics::VerifyOptions options;
@@ -31,26 +53,9 @@ Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerS
   auto prepared = optics::prepare_print(cmy, layers, options);
   if (!prepared) return prepared.error();
   Verdicts out;
-  struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
-  const Run runs[] = {
-      {&out.ideal, optics::InkModelKind::ideal, judging_lights(optics::InkModelKind::ideal)},
-      {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
-      {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
-  };
-  // Two sets at a time: a set's reveals run on every core, but its mask figures and SSIM run on
+  // Two sets at a time: a set's reveals use every core, but its mask figures and SSIM run on
   // one, which leaves the other core to the next set.
-  std::vector<std::function<Status()>> jobs;
-  for (const Run& run : runs) {
-    jobs.emplace_back([&prepared, &thresholds, &run]() -> Status {
-      auto light_map = optics::light_map(run.lights);
-      if (!light_map) return light_map.error();
-      auto verdict = optics::verify_print(*prepared, *light_map, run.model, thresholds);
-      if (!verdict) return verdict.error();
-      *run.verdict = std::move(verdict).value();
-      return ok();
-    });
-  }
-  if (Status s = run_in_parallel(jobs, 2); !s) return s.error();
+  if (Status s = run_in_parallel(verification_jobs(*prepared, thresholds, out), 2); !s) return s.error();
   return out;
 }
 

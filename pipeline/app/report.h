@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,12 @@ struct Verdicts {
 [[nodiscard]] Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                                                    optics::InkModelKind model, const std::vector<std::string>& lights,
                                                    const optics::Thresholds& thresholds);
+
+/// The three verifications of Verdicts as independent jobs, each filling its member of `out`, for
+/// a caller that runs them alongside other work. `print` and `out` must outlive the jobs.
+/// @param[in] print  made by optics::prepare_print (keep_revealed off: only figures are kept)
+[[nodiscard]] std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
+                                                                     const optics::Thresholds& thresholds, Verdicts& out);
 
 /// Verify a print under every model and light set of Verdicts.
 [[nodiscard]] Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
