@@ -34,9 +34,11 @@ struct Thresholds {
 struct VerifyOptions {
   ModelOptions model;        ///< ink model options (Yule–Nielsen n)
   /// SSIM is computed on copies area-downscaled so the longer side is at most this many pixels
-  /// (0 = full size). It keeps an A4 page at 300 dpi to well under a second; IoU, Dice and leaks
-  /// always use full resolution.
-  int ssim_max_side = 1024;
+  /// (0 = full size). SSIM is reported, not judged: at 512 its 11-pixel window spans about 6 mm of
+  /// an A4 page, and OpenCV's SSIM (in doubles, a dozen temporaries) needs ~20 MB instead of the
+  /// ~80 MB at 1024 that made a print run measurably slower. IoU, Dice and leaks, which decide
+  /// the verdict, always use full resolution.
+  int ssim_max_side = 512;
   /// Keep each light's revealed image in Verdict::revealed (a print run that only needs the
   /// figures turns this off: three light sets' images would stay alive until the end).
   bool keep_revealed = true;
