@@ -126,9 +126,7 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
   std::vector<optics::LayerSpec> specs;
   for (std::size_t i = 0; i < masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, masks[i]});
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
-  optics::VerifyOptions verify_options;
-  verify_options.keep_revealed = false;  // only the figures go into the report
-  auto prepared = optics::prepare_print(cmy, specs, verify_options);
+  auto prepared = prepare_verification(cmy, specs);
   if (!prepared) return prepared.error().context("failed to verify the print");
 
   auto outputs = print::OutputSet::open(out_dir);

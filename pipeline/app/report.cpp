@@ -24,6 +24,12 @@ Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optic
   return optics::verify_print(cmy, layers, *light_map, model, thresholds);
 }
 
+Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers) {
+  optics::VerifyOptions options;
+  options.keep_revealed = false;  // only the figures go into the report
+  return optics::prepare_print(cmy, layers, options);
+}
+
 std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
                                                        const optics::Thresholds& thresholds, Verdicts& out) {
   struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
@@ -48,9 +54,7 @@ std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPri
 
 Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                             const optics::Thresholds& thresholds) {
-  optics::VerifyOptions options;
-  options.keep_revealed = false;  // only the figures go into the report
-  auto prepared = optics::prepare_print(cmy, layers, options);
+  auto prepared = prepare_verification(cmy, layers);
   if (!prepared) return prepared.error();
   Verdicts out;
   // Two sets at a time: a set's reveals use every core, but its mask figures and SSIM run on

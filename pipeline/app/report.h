@@ -39,9 +39,14 @@ struct Verdicts {
                                                    optics::InkModelKind model, const std::vector<std::string>& lights,
                                                    const optics::Thresholds& thresholds);
 
+/// The light-independent part of the Verdicts' checks (optics::prepare_print), keeping only the
+/// figures (no revealed images), as verification_jobs wants it.
+[[nodiscard]] Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy,
+                                                                 const std::vector<optics::LayerSpec>& layers);
+
 /// The three verifications of Verdicts as independent jobs, each filling its member of `out`, for
 /// a caller that runs them alongside other work. `print` and `out` must outlive the jobs.
-/// @param[in] print  made by optics::prepare_print (keep_revealed off: only figures are kept)
+/// @param[in] print  made by prepare_verification
 [[nodiscard]] std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
                                                                      const optics::Thresholds& thresholds, Verdicts& out);
 

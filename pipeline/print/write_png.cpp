@@ -9,7 +9,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdint>
-#include <cstring>
+#include <cstdio>
 #include <new>
 #include <vector>
 
@@ -90,15 +90,11 @@ Status encode_rows(int width, int height, int channels, int dpi, const PngRowSou
 // 8-bit rows as they are; float rows scaled by 255, rounded and clamped, NaN to 0 (the
 // conversion's saturating rounding maps it there on every platform OpenCV supports; a test holds it).
 Result<std::string> encode(const cv::Mat& image, int dpi) {
-  std::string out;
-  out.reserve(image.total() / 16 + 1024);
-  const PngRowSource row = [&image](int y, std::uint8_t* dst) {
+  return encode_png_rows(image.cols, image.rows, image.channels(), dpi, [&image](int y, std::uint8_t* dst) {
     cv::Mat row8(1, image.cols, CV_MAKETYPE(CV_8U, image.channels()), dst);
     if (image.depth() == CV_8U) image.row(y).copyTo(row8);
     else image.row(y).convertTo(row8, CV_8U, 255.0);
-  };
-  if (Status s = encode_rows(image.cols, image.rows, image.channels(), dpi, row, out); !s) return s.error();
-  return out;
+  });
 }
 
 Status check_image(const cv::Mat& image, int dpi) {
