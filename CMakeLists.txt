@@ -18,7 +18,7 @@ option(AE_WITH_OSMESA "Offscreen GL rendering through OSMesa (else the CPU rende
 option(AE_WITH_HIDAPI "USB HID transport through hidapi" ON)
 option(AE_WITH_LIBUSB "Raw USB transport through libusb" ON)
 option(AE_WITH_MODBUS "Modbus TCP/RTU transport through libmodbus" ON)
-option(AE_BUILD_SIM "Virtual devices and the optical simulator" ON)
+option(AE_BUILD_SIM "Virtual devices and edutainer-sim" ON)
 option(AE_BUILD_TESTS "GoogleTest unit and integration tests" ON)
 option(AE_BUILD_BENCH "Benchmarks under tests/bench (not part of ctest)" ON)
 option(AE_BUILD_FUZZ "libFuzzer targets (needs clang)" OFF)
@@ -61,6 +61,8 @@ endif()
 
 # 3. Areas, lowest layer first.
 add_subdirectory(firmware_iface)
+add_subdirectory(common)
+add_subdirectory(optics)
 add_subdirectory(sim)
 add_subdirectory(controller)
 add_subdirectory(pipeline)

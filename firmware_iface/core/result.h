@@ -14,16 +14,43 @@
 
 namespace ae {
 
+/// What kind of failure an error is, so callers decide without parsing messages: a writer
+/// reopens a link on `device_gone`, an executable exits 2 on `invalid_input` and `not_found`.
+/// Context added on the way up keeps the kind of the innermost error.
+enum class ErrorKind {
+  failed,         // anything else (the default)
+  invalid_input,  // a file, flag, config or reply that is malformed or out of range
+  not_found,      // a file, device, key or name that does not exist
+  device_gone,    // a device that was there and is not any more (unplugged, connection dropped)
+  timeout,        // no answer in time
+  io,             // the operating system refused a read or write (disk full, permission, EIO)
+};
+
+[[nodiscard]] constexpr const char* to_string(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::failed: return "failed";
+    case ErrorKind::invalid_input: return "invalid input";
+    case ErrorKind::not_found: return "not found";
+    case ErrorKind::device_gone: return "device gone";
+    case ErrorKind::timeout: return "timeout";
+    case ErrorKind::io: return "i/o error";
+  }
+  return "failed";
+}
+
 class Error {
  public:
   explicit Error(std::string message) : message_{std::move(message)} {}
+  Error(ErrorKind kind, std::string message) : kind_{kind}, message_{std::move(message)} {}
 
   [[nodiscard]] const std::string& message() const { return message_; }
+  [[nodiscard]] ErrorKind kind() const { return kind_; }
 
-  /// A copy with `what` prepended: "what: message".
-  [[nodiscard]] Error context(const std::string& what) const { return Error{what + ": " + message_}; }
+  /// A copy with `what` prepended: "what: message"; the kind stays.
+  [[nodiscard]] Error context(const std::string& what) const { return Error{kind_, what + ": " + message_}; }
 
  private:
+  ErrorKind kind_ = ErrorKind::failed;
   std::string message_;
 };
 
@@ -82,6 +109,8 @@ inline Status ok() { return {}; }
 
 /// Shorthand for an error value: `return fail("failed to open " + path);`
 inline Error fail(std::string message) { return Error{std::move(message)}; }
+/// The same with a kind: `return fail(ErrorKind::not_found, "failed to open " + path);`
+inline Error fail(ErrorKind kind, std::string message) { return Error{kind, std::move(message)}; }
 
 }  // namespace ae
 

@@ -37,7 +37,7 @@ class Inv3Cache {
   std::map<std::string, volume::Inv3Project> projects_;
 };
 
-Result<mesh::TriMesh> load_inv3_mesh(const scene::Inv3Source& source, Inv3Cache& cache) {
+Result<mesh::TriMesh> load_inv3_mesh(const recipe::Inv3Source& source, Inv3Cache& cache) {
   auto project = cache.get(source.file);
   if (!project) return project.error();
   // Full resolution: the renderer is fast enough, and a print deserves every triangle; the
@@ -55,10 +55,10 @@ Result<mesh::TriMesh> load_inv3_mesh(const scene::Inv3Source& source, Inv3Cache&
 
 }  // namespace
 
-Result<std::vector<LoadedLayer>> load_layers(const scene::Recipe& recipe, Progress& progress) {
+Result<std::vector<LoadedLayer>> load_layers(const recipe::Recipe& recipe, Progress& progress) {
   std::vector<LoadedLayer> layers;
   Inv3Cache inv3;
-  for (const scene::LayerRecipe& layer_recipe : recipe.layers) {
+  for (const recipe::LayerRecipe& layer_recipe : recipe.layers) {
     const std::string context = fmt::format("failed to load layer \"{}\"", layer_recipe.name);
     progress.begin(fmt::format("loading {}", layer_recipe.name));
     LoadedLayer layer;

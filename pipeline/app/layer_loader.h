@@ -11,12 +11,12 @@
 #include "pipeline/app/progress.h"
 #include "pipeline/mesh/check.h"
 #include "pipeline/mesh/tri_mesh.h"
-#include "pipeline/scene/recipe.h"
+#include "pipeline/recipe/recipe.h"
 
 namespace ae::app {
 
 struct LoadedLayer {
-  const scene::LayerRecipe* recipe = nullptr;
+  const recipe::LayerRecipe* recipe = nullptr;
   std::vector<mesh::TriMesh> meshes;
   std::vector<mesh::MeshReport> reports;   // one per mesh, after cleaning and decimation
   std::vector<std::string> sources;        // file names (or "Cranium.inv3#airways")
@@ -25,6 +25,6 @@ struct LoadedLayer {
 
 /// Load every layer of the recipe.
 /// @return one LoadedLayer per recipe layer, in order, or the first error with the layer's name
-[[nodiscard]] Result<std::vector<LoadedLayer>> load_layers(const scene::Recipe& recipe, Progress& progress);
+[[nodiscard]] Result<std::vector<LoadedLayer>> load_layers(const recipe::Recipe& recipe, Progress& progress);
 
 }  // namespace ae::app

@@ -17,9 +17,9 @@
 #include "pipeline/render/brighten.h"
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
-#include "pipeline/scene/camera.h"
-#include "sim/optics/ink_model.h"
-#include "sim/optics/light.h"
+#include "pipeline/camera/camera.h"
+#include "optics/ink_model.h"
+#include "optics/light.h"
 
 namespace ae::app {
 namespace {
@@ -45,16 +45,16 @@ std::string light_words(optics::Ink ink) {
   return "";
 }
 
-print::Legend make_legend(const scene::Recipe& recipe, const scene::Camera& camera, const print::PageLayout& layout) {
+print::Legend make_legend(const recipe::Recipe& recipe, const camera::Camera& camera, const print::PageLayout& layout) {
   print::Legend legend;
   legend.title = recipe.title;
   legend.attribution = recipe.attribution;
-  for (const scene::LayerRecipe& layer : recipe.layers) {
+  for (const recipe::LayerRecipe& layer : recipe.layers) {
     const auto c = optics::process_components(layer.ink);
     legend.entries.push_back({light_words(layer.ink), layer.name, c});  // the legend adds the ink name
   }
   legend.notes = recipe.warnings;
-  if (recipe.view.projection == scene::Projection::orthographic) {
+  if (recipe.view.projection == camera::Projection::orthographic) {
     const double model_mm_per_px = camera.mm_per_pixel(layout.image_area_px.height);
     const double page_mm_per_px = 25.4 / double(recipe.page.dpi);
     legend.mm_per_pixel_of_model = model_mm_per_px / page_mm_per_px;  // model mm per page mm
@@ -64,7 +64,7 @@ print::Legend make_legend(const scene::Recipe& recipe, const scene::Camera& came
 
 }  // namespace
 
-Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesystem::path& out_dir,
+Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::filesystem::path& out_dir,
                                   Progress& progress) {
   const auto started = std::chrono::steady_clock::now();
   for (const std::string& w : recipe.warnings) progress.warn(w);
@@ -91,7 +91,7 @@ Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesy
     }
   }
   const cv::Rect area = layout->image_area_px;
-  auto camera = scene::fit_camera(recipe.view, box, double(area.width) / double(area.height));
+  auto camera = camera::fit_camera(recipe.view, box, double(area.width) / double(area.height));
   if (!camera) return camera.error().context("failed to place the camera");
 
   progress.begin(fmt::format("rendering {} layers at {} x {}", geometry.size(), area.width, area.height));

@@ -12,8 +12,8 @@
 
 #include "firmware_iface/core/result.h"
 #include "pipeline/app/progress.h"
-#include "pipeline/scene/recipe.h"
-#include "sim/optics/verify.h"
+#include "pipeline/recipe/recipe.h"
+#include "optics/verify.h"
 
 namespace ae::app {
 
@@ -26,7 +26,7 @@ struct Print2dResult {
 
 /// Make the print set of `recipe` in `out_dir` (created if missing). On failure nothing in
 /// out_dir is changed: earlier outputs stay as they were, no partial file is left.
-[[nodiscard]] Result<Print2dResult> run_print2d(const scene::Recipe& recipe, const std::filesystem::path& out_dir,
+[[nodiscard]] Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::filesystem::path& out_dir,
                                                 Progress& progress);
 
 }  // namespace ae::app

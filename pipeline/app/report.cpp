@@ -7,7 +7,7 @@
 #include <functional>
 
 #include "pipeline/app/run_in_parallel.h"
-#include "sim/optics/light.h"
+#include "optics/light.h"
 
 namespace ae::app {
 
@@ -63,8 +63,8 @@ Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerS
   return out;
 }
 
-nlohmann::json make_report(const scene::Recipe& recipe, const std::vector<LoadedLayer>& layers,
-                           const scene::Camera& camera, const print::PageLayout& layout, const Verdicts& verdicts,
+nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<LoadedLayer>& layers,
+                           const camera::Camera& camera, const print::PageLayout& layout, const Verdicts& verdicts,
                            double seconds) {
   using nlohmann::json;
   json report;
@@ -77,11 +77,11 @@ nlohmann::json make_report(const scene::Recipe& recipe, const std::vector<Loaded
                     {"height_px", layout.height_px},
                     {"dpi", recipe.page.dpi},
                     {"image_area_px", {layout.image_area_px.x, layout.image_area_px.y, layout.image_area_px.width, layout.image_area_px.height}}};
-  report["camera"] = {{"projection", recipe.view.projection == scene::Projection::orthographic ? "orthographic" : "perspective"},
+  report["camera"] = {{"projection", recipe.view.projection == camera::Projection::orthographic ? "orthographic" : "perspective"},
                       {"eye", camera.eye},
                       {"target", camera.target},
                       {"up", camera.up}};
-  if (recipe.view.projection == scene::Projection::orthographic)
+  if (recipe.view.projection == camera::Projection::orthographic)
     report["camera"]["model_mm_per_pixel"] = camera.mm_per_pixel(layout.image_area_px.height);
   json layer_list = json::array();
   for (const LoadedLayer& layer : layers) {

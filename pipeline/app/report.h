@@ -13,9 +13,9 @@
 #include "firmware_iface/core/result.h"
 #include "pipeline/app/layer_loader.h"
 #include "pipeline/print/page.h"
-#include "pipeline/scene/camera.h"
-#include "pipeline/scene/recipe.h"
-#include "sim/optics/verify.h"
+#include "pipeline/camera/camera.h"
+#include "pipeline/recipe/recipe.h"
+#include "optics/verify.h"
 
 namespace ae::app {
 
@@ -54,8 +54,8 @@ struct Verdicts {
 [[nodiscard]] Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                                           const optics::Thresholds& thresholds);
 
-[[nodiscard]] nlohmann::json make_report(const scene::Recipe& recipe, const std::vector<LoadedLayer>& layers,
-                                         const scene::Camera& camera, const print::PageLayout& layout,
+[[nodiscard]] nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<LoadedLayer>& layers,
+                                         const camera::Camera& camera, const print::PageLayout& layout,
                                          const Verdicts& verdicts, double seconds);
 
 /// Write a small text file (the caller stages it under a temporary name).

@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "firmware_iface/core/result.h"
-#include "sim/optics/ink_model.h"
-#include "sim/optics/verify.h"
+#include "optics/ink_model.h"
+#include "optics/verify.h"
 
 namespace ae::app {
 

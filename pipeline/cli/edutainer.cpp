@@ -12,7 +12,7 @@
 #include "pipeline/app/progress.h"
 #include "pipeline/app/verify_dir.h"
 #include "pipeline/cli/page_image_heap.h"
-#include "pipeline/scene/recipe.h"
+#include "pipeline/recipe/recipe.h"
 
 namespace {
 
@@ -31,27 +31,27 @@ struct Print2dFlags {
 };
 
 // Flags given alongside a recipe override its values; without a recipe they are the recipe.
-Result<scene::Recipe> recipe_from_flags(const Print2dFlags& f) {
-  scene::Recipe recipe;
+Result<recipe::Recipe> recipe_from_flags(const Print2dFlags& f) {
+  recipe::Recipe recipe;
   if (!f.recipe.empty()) {
-    auto parsed = scene::read_recipe(f.recipe);
+    auto parsed = recipe::read_recipe(f.recipe);
     if (!parsed) return parsed.error();
     recipe = std::move(parsed).value();
   } else {
     recipe.base_dir = std::filesystem::current_path();
   }
   for (const std::string& flag : f.layers) {
-    auto layer = scene::parse_layer_flag(flag);
+    auto layer = recipe::parse_layer_flag(flag);
     if (!layer) return layer.error();
     recipe.layers.push_back(std::move(layer).value());
   }
   if (!f.view.empty()) {
-    const auto view = scene::parse_named_view(f.view);
+    const auto view = camera::parse_named_view(f.view);
     if (!view) return fail(fmt::format("--view \"{}\": unknown view (known: anterior, posterior, left, right, superior, inferior)", f.view));
     recipe.view.named = *view;
   }
   if (!f.projection.empty())
-    recipe.view.projection = f.projection == "perspective" ? scene::Projection::perspective : scene::Projection::orthographic;
+    recipe.view.projection = f.projection == "perspective" ? camera::Projection::perspective : camera::Projection::orthographic;
   if (!f.page.empty()) {
     const auto size = print::parse_paper_size(f.page);
     if (!size) return fail(fmt::format("--page \"{}\": unknown paper size (known: A4, A3, Letter)", f.page));
@@ -69,7 +69,7 @@ Result<scene::Recipe> recipe_from_flags(const Print2dFlags& f) {
   if (f.decimate_ratio) recipe.decimate = mesh::DecimateTarget{std::nullopt, *f.decimate_ratio};
   if (f.recipe.empty() || !f.layers.empty()) {
     recipe.warnings.clear();
-    AE_TRY(scene::validate_recipe(recipe), "invalid layers");
+    AE_TRY(recipe::validate_recipe(recipe), "invalid layers");
   }
   return recipe;
 }

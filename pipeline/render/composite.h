@@ -14,7 +14,7 @@
 
 #include <vector>
 
-#include "sim/optics/ink.h"
+#include "optics/ink.h"
 
 namespace ae::render {
 

@@ -204,7 +204,7 @@ void raster(const Setup& s, const Shader& shader, int ws, int row0, int row1, fl
 
 }  // namespace
 
-LayerImage render_layer_cpu(const LayerGeometry& geometry, const scene::Camera& camera,
+LayerImage render_layer_cpu(const LayerGeometry& geometry, const camera::Camera& camera,
                             const RenderOptions& options) {
   const int s = options.supersample;
   const int ws = options.width * s, hs = options.height * s;
@@ -226,8 +226,8 @@ LayerImage render_layer_cpu(const LayerGeometry& geometry, const scene::Camera& 
     for (int b = setups[i].sy0 / band_samples; b <= setups[i].sy1 / band_samples; ++b)
       binned[static_cast<std::size_t>(b)].push_back(static_cast<std::uint32_t>(i));
 
-  const scene::Vec3d f = camera.forward();
-  const Shader shader{&options.shading, camera.projection == scene::Projection::perspective, camera.eye,
+  const camera::Vec3d f = camera.forward();
+  const Shader shader{&options.shading, camera.projection == camera::Projection::perspective, camera.eye,
                       {-f[0], -f[1], -f[2]}};
 
   std::atomic<int> next{0};

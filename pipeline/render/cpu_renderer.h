@@ -20,7 +20,7 @@ namespace ae::render::detail {
 /// @param[in] camera    camera
 /// @param[in] options   validated options (size, supersample, shading)
 /// @return the layer image (density and mask of options.width × options.height)
-[[nodiscard]] LayerImage render_layer_cpu(const LayerGeometry& geometry, const scene::Camera& camera,
+[[nodiscard]] LayerImage render_layer_cpu(const LayerGeometry& geometry, const camera::Camera& camera,
                                           const RenderOptions& options);
 
 }  // namespace ae::render::detail

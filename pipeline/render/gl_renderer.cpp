@@ -276,7 +276,7 @@ Status prepare_buffers(Context& c, const std::vector<PixelRect>& tiles, int s) {
   return ensure_target(c, w, h);
 }
 
-Result<LayerImage> render_one(Context& c, const LayerGeometry& g, const scene::Camera& camera,
+Result<LayerImage> render_one(Context& c, const LayerGeometry& g, const camera::Camera& camera,
                               const RenderOptions& o, const std::vector<PixelRect>& tiles) {
   const Gl& gl = c.gl;
   // Not zero-filled: the tiles write every pixel, and the first touch of the pages then happens in
@@ -353,7 +353,7 @@ void warm_up_gl_async(int width, int height, int supersample) {
     g.indices = {0, 1, 2};
     RenderOptions o;
     o.width = o.height = 8;
-    scene::Camera camera;
+    camera::Camera camera;
     camera.ortho_half_height = 1;
     (void)render_layers_gl({g}, camera, o);  // a failure shows again, with its message, on the real call
     // Allocate (and first-touch) the page's buffers now, as the real call would.
@@ -389,7 +389,7 @@ void wait_for_gl_warm_up() {
   if (g_warm_up.valid()) g_warm_up.wait();
 }
 
-Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry>& layers, const scene::Camera& camera,
+Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry>& layers, const camera::Camera& camera,
                                                  const RenderOptions& options) {
   const std::lock_guard<std::mutex> lock(g_mutex);
   Result<Context*> ctx = context();
@@ -409,11 +409,11 @@ Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry
     gl.Enable(GL_BLEND);
     gl.BlendEquation(GL_FUNC_ADD);
     gl.BlendFunc(GL_ZERO, GL_SRC_COLOR);  // dst = dst * src
-    const scene::Vec3d f = camera.forward();
+    const camera::Vec3d f = camera.forward();
     gl.Uniform3f(c.loc_eye, static_cast<float>(camera.eye[0]), static_cast<float>(camera.eye[1]),
                  static_cast<float>(camera.eye[2]));
     gl.Uniform3f(c.loc_to_eye, static_cast<float>(-f[0]), static_cast<float>(-f[1]), static_cast<float>(-f[2]));
-    gl.Uniform1i(c.loc_persp, camera.projection == scene::Projection::perspective ? 1 : 0);
+    gl.Uniform1i(c.loc_persp, camera.projection == camera::Projection::perspective ? 1 : 0);
     gl.Uniform1f(c.loc_opacity, static_cast<float>(options.shading.opacity));
     gl.Uniform1f(c.loc_wmin, static_cast<float>(options.shading.edge_weight_min));
     gl.Uniform1f(c.loc_k, static_cast<float>(options.shading.edge_exponent));

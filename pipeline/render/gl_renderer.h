@@ -17,7 +17,7 @@ namespace ae::render::detail {
 /// @param[in] options  validated options
 /// @return one image per layer, or an error (context creation, shader compilation, GL errors)
 [[nodiscard]] Result<std::vector<LayerImage>> render_layers_gl(const std::vector<LayerGeometry>& layers,
-                                                               const scene::Camera& camera,
+                                                               const camera::Camera& camera,
                                                                const RenderOptions& options);
 
 /// Start context creation and shader compilation on a background thread (see warm_up_gl_async in

@@ -15,7 +15,7 @@
 namespace ae::render {
 namespace {
 
-Status check(const scene::Camera& camera, const RenderOptions& o) {
+Status check(const camera::Camera& camera, const RenderOptions& o) {
   if (o.width <= 0 || o.height <= 0)
     return fail("bad image size " + std::to_string(o.width) + " x " + std::to_string(o.height));
   if (o.supersample < 1 || o.supersample > 8)
@@ -28,9 +28,9 @@ Status check(const scene::Camera& camera, const RenderOptions& o) {
   if (!(s.edge_weight_min >= 0 && s.edge_weight_min <= 1)) return fail("edge weight minimum must be in [0, 1]");
   if (!(s.edge_exponent >= 0) || !std::isfinite(s.edge_exponent)) return fail("edge exponent must be >= 0");
   if (!(camera.far > camera.near) || !(camera.aspect > 0)) return fail("bad camera (near/far/aspect)");
-  if (camera.projection == scene::Projection::orthographic && !(camera.ortho_half_height > 0))
+  if (camera.projection == camera::Projection::orthographic && !(camera.ortho_half_height > 0))
     return fail("bad camera (orthographic half-height must be > 0)");
-  if (camera.projection == scene::Projection::perspective && !(camera.near > 0 && camera.fov_deg > 0 && camera.fov_deg < 180))
+  if (camera.projection == camera::Projection::perspective && !(camera.near > 0 && camera.fov_deg > 0 && camera.fov_deg < 180))
     return fail("bad camera (perspective near must be > 0, fov in (0, 180))");
   return ok();
 }
@@ -69,7 +69,7 @@ void GlWarmUp::wait() {
 GlWarmUp::~GlWarmUp() { wait(); }
 
 Result<std::vector<LayerImage>> render_layers(const std::vector<std::vector<const mesh::TriMesh*>>& layers,
-                                              const scene::Camera& camera, const RenderOptions& options) {
+                                              const camera::Camera& camera, const RenderOptions& options) {
   if (Status s = check(camera, options); !s) return s.error().context("failed to render layers");
   // Merge and compute normals for the layers in parallel (a few layers, ~100 k triangles each).
   std::vector<Result<detail::LayerGeometry>> built(layers.size(), detail::LayerGeometry{});

@@ -42,7 +42,7 @@
 #include "firmware_iface/core/result.h"
 #include "pipeline/mesh/tri_mesh.h"
 #include "pipeline/render/shading.h"
-#include "pipeline/scene/camera.h"
+#include "pipeline/camera/camera.h"
 
 namespace ae::render {
 
@@ -65,7 +65,7 @@ struct LayerImage {
 /// @param[in] options  image size, supersampling, shading, backend
 /// @return one LayerImage per layer, in order, or an error (bad options, bad triangle index, GL failure)
 [[nodiscard]] Result<std::vector<LayerImage>> render_layers(
-    const std::vector<std::vector<const mesh::TriMesh*>>& layers, const scene::Camera& camera,
+    const std::vector<std::vector<const mesh::TriMesh*>>& layers, const camera::Camera& camera,
     const RenderOptions& options);
 
 /// Free the GL renderer's page-sized buffers (render target and read-back, ~110 MB at A4 300 dpi)

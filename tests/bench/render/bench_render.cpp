@@ -24,7 +24,7 @@
 #include "pipeline/render/brighten.h"
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
-#include "pipeline/scene/camera.h"
+#include "pipeline/camera/camera.h"
 
 namespace {
 
@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
   }
   std::printf("loaded %zu layers, %zu triangles in %.3f s\n", layers.size(), triangles, seconds_since(t_load));
 
-  ae::scene::ViewSpec spec;
-  auto camera = ae::scene::fit_camera(spec, box, double(options.width) / double(options.height));
+  ae::camera::ViewSpec spec;
+  auto camera = ae::camera::fit_camera(spec, box, double(options.width) / double(options.height));
   if (!camera) {
     std::fprintf(stderr, "bench_render: %s\n", camera.error().message().c_str());
     return 1;

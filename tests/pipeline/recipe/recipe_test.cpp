@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "pipeline/scene/recipe.h"
+#include "pipeline/recipe/recipe.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
-namespace ae::scene {
+namespace ae::recipe {
 namespace {
 
 using ::testing::HasSubstr;
@@ -20,8 +20,8 @@ TEST(Recipe, MinimalRecipeGetsDefaults) {
   EXPECT_EQ(r->layers[0].name, "bones");
   EXPECT_EQ(r->layers[0].ink, optics::Ink::cyan);
   EXPECT_EQ(r->layers[0].files, std::vector<std::string>{"a.vtk"});
-  EXPECT_EQ(r->view.named, NamedView::anterior);
-  EXPECT_EQ(r->view.projection, Projection::orthographic);
+  EXPECT_EQ(r->view.named, camera::NamedView::anterior);
+  EXPECT_EQ(r->view.projection, camera::Projection::orthographic);
   EXPECT_EQ(r->page.size, print::PaperSize::a4);
   EXPECT_EQ(r->page.dpi, 300);
   EXPECT_EQ(r->verify.min_iou, 0.9);
@@ -72,9 +72,9 @@ max_leak = 0.2
   ASSERT_TRUE(r->layers[1].inv3.has_value());
   EXPECT_EQ(r->layers[1].inv3->file, std::filesystem::path("/base/head.inv3"));
   EXPECT_EQ(r->layers[1].inv3->surface, 1);
-  EXPECT_EQ(r->view.named, NamedView::left);
+  EXPECT_EQ(r->view.named, camera::NamedView::left);
   EXPECT_EQ(r->view.azimuth_deg, 10);
-  EXPECT_EQ(r->view.projection, Projection::perspective);
+  EXPECT_EQ(r->view.projection, camera::Projection::perspective);
   EXPECT_EQ(r->view.fov_deg, 25);
   EXPECT_EQ(r->page.size, print::PaperSize::letter);
   EXPECT_EQ(r->page.orientation, print::Orientation::landscape);
@@ -188,4 +188,4 @@ TEST(LayerFlag, ParsesNameInkAndFiles) {
 }
 
 }  // namespace
-}  // namespace ae::scene
+}  // namespace ae::recipe

@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/render/render_layers.h"
-#include "pipeline/scene/camera.h"
+#include "pipeline/camera/camera.h"
 #include "test_scenes.h"
 
 namespace ae::render {
@@ -25,20 +25,20 @@ constexpr int kSize = 255;                                     // odd: pixel 127
 struct SphereScene {
   std::vector<mesh::TriMesh> meshes;
   std::vector<std::vector<const mesh::TriMesh*>> layers;
-  scene::Camera camera;
+  camera::Camera camera;
 };
 
-SphereScene nested_spheres(int level, scene::Projection projection = scene::Projection::orthographic) {
+SphereScene nested_spheres(int level, camera::Projection projection = camera::Projection::orthographic) {
   SphereScene s;
   for (double r : kRadii) s.meshes.push_back(icosphere(level, r));
   s.layers.emplace_back();
   for (const mesh::TriMesh& m : s.meshes) s.layers[0].push_back(&m);
   mesh::Box3 box;
   for (const mesh::TriMesh& m : s.meshes) box.add(mesh::bounds(m));
-  scene::ViewSpec spec;
+  camera::ViewSpec spec;
   spec.projection = projection;
   spec.fit_margin = 0.1;
-  Result<scene::Camera> cam = scene::fit_camera(spec, box, 1.0);
+  Result<camera::Camera> cam = camera::fit_camera(spec, box, 1.0);
   EXPECT_TRUE(cam.ok());
   s.camera = *cam;
   return s;
@@ -65,7 +65,7 @@ double expected_transmission(double rho, const ShadingOptions& shading) {
 }
 
 /// Expected pixel density: the mean over the 2×2 samples of pixel (px, py).
-double expected_density(int px, int py, const scene::Camera& cam, int size) {
+double expected_density(int px, int py, const camera::Camera& cam, int size) {
   const double mm = cam.mm_per_pixel(size);
   double t = 0;
   for (double sy : {0.25, 0.75})
@@ -94,7 +94,7 @@ double max_abs_diff(const cv::Mat& a, const cv::Mat& b) {
 }
 
 /// Masks equal the projected disc of the outer sphere within 1 px.
-void expect_disc_mask(const cv::Mat& mask, const scene::Camera& cam) {
+void expect_disc_mask(const cv::Mat& mask, const camera::Camera& cam) {
   const double r_px = kRadii[0] / cam.mm_per_pixel(kSize);
   int wrong = 0;
   for (int y = 0; y < kSize; ++y)
@@ -106,7 +106,7 @@ void expect_disc_mask(const cv::Mat& mask, const scene::Camera& cam) {
   EXPECT_EQ(wrong, 0) << "disc radius " << r_px << " px";
 }
 
-void expect_analytic(const LayerImage& img, const scene::Camera& cam, double tol_centre, double tol_off) {
+void expect_analytic(const LayerImage& img, const camera::Camera& cam, double tol_centre, double tol_off) {
   ASSERT_EQ(img.density.type(), CV_32FC1);
   ASSERT_EQ(img.density.rows, kSize);
   const double t1 = fragment_factor(1.0, ShadingOptions{});
@@ -163,7 +163,7 @@ TEST(RenderCpu, SharedEdgesCountedOnce_SplitQuadEqualsOneFactor) {
       quad.triangles.push_back({v, v + 1, v + n + 2});
       quad.triangles.push_back({v, v + n + 2, v + n + 1});
     }
-  scene::Camera cam;
+  camera::Camera cam;
   cam.eye = {0, 100, 0};
   cam.target = {0, 0, 0};
   cam.up = {0, 0, 1};
@@ -188,16 +188,16 @@ TEST(RenderCpu, AnteriorViewShowsPatientRightOnImageLeft) {
   mesh::Box3 box;
   box.add(mesh::bounds(centre));
   box.add(mesh::bounds(marker));
-  for (auto [view, marker_left] : {std::pair{scene::NamedView::anterior, true}, std::pair{scene::NamedView::posterior, false}}) {
-    scene::ViewSpec spec;
+  for (auto [view, marker_left] : {std::pair{camera::NamedView::anterior, true}, std::pair{camera::NamedView::posterior, false}}) {
+    camera::ViewSpec spec;
     spec.named = view;
-    Result<scene::Camera> cam = scene::fit_camera(spec, box, 2.0);
+    Result<camera::Camera> cam = camera::fit_camera(spec, box, 2.0);
     ASSERT_TRUE(cam.ok());
     Result<std::vector<LayerImage>> r = render_layers({{&marker}}, *cam, options(RenderOptions::Backend::cpu, 200, 100));
     ASSERT_TRUE(r.ok());
     const cv::Moments m = cv::moments((*r)[0].mask, true);
     ASSERT_GT(m.m00, 0);
-    EXPECT_EQ(m.m10 / m.m00 < 100, marker_left) << scene::name(view);
+    EXPECT_EQ(m.m10 / m.m00 < 100, marker_left) << camera::name(view);
   }
 }
 
@@ -240,7 +240,7 @@ TEST(RenderGl, GlMatchesCpu_MaxAbs002) {
 
 TEST(RenderGl, PerspectiveGlMatchesCpu_MaxAbs002) {
   require_gl();
-  const SphereScene s = nested_spheres(3, scene::Projection::perspective);
+  const SphereScene s = nested_spheres(3, camera::Projection::perspective);
   const LayerImage gl = render_one(s, options(RenderOptions::Backend::gl));
   const LayerImage cpu = render_one(s, options(RenderOptions::Backend::cpu));
   EXPECT_LE(max_abs_diff(gl.density, cpu.density), 0.02);
@@ -253,10 +253,10 @@ TEST(RenderGl, TiledPageMatchesCpu_MaxAbs002) {
   // 2100 px × 2 supersampling exceeds the 4096 px tile limit: the page is drawn in two tiles.
   require_gl();
   SphereScene s = nested_spheres(2);
-  scene::ViewSpec spec;
+  camera::ViewSpec spec;
   mesh::Box3 box;
   box.add(mesh::bounds(s.meshes[0]));
-  Result<scene::Camera> cam = scene::fit_camera(spec, box, 2100.0 / 40.0);
+  Result<camera::Camera> cam = camera::fit_camera(spec, box, 2100.0 / 40.0);
   ASSERT_TRUE(cam.ok());
   s.camera = *cam;
   s.camera.ortho_half_height /= 6;  // a horizontal strip through the centre

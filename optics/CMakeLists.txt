@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Inks, spectra, lights, what a sheet looks like under a light, and verification: images and
+# spectra only (no meshes, no renderer), so the daemon can use it on a small exhibition PC.
+ae_add_module(optics
+  SOURCES
+    spectrum.cpp
+    cie_tables.cpp
+    neugebauer.cpp
+    spectra.cpp
+    light.cpp
+    ink_model.cpp
+    verify.cpp
+    verify_json.cpp
+  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface fmt::fmt)

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "optics/ink_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <opencv2/core/utility.hpp>
+
+#include <fmt/format.h>
+
+namespace ae::optics {
+
+namespace {
+
+constexpr std::array<double, 3> kRec709 = {0.2126, 0.7152, 0.0722};
+
+double clamp01(float v) { return std::clamp(static_cast<double>(v), 0.0, 1.0); }
+
+// sRGB encoding sampled finely enough for 8-bit output (its steepest slope, 12.92, still gives
+// steps far below 1/255), so previews avoid a pow() per channel and pixel.
+constexpr std::size_t kSrgbSteps = 16384;
+const std::vector<float>& srgb_table() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(kSrgbSteps + 1);
+    for (std::size_t i = 0; i <= kSrgbSteps; ++i) t[i] = static_cast<float>(srgb_encode(double(i) / kSrgbSteps));
+    return t;
+  }();
+  return table;
+}
+
+// Linear interpolation in the table: within 1e-7 of srgb_encode.
+float encode_srgb_fast(const std::vector<float>& table, double linear) {
+  const double x = std::clamp(linear, 0.0, 1.0) * kSrgbSteps;
+  const auto i = std::min(static_cast<std::size_t>(x), kSrgbSteps - 1);
+  const double t = x - double(i);
+  return static_cast<float>((1.0 - t) * table[i] + t * table[i + 1]);
+}
+
+Status check_print(const cv::Mat& cmy) {
+  if (cmy.empty()) return fail("print is empty");
+  if (cmy.type() != CV_32FC3)
+    return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got depth {} with {} channels", cmy.depth(),
+                            cmy.channels()));
+  if (!cv::checkRange(cmy)) return fail("print contains NaN or infinite ink amounts");
+  return ok();
+}
+
+// Measured-model primaries per channel for the white-light preview.
+std::array<Primaries, 3> block_primaries() {
+  std::array<Primaries, 3> out{};
+  const std::array<const char*, 3> names = {"red", "green", "blue"};
+  for (std::size_t i = 0; i < 3; ++i) out[i] = light_by_name(names[i]).value().primaries;
+  return out;
+}
+
+}  // namespace
+
+double srgb_encode(double linear) {
+  const double v = std::clamp(linear, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+Primaries model_primaries(const Light& light, InkModelKind kind) {
+  if (kind == InkModelKind::measured) return light.primaries;
+  // Block dyes as Neugebauer primaries (paper, C, M, Y, MY, CY, CM, CMY): an ink is black in its
+  // own third of the spectrum and clear elsewhere. Demichel interpolation of these corners gives
+  // exactly 1 − c (red) etc., and the Rec. 709 mix for white, since both are linear in c, m, y.
+  if (light.reveals == "red") return {1, 0, 1, 1, 1, 0, 0, 0};
+  if (light.reveals == "green") return {1, 1, 0, 1, 0, 1, 0, 0};
+  if (light.reveals == "blue") return {1, 1, 1, 0, 0, 0, 1, 0};
+  const auto [r, g, b] = kRec709;
+  return {1, g + b, r + b, r + g, r, g, b, 0};
+}
+
+double luminance(double c, double m, double y, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
+  return neugebauer_mix(model_primaries(light, kind), std::clamp(c, 0.0, 1.0), std::clamp(m, 0.0, 1.0),
+                        std::clamp(y, 0.0, 1.0), n);
+}
+
+Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to reveal under {}", light.name));
+  const Primaries primaries = model_primaries(light, kind);
+  const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
+  cv::Mat out(cmy.size(), CV_32FC1);
+  const auto paper = static_cast<float>(neugebauer_mix(primaries, 0.0, 0.0, 0.0, n));
+  // Rows in parallel: an A4 page at 300 dpi is 8.7 Mpx, and a print set reveals it a dozen times.
+  cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
+    for (int r = rows.start; r < rows.end; ++r) {
+      const auto* in = cmy.ptr<cv::Vec3f>(r);
+      auto* dst = out.ptr<float>(r);
+      for (int col = 0; col < cmy.cols; ++col) {
+        const cv::Vec3f& p = in[col];
+        // Bare paper is most of a page: its value is the first primary, no mixing needed.
+        dst[col] = p[0] <= 0.0F && p[1] <= 0.0F && p[2] <= 0.0F
+                       ? paper
+                       : static_cast<float>(neugebauer_mix(primaries, clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), n));
+      }
+    }
+  });
+  return out;
+}
+
+PreviewPainter::PreviewPainter(const Light& light, InkModelKind kind, const ModelOptions& options)
+    : white_(light.reveals == "white"),
+      ideal_(kind == InkModelKind::ideal),
+      n_(kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0),
+      primaries_(model_primaries(light, kind)),
+      tint_(light.tint) {
+  if (white_ && !ideal_) blocks_ = block_primaries();
+  paper_ = pixel(0.0, 0.0, 0.0);
+}
+
+cv::Vec3f PreviewPainter::pixel(double c, double m, double y) const {
+  const auto& encode = srgb_table();
+  std::array<double, 3> rgb{};
+  if (white_ && ideal_) {
+    rgb = {1.0 - c, 1.0 - m, 1.0 - y};
+  } else if (white_) {
+    for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks_[i], c, m, y, n_);
+  } else {
+    const double l = neugebauer_mix(primaries_, c, m, y, n_);
+    for (std::size_t i = 0; i < 3; ++i) rgb[i] = l * tint_[i];
+  }
+  cv::Vec3f out;
+  for (std::size_t i = 0; i < 3; ++i) out[static_cast<int>(i)] = encode_srgb_fast(encode, rgb[i]);
+  return out;
+}
+
+void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, cv::Vec3f* rgb) const {
+  for (int i = 0; i < count; ++i)
+    rgb[i] = cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F  // bare paper: most of a page
+                 ? paper_
+                 : pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
+}
+
+void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8) const {
+  const auto to8 = [](float v) { return cv::saturate_cast<std::uint8_t>(v * 255.0F); };  // as convertTo rounds
+  const std::array<std::uint8_t, 3> paper8 = {to8(paper_[0]), to8(paper_[1]), to8(paper_[2])};
+  for (int i = 0; i < count; ++i, rgb8 += 3) {
+    if (cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F) {
+      rgb8[0] = paper8[0], rgb8[1] = paper8[1], rgb8[2] = paper8[2];
+      continue;
+    }
+    const cv::Vec3f v = pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
+    rgb8[0] = to8(v[0]), rgb8[1] = to8(v[1]), rgb8[2] = to8(v[2]);
+  }
+}
+
+Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to preview under {}", light.name));
+  cv::Mat out(cmy.size(), CV_32FC3);
+  const PreviewPainter painter(light, kind, options);
+  cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
+    for (int r = rows.start; r < rows.end; ++r) painter.paint_row(cmy.ptr<cv::Vec3f>(r), cmy.cols, out.ptr<cv::Vec3f>(r));
+  });
+  return out;
+}
+
+}  // namespace ae::optics

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The recipe: everything `edutainer print2d` needs to make a print, as one value. It is read from
+// a TOML file (read_recipe) or built from command-line flags; every field has a default, and
+// every error names the file, line and column of the offending key.
+//
+//   title = "Pelvis"
+//   [[layers]]                     # one structure per ink
+//   name = "bones"
+//   ink = "cyan"                   # cyan | magenta | yellow (blue | red | green: mixed, warned)
+//   files = ["Data/Model_299_Pelvis.vtk", "Data/Model_50?_Lumbar*.vtk"]   # paths or globs
+//   [camera]  view = "anterior"  projection = "orthographic"
+//   [page]    size = "A4"  dpi = 300
+//
+// See docs/recipes.md for every key and its default.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "firmware_iface/core/result.h"
+#include "pipeline/mesh/decimate.h"
+#include "pipeline/print/page.h"
+#include "pipeline/render/brighten.h"
+#include "pipeline/render/render_layers.h"
+#include "pipeline/camera/camera.h"
+#include "optics/ink.h"
+#include "optics/ink_model.h"
+
+namespace ae::recipe {
+
+/// Where a layer's meshes come from when they are not plain mesh files: an InVesalius project
+/// (a CT volume with surfaces), either one of its stored surfaces or a structure the pipeline
+/// extracts from the volume itself.
+struct Inv3Source {
+  std::filesystem::path file;
+  std::optional<int> surface;        // index of a stored surface (surface_N.vtp)
+  std::optional<std::string> extract;  // "airways": isosurface of the air inside the head
+};
+
+struct LayerRecipe {
+  std::string name;
+  optics::Ink ink = optics::Ink::cyan;
+  std::vector<std::string> files;          // paths or globs, relative to the recipe's folder
+  std::optional<Inv3Source> inv3;
+  std::optional<mesh::DecimateTarget> decimate;
+};
+
+struct VerifyRecipe {
+  optics::InkModelKind model = optics::InkModelKind::ideal;  // the model the report is judged by
+  double min_iou = 0.9;
+  double max_leak = 0.15;
+};
+
+struct Recipe {
+  std::string title = "Anatomical Edutainer print";
+  std::string attribution;
+  std::filesystem::path base_dir;           // relative file names resolve here
+  std::vector<LayerRecipe> layers;
+  camera::ViewSpec view;
+  print::PageSpec page;
+  render::RenderOptions render;             // width/height are set from the page layout
+  render::BrightenOptions brighten;
+  std::optional<mesh::DecimateTarget> decimate;  // default for every layer
+  VerifyRecipe verify;
+  std::vector<std::string> warnings;        // e.g. mixed inks that need two filters
+};
+
+/// Parse a recipe from TOML text.
+/// @param[in] text         the TOML document
+/// @param[in] source_name  file name used in error messages
+/// @param[in] base_dir     folder that relative mesh paths resolve against
+/// @return the recipe with defaults filled in, or an error "FILE:LINE:COL: ..." naming the key
+[[nodiscard]] Result<Recipe> parse_recipe(std::string_view text, const std::string& source_name,
+                                          const std::filesystem::path& base_dir);
+
+/// Read and parse a recipe file; relative paths resolve against the file's folder.
+[[nodiscard]] Result<Recipe> read_recipe(const std::filesystem::path& file);
+
+/// Checks that need the whole recipe: at least one layer, unique names, inks; adds warnings.
+[[nodiscard]] Status validate_recipe(Recipe& recipe);
+
+/// Parse "NAME:INK:FILE[,FILE...]" (the CLI's --layer flag).
+[[nodiscard]] Result<LayerRecipe> parse_layer_flag(std::string_view flag);
+
+}  // namespace ae::recipe

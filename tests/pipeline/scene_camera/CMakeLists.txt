@@ -1,4 +1,0 @@
-# SPDX-License-Identifier: GPL-2.0-or-later
-ae_add_test(scene_camera_test
-  SOURCES camera_test.cpp
-  DEPS ae::camera)
