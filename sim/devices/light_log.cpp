@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "sim/devices/light_log.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 namespace ae::sim {
 namespace {
@@ -15,22 +17,25 @@ std::string json_line(SimTime t, const LightState& s) {
   return buf;
 }
 
-void LightLogger::sample(SimTime t, const LightState& s, bool force) {
+Status LightLogger::sample(SimTime t, const LightState& s, bool force) {
   const bool changed = !last_written_ || max_difference(*last_written_, s) > kSame;
   if (!force && !changed) {
     steady_ = true;
-    return;
+    return ok();
   }
   // 10 % slack so a sampling loop running at `interval` is not throttled to every other tick.
-  if (!force && last_written_ && !steady_ && (t - last_time_) * 10 < interval_ * 9) return;
+  if (!force && last_written_ && !steady_ && (t - last_time_) * 10 < interval_ * 9) return ok();
   if (out_ != nullptr) {
-    std::fprintf(out_, "%s\n", json_line(t, s).c_str());
-    std::fflush(out_);
+    errno = 0;
+    const bool written = std::fprintf(out_, "%s\n", json_line(t, s).c_str()) >= 0;
+    if (!written || std::fflush(out_) != 0 || std::ferror(out_) != 0)
+      return fail(ErrorKind::io, "failed to write " + where_ + ": " + (errno != 0 ? std::strerror(errno) : "write error"));
   }
   last_written_ = s;
   last_time_ = t;
   steady_ = false;
   ++lines_;
+  return ok();
 }
 
 }  // namespace ae::sim

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "firmware_iface/core/result.h"
 #include "sim/devices/clock.h"
 #include "sim/devices/light_state.h"
 
@@ -20,18 +21,22 @@ class LightLogger {
  public:
   /// @param[in] out       open stream (not owned); nullptr = log nothing
   /// @param[in] interval  minimum time between two lines while the light changes continuously
-  LightLogger(std::FILE* out, SimTime interval) : out_{out}, interval_{interval} {}
+  /// @param[in] where     what errors call the stream ("light.jsonl", "stdout")
+  LightLogger(std::FILE* out, SimTime interval, std::string where = "the light log")
+      : out_{out}, interval_{interval}, where_{std::move(where)} {}
 
   /// Record the light at `t`. Writes a line when it differs from the last line written and
   /// either the light had been steady (a sample after the last line showed no change: a new
   /// change starts, logged at once) or `interval` has passed since the last line (a fade in
-  /// progress). `force` always writes (start and end of a run).
-  void sample(SimTime t, const LightState& s, bool force = false);
+  /// progress). `force` always writes (start and end of a run). A line that cannot be written
+  /// whole (a full disk, a closed stdout) is an I/O error naming the stream.
+  [[nodiscard]] Status sample(SimTime t, const LightState& s, bool force = false);
   [[nodiscard]] int lines() const { return lines_; }
 
  private:
   std::FILE* out_;
   SimTime interval_;
+  std::string where_;
   std::optional<LightState> last_written_;
   bool steady_ = false;  // a sample after the last line matched it
   SimTime last_time_{0};

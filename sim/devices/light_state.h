@@ -60,10 +60,11 @@ class PlugState {
   void unplug() { plugged_ = false; }
   void replug() { plugged_ = true; }
   [[nodiscard]] bool plugged() const { return plugged_; }
-  /// ok() while plugged; else "failed to <what> on <device>: ENODEV (device unplugged)".
+  /// ok() while plugged; else a device_gone error "failed to <what> on <device>: ENODEV (device unplugged)".
   [[nodiscard]] Status check(std::string_view device, std::string_view what) const {
     if (plugged_) return ok();
-    return fail("failed to " + std::string(what) + " on " + std::string(device) + ": ENODEV (device unplugged)");
+    return fail(ErrorKind::device_gone,
+                "failed to " + std::string(what) + " on " + std::string(device) + ": ENODEV (device unplugged)");
   }
 
  private:
