@@ -1,26 +1,67 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "sim/devices/modbus_slave.h"
+#include "sim/server/modbus_slave.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <thread>
+#include <vector>
 
-#include <arpa/inet.h>
+#include <fcntl.h>
 #include <modbus.h>
-#include <netinet/in.h>
+#include <netdb.h>
+#include <poll.h>
 #include <sys/select.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "sim/server/modbus_pdu.h"
+
 namespace ae::sim {
 
-struct ModbusSlave::Context {
+namespace {
+
+using Steady = std::chrono::steady_clock;
+
+std::string errno_text(int e) { return std::strerror(e); }
+
+/// "127.0.0.1:1502" or "[::1]:1502" for a bound socket.
+std::string bound_address(int fd, int& port) {
+  sockaddr_storage addr{};
+  socklen_t len = sizeof addr;
+  auto* sa = static_cast<sockaddr*>(static_cast<void*>(&addr));
+  if (::getsockname(fd, sa, &len) != 0) return "?";
+  char host[NI_MAXHOST] = {};
+  char serv[NI_MAXSERV] = {};
+  if (::getnameinfo(sa, len, host, sizeof host, serv, sizeof serv, NI_NUMERICHOST | NI_NUMERICSERV) != 0) return "?";
+  port = std::atoi(serv);
+  const std::string h = host;
+  return (h.find(':') != std::string::npos ? "[" + h + "]" : h) + ":" + serv;
+}
+
+}  // namespace
+
+struct ModbusSlave::Tcp {
+  struct Client {
+    int fd = -1;
+    Bytes in;
+    Bytes out;
+    std::optional<Steady::time_point> partial_since;  // first byte of an incomplete frame
+  };
+  TcpLimits limits;
+  int listen_fd = -1;
+  std::vector<Client> clients;
+  ~Tcp() {
+    for (Client& c : clients) ::close(c.fd);
+    if (listen_fd >= 0) ::close(listen_fd);
+  }
+};
+
+struct ModbusSlave::Rtu {
   modbus_t* ctx = nullptr;
-  modbus_mapping_t* mapping = nullptr;
   std::vector<std::uint8_t> query = std::vector<std::uint8_t>(MODBUS_MAX_ADU_LENGTH);
-  ~Context() {
-    if (mapping != nullptr) modbus_mapping_free(mapping);
+  ~Rtu() {
     if (ctx != nullptr) {
       modbus_close(ctx);
       modbus_free(ctx);
@@ -28,183 +69,202 @@ struct ModbusSlave::Context {
   }
 };
 
-namespace {
+ModbusSlave::ModbusSlave(ModbusDevice& device, std::uint8_t unit) : device_{device}, unit_{unit} {}
 
-std::string errno_text() { return modbus_strerror(errno); }
+ModbusSlave::~ModbusSlave() = default;
 
-constexpr int kTcpHeader = 7;  // MBAP header length
-constexpr std::uint8_t kGatewayTargetFailed = 0x0B;
-
-std::uint16_t be16(const std::uint8_t* p) { return static_cast<std::uint16_t>((p[0] << 8) | p[1]); }
-
-}  // namespace
-
-ModbusSlave::ModbusSlave(ModbusDevice& device, std::uint8_t unit)
-    : device_{device}, unit_{unit}, ctx_{std::make_unique<Context>()} {}
-
-ModbusSlave::~ModbusSlave() {
-  for (int fd : clients_) ::close(fd);
-  if (listen_fd_ >= 0) ::close(listen_fd_);
-}
+std::size_t ModbusSlave::clients() const { return tcp_ ? tcp_->clients.size() : 0; }
 
 Result<std::unique_ptr<ModbusSlave>> ModbusSlave::tcp(const std::string& host, int port, ModbusDevice& device,
-                                                      std::uint8_t unit) {
+                                                      std::uint8_t unit, const TcpLimits& limits) {
   const std::string where = host + ":" + std::to_string(port);
+  if (host.empty()) return fail(ErrorKind::invalid_input, "failed to listen on " + where + ": no host given");
+  if (port < 0 || port > 65535)
+    return fail(ErrorKind::invalid_input, "failed to listen on " + where + ": port outside 0..65535");
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
+  addrinfo* found = nullptr;
+  const std::string service = std::to_string(port);
+  if (const int rc = ::getaddrinfo(host.c_str(), service.c_str(), &hints, &found); rc != 0)
+    return fail(ErrorKind::invalid_input, "failed to resolve host \"" + host + "\": " + ::gai_strerror(rc));
+  std::unique_ptr<addrinfo, decltype(&::freeaddrinfo)> guard{found, &::freeaddrinfo};
+
   std::unique_ptr<ModbusSlave> s{new ModbusSlave(device, unit)};
-  s->ctx_->ctx = modbus_new_tcp(host.c_str(), port);
-  if (s->ctx_->ctx == nullptr) return fail("failed to create modbus tcp context for " + where + ": " + errno_text());
-  s->ctx_->mapping = modbus_mapping_new(0, 0, 65535, 65535);
-  if (s->ctx_->mapping == nullptr) return fail("failed to allocate the modbus register mapping: " + errno_text());
-  s->listen_fd_ = modbus_tcp_listen(s->ctx_->ctx, 8);
-  if (s->listen_fd_ < 0) return fail("failed to listen on " + where + ": " + errno_text());
-  if (s->listen_fd_ >= FD_SETSIZE) return fail("failed to listen on " + where + ": socket fd above FD_SETSIZE (select limit)");
-  sockaddr_in addr{};
-  socklen_t len = sizeof addr;
-  if (::getsockname(s->listen_fd_, static_cast<sockaddr*>(static_cast<void*>(&addr)), &len) == 0) s->port_ = ntohs(addr.sin_port);
+  s->tcp_ = std::make_unique<Tcp>();
+  s->tcp_->limits = limits;
+  std::string last_error = "no address";
+  for (const addrinfo* ai = found; ai != nullptr; ai = ai->ai_next) {
+    const int fd = ::socket(ai->ai_family, ai->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, ai->ai_protocol);
+    if (fd < 0) {
+      last_error = errno_text(errno);
+      continue;
+    }
+    const int yes = 1;
+    (void)::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    if (::bind(fd, ai->ai_addr, ai->ai_addrlen) != 0 || ::listen(fd, std::max(limits.backlog, 1)) != 0) {
+      last_error = errno_text(errno);
+      ::close(fd);
+      continue;
+    }
+    s->tcp_->listen_fd = fd;
+    break;
+  }
+  if (s->tcp_->listen_fd < 0) return fail("failed to listen on " + where + ": " + last_error);
+  s->address_ = bound_address(s->tcp_->listen_fd, s->port_);
   return s;
 }
 
 Result<std::unique_ptr<ModbusSlave>> ModbusSlave::rtu(const SerialLine& line, ModbusDevice& device, std::uint8_t unit) {
   if (line.parity != 'N' && line.parity != 'E' && line.parity != 'O')
-    return fail("failed to open " + line.device + ": parity '" + std::string(1, line.parity) + "', expected N, E or O");
+    return fail(ErrorKind::invalid_input,
+                "failed to open " + line.device + ": parity '" + std::string(1, line.parity) + "', expected N, E or O");
   std::unique_ptr<ModbusSlave> s{new ModbusSlave(device, unit)};
-  s->rtu_ = true;
-  s->ctx_->ctx = modbus_new_rtu(line.device.c_str(), line.baud, line.parity, 8, line.stop_bits);
-  if (s->ctx_->ctx == nullptr) return fail("failed to create modbus rtu context for " + line.device + ": " + errno_text());
-  s->ctx_->mapping = modbus_mapping_new(0, 0, 65535, 65535);
-  if (s->ctx_->mapping == nullptr) return fail("failed to allocate the modbus register mapping: " + errno_text());
-  if (modbus_set_slave(s->ctx_->ctx, unit) != 0) return fail("failed to set rtu slave id " + std::to_string(unit) + ": " + errno_text());
-  if (modbus_connect(s->ctx_->ctx) != 0) return fail("failed to open " + line.device + ": " + errno_text());
-  const int fd = modbus_get_socket(s->ctx_->ctx);
-  if (fd >= FD_SETSIZE) return fail("failed to open " + line.device + ": fd above FD_SETSIZE (select limit)");
+  s->rtu_ = std::make_unique<Rtu>();
+  s->address_ = line.device;
+  s->rtu_->ctx = modbus_new_rtu(line.device.c_str(), line.baud, line.parity, 8, line.stop_bits);
+  if (s->rtu_->ctx == nullptr)
+    return fail("failed to create modbus rtu context for " + line.device + ": " + modbus_strerror(errno));
+  if (modbus_set_slave(s->rtu_->ctx, unit) != 0)
+    return fail("failed to set rtu slave id " + std::to_string(unit) + ": " + modbus_strerror(errno));
+  if (modbus_connect(s->rtu_->ctx) != 0) return fail("failed to open " + line.device + ": " + modbus_strerror(errno));
+  // libmodbus 3.1.6 waits for the rest of a frame with select(): an fd past FD_SETSIZE would overflow it.
+  if (modbus_get_socket(s->rtu_->ctx) >= FD_SETSIZE)
+    return fail("failed to open " + line.device + ": fd above FD_SETSIZE (libmodbus select limit)");
   return s;
 }
 
 Result<int> ModbusSlave::poll(std::chrono::milliseconds timeout) {
-  fd_set readable;
-  FD_ZERO(&readable);
-  int max_fd = -1;
-  auto watch = [&](int fd) {
-    FD_SET(fd, &readable);
-    max_fd = std::max(max_fd, fd);
-  };
-  if (rtu_) {
-    watch(modbus_get_socket(ctx_->ctx));
-  } else {
-    watch(listen_fd_);
-    for (int fd : clients_) watch(fd);
+  return tcp_ ? poll_tcp(timeout) : poll_rtu(timeout);
+}
+
+Bytes ModbusSlave::answer(std::uint8_t unit, std::span<const std::uint8_t> pdu) {
+  Bytes reply;
+  if (tcp_ && unit != unit_ && unit != 0 && unit != 0xFF) reply = exception_pdu(pdu[0], kGatewayTargetFailed);
+  else reply = answer_pdu(device_, pdu);
+  if (is_exception(reply)) ++exceptions_;
+  return reply;
+}
+
+Result<int> ModbusSlave::poll_tcp(std::chrono::milliseconds timeout) {
+  Tcp& t = *tcp_;
+  const auto now = Steady::now();
+  // Wake up for the earliest partial-frame deadline as well.
+  auto wait = timeout;
+  for (const Tcp::Client& c : t.clients) {
+    if (!c.partial_since) continue;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*c.partial_since + t.limits.frame_timeout - now);
+    wait = std::clamp(left + std::chrono::milliseconds{1}, std::chrono::milliseconds{0}, wait);
   }
-  timeval tv{};
-  tv.tv_sec = static_cast<long>(timeout.count() / 1000);
-  tv.tv_usec = static_cast<long>((timeout.count() % 1000) * 1000);
-  const int n = ::select(max_fd + 1, &readable, nullptr, nullptr, &tv);
+  std::vector<pollfd> fds;
+  fds.reserve(t.clients.size() + 1);
+  fds.push_back({t.listen_fd, POLLIN, 0});
+  for (const Tcp::Client& c : t.clients)
+    fds.push_back({c.fd, static_cast<short>(POLLIN | (c.out.empty() ? 0 : POLLOUT)), 0});
+  const int n = ::poll(fds.data(), fds.size(), static_cast<int>(wait.count()));
   if (n < 0) {
     if (errno == EINTR) return 0;
-    return fail(std::string("failed to wait for modbus requests: ") + std::strerror(errno));
+    return fail(std::string("failed to wait for modbus requests on ") + address_ + ": " + errno_text(errno));
   }
-  if (n == 0) return 0;
+  if ((fds[0].revents & (POLLERR | POLLNVAL)) != 0)
+    return fail("failed to accept modbus clients on " + address_ + ": the listening socket broke");
 
   int answered = 0;
-  if (rtu_) {
-    const int rc = modbus_receive(ctx_->ctx, ctx_->query.data());
-    if (rc > 0) {
-      if (answer(rc)) ++answered;
-    } else if (rc < 0) {
-      // A garbled frame, a CRC error or a closed pty peer: flush, and do not spin on a dead line.
-      modbus_flush(ctx_->ctx);
-      std::this_thread::sleep_for(std::chrono::milliseconds{20});
-    }
-    return answered;
-  }
-
-  if (FD_ISSET(listen_fd_, &readable)) {
-    int server = listen_fd_;
-    const int fd = modbus_tcp_accept(ctx_->ctx, &server);
-    if (fd >= FD_SETSIZE) {
-      ::close(fd);  // beyond select()'s reach (libmodbus 3.1.6 would overflow its fd_set)
-    } else if (fd >= 0) {
-      clients_.push_back(fd);
-    }
-  }
-  for (auto it = clients_.begin(); it != clients_.end();) {
-    const int fd = *it;
-    if (!FD_ISSET(fd, &readable)) {
-      ++it;
+  const auto later = Steady::now();
+  std::vector<bool> drop(t.clients.size(), false);
+  for (std::size_t i = 0; i < t.clients.size(); ++i) {
+    Tcp::Client& c = t.clients[i];
+    const short ev = fds[i + 1].revents;
+    if ((ev & (POLLERR | POLLNVAL)) != 0) {
+      drop[i] = true;
       continue;
     }
-    modbus_set_socket(ctx_->ctx, fd);
-    const int rc = modbus_receive(ctx_->ctx, ctx_->query.data());
-    bool keep = rc >= 0;
-    if (rc > 0) {
-      keep = answer(rc);
-      ++answered;
+    if ((ev & (POLLIN | POLLHUP)) != 0) {
+      std::uint8_t chunk[4096];
+      const ssize_t got = ::recv(c.fd, chunk, sizeof chunk, 0);
+      if (got == 0 || (got < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
+        drop[i] = true;
+        continue;
+      }
+      if (got > 0) c.in.insert(c.in.end(), chunk, chunk + got);
     }
-    if (!keep) {
-      ::close(fd);
-      it = clients_.erase(it);
-    } else {
-      ++it;
+    bool consumed = false;
+    while (!drop[i]) {
+      const MbapSplit split = split_mbap(c.in);
+      if (split.status == MbapStatus::need_more) break;
+      if (split.status == MbapStatus::bad_length) {
+        drop[i] = true;  // no way to find the next frame in this stream
+        break;
+      }
+      if (split.status == MbapStatus::frame) {
+        const std::span<const std::uint8_t> pdu{c.in.data() + kMbapHeader, split.size - kMbapHeader};
+        const Bytes reply = answer(split.header.unit, pdu);
+        const Bytes frame = mbap_frame(split.header, reply);
+        c.out.insert(c.out.end(), frame.begin(), frame.end());
+        ++answered;
+      }
+      c.in.erase(c.in.begin(), c.in.begin() + static_cast<std::ptrdiff_t>(split.size));
+      consumed = true;
+    }
+    if (c.in.empty()) c.partial_since.reset();
+    else if (consumed || !c.partial_since) c.partial_since = later;
+    if (c.partial_since && later - *c.partial_since > t.limits.frame_timeout) drop[i] = true;
+    while (!drop[i] && !c.out.empty()) {
+      const ssize_t sent = ::send(c.fd, c.out.data(), c.out.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (sent < 0) {
+        if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) drop[i] = true;
+        break;
+      }
+      c.out.erase(c.out.begin(), c.out.begin() + sent);
+    }
+    if (c.out.size() > t.limits.max_pending_reply) drop[i] = true;
+  }
+  for (std::size_t i = t.clients.size(); i-- > 0;) {
+    if (!drop[i]) continue;
+    ::close(t.clients[i].fd);
+    t.clients.erase(t.clients.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+
+  if ((fds[0].revents & POLLIN) != 0) {
+    for (;;) {
+      const int fd = ::accept4(t.listen_fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+      if (fd < 0) break;  // EAGAIN: all accepted; anything else (EMFILE, ECONNABORTED): next round
+      if (t.clients.size() >= t.limits.max_clients) {
+        ::close(fd);
+        continue;
+      }
+      t.clients.push_back(Tcp::Client{fd, {}, {}, std::nullopt});
     }
   }
   return answered;
 }
 
-bool ModbusSlave::answer(int length) {
-  modbus_t* ctx = ctx_->ctx;
-  const std::uint8_t* q = ctx_->query.data();
-  const int hl = modbus_get_header_length(ctx);
-  const int tail = rtu_ ? 2 : 0;  // CRC
-  auto exception = [&](std::uint8_t code) {
-    ++exceptions_;
-    return modbus_reply_exception(ctx, q, code) >= 0;
-  };
-  if (length < hl + 1 + tail) return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE);
-  const std::uint8_t unit = q[hl - 1];
-  const bool broadcast = rtu_ && unit == 0;
-  if (!rtu_ && unit != unit_ && unit != 0 && unit != 0xFF) return exception(kGatewayTargetFailed);
-  const std::uint8_t function = q[hl];
-  const int pdu = length - hl - tail;  // function code + data
-
-  ModbusException e = ModbusException::illegal_function;
-  switch (function) {
-    case MODBUS_FC_READ_HOLDING_REGISTERS:
-    case MODBUS_FC_READ_INPUT_REGISTERS: {
-      if (pdu != 5) return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE);
-      const std::uint16_t address = be16(q + hl + 1), count = be16(q + hl + 3);
-      const bool holding = function == MODBUS_FC_READ_HOLDING_REGISTERS;
-      Registers values;
-      e = device_.read_registers(holding ? RegisterTable::holding : RegisterTable::input, address, count, values);
-      if (e == ModbusException::none) {
-        std::uint16_t* bank = holding ? ctx_->mapping->tab_registers : ctx_->mapping->tab_input_registers;
-        const int size = holding ? ctx_->mapping->nb_registers : ctx_->mapping->nb_input_registers;
-        if (address + count > size) return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_ADDRESS);
-        std::copy(values.begin(), values.end(), bank + address);
-      }
-      break;
-    }
-    case MODBUS_FC_WRITE_SINGLE_REGISTER: {
-      if (pdu != 5) return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE);
-      const std::uint16_t v[1] = {be16(q + hl + 3)};
-      e = device_.write_registers(be16(q + hl + 1), v, true);
-      break;
-    }
-    case MODBUS_FC_WRITE_MULTIPLE_REGISTERS: {
-      if (pdu < 6) return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE);
-      const std::uint16_t address = be16(q + hl + 1), count = be16(q + hl + 3);
-      const int bytes = q[hl + 5];
-      if (count == 0 || count > ModbusDevice::kMaxWrite || bytes != 2 * count || pdu != 6 + bytes)
-        return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE);
-      std::vector<std::uint16_t> values(count);
-      for (int i = 0; i < count; ++i) values[static_cast<std::size_t>(i)] = be16(q + hl + 6 + 2 * i);
-      e = device_.write_registers(address, values, false);
-      break;
-    }
-    default:
-      break;
+Result<int> ModbusSlave::poll_rtu(std::chrono::milliseconds timeout) {
+  modbus_t* ctx = rtu_->ctx;
+  pollfd pfd{modbus_get_socket(ctx), POLLIN, 0};
+  const int n = ::poll(&pfd, 1, static_cast<int>(timeout.count()));
+  if (n < 0) {
+    if (errno == EINTR) return 0;
+    return fail(std::string("failed to wait for modbus requests on ") + address_ + ": " + errno_text(errno));
   }
-  if (broadcast) return true;  // RTU broadcasts are applied and never answered
-  if (e != ModbusException::none) return exception(static_cast<std::uint8_t>(e));
-  return modbus_reply(ctx, q, length, ctx_->mapping) >= 0;
+  if (n == 0) return 0;
+  const int rc = modbus_receive(ctx, rtu_->query.data());
+  if (rc < 0) {
+    // A garbled frame, a CRC error or a closed pty peer: flush, and do not spin on a dead line.
+    modbus_flush(ctx);
+    std::this_thread::sleep_for(std::chrono::milliseconds{20});
+    return 0;
+  }
+  if (rc < 4) return 0;  // 0: a frame for another unit (libmodbus filters it)
+  const std::uint8_t unit = rtu_->query[0];
+  const std::span<const std::uint8_t> pdu{rtu_->query.data() + 1, static_cast<std::size_t>(rc - 3)};  // less CRC
+  const Bytes reply = answer(unit, pdu);
+  if (unit == 0 || reply.empty()) return 0;  // broadcasts are applied and never answered
+  Bytes raw{unit};
+  raw.insert(raw.end(), reply.begin(), reply.end());
+  (void)modbus_send_raw_request(ctx, raw.data(), static_cast<int>(raw.size()));
+  return 1;
 }
 
 }  // namespace ae::sim

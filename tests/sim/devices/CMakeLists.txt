@@ -6,17 +6,5 @@ ae_add_test(simdev_hid_test SOURCES simdev_hid_test.cpp DEPS ae::sim_devices LAB
 ae_add_test(simdev_udmx_test SOURCES simdev_udmx_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 # The firmware encoders against the emulators' independent parsing.
 ae_add_test(simdev_crosscheck_test SOURCES simdev_crosscheck_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
-
-if(NOT TARGET modbus::modbus)
-  return()  # the slave, edutainer-sim and their tests need AE_WITH_MODBUS
-endif()
-ae_add_test(simdev_modbus_test SOURCES simdev_modbus_test.cpp DEPS ae::sim_devices modbus::modbus Threads::Threads LABELS sim TIMEOUT 60)
-# edutainer-sim against mbpoll, pymodbus and socat (each skips when its peer is missing).
-ae_add_test(simdev_cli_test SOURCES simdev_cli_test.cpp DEPS nlohmann_json::nlohmann_json LABELS sim TIMEOUT 120)
-if(TARGET edutainer-sim)
-  add_dependencies(simdev_cli_test edutainer-sim)
-  target_compile_definitions(simdev_cli_test PRIVATE "AE_SIM_EXECUTABLE=\"$<TARGET_FILE:edutainer-sim>\"")
-endif()
-foreach(t simdev_modbus_test simdev_cli_test)
-  target_compile_definitions(${t} PRIVATE "AE_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-endforeach()
+ae_add_test(simdev_modbus_test SOURCES simdev_modbus_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
+target_compile_definitions(simdev_modbus_test PRIVATE "AE_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Map-driven Modbus dimmer emulators (devices.md §6.1) and the Edutainer lamp's register set:
 // register writes land per map (G,R,B,W order), fade registers run on the virtual clock, a latch
-// holds everything until it is written, bad addresses and values get exceptions; the in-process
-// libmodbus slave answers a libmodbus master over loopback TCP.
+// holds everything until it is written, bad addresses and values get exceptions. The slave that
+// serves them over TCP and RTU is tested in tests/sim/server.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,13 +13,9 @@
 #include <thread>
 #include <vector>
 
-#include <modbus.h>
-
 #include "sim/devices/edutainer_lamp_emulator.h"
 #include "sim/devices/map_library.h"
 #include "sim/devices/modbus_dimmer_emulator.h"
-#include "sim/devices/modbus_sim.h"
-#include "sim/devices/modbus_slave.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::sim {
@@ -183,75 +179,6 @@ TEST(SimdevModbusMaps, ConfigFilesAgreeWithDevicesMd) {
   auto maps = list_maps(dir);
   ASSERT_TRUE(maps.ok());
   for (const auto& m : *maps) EXPECT_TRUE(m.error.empty()) << m.id << ": " << m.error;
-}
-
-TEST(SimdevModbusMaps, LampMapGetsTheLampEmulator) {
-  fw::modbus::ModbusMap m;
-  m.name = "lamp";
-  m.driver = "modbus_rgb";
-  m.signature = fw::modbus::Signature{100, "AELAMP", 2};
-  VirtualClock clock;
-  auto dev = make_modbus_emulator(m, clock, {});
-  EXPECT_NE(dynamic_cast<EdutainerLampModbusEmulator*>(dev.get()), nullptr);
-  auto generic = make_modbus_emulator(wirenboard_mrgbw_map(), clock, {});
-  EXPECT_NE(dynamic_cast<ModbusDimmerEmulator*>(generic.get()), nullptr);
-}
-
-// ---- the libmodbus slave, in process, against a libmodbus master over loopback ----------------
-
-TEST(SimdevModbusSlave, LibmodbusMasterWritesAndReadsOverLoopback) {
-  SteadyClock clock;
-  ModbusDimmerOptions options;
-  options.fade_default = 2;  // 20 ms
-  ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, options};
-  auto slave = ModbusSlave::tcp("127.0.0.1", 0, dev, 1);
-  ASSERT_TRUE(slave.ok()) << slave.error().message();
-  const int port = (*slave)->port();
-  ASSERT_GT(port, 0);
-  volatile bool done = false;
-  std::thread master([&] {
-    modbus_t* ctx = modbus_new_tcp("127.0.0.1", port);
-    ASSERT_NE(ctx, nullptr);
-    modbus_set_response_timeout(ctx, 2, 0);
-    ASSERT_EQ(modbus_connect(ctx), 0);
-    const std::uint16_t grb[3] = {10, 20, 30};
-    EXPECT_EQ(modbus_write_registers(ctx, 0, 3, grb), 3);
-    std::uint16_t back[3] = {};
-    EXPECT_EQ(modbus_read_registers(ctx, 0, 3, back), 3);
-    EXPECT_EQ(back[0], 10);
-    EXPECT_EQ(back[2], 30);
-    EXPECT_EQ(modbus_write_register(ctx, 13, 1), -1);  // fade min is 2: exception
-    EXPECT_EQ(errno, EMBXILVAL);
-    EXPECT_EQ(modbus_read_registers(ctx, 50, 1, back), -1);
-    EXPECT_EQ(errno, EMBXILADD);
-    std::uint16_t sig[6] = {};
-    EXPECT_EQ(modbus_read_input_registers(ctx, 200, 6, sig), 6);
-    EXPECT_EQ(sig[0], 'W');
-    modbus_close(ctx);
-    modbus_free(ctx);
-    done = true;
-  });
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (!done && std::chrono::steady_clock::now() < deadline) {
-    auto served = (*slave)->poll(20ms);
-    ASSERT_TRUE(served.ok()) << served.error().message();
-  }
-  master.join();
-  EXPECT_TRUE(done);
-  EXPECT_EQ(dev.holding(1), 20);
-  EXPECT_EQ((*slave)->exceptions(), 2);
-  std::this_thread::sleep_for(30ms);  // past the 20 ms fade
-  EXPECT_NEAR(dev.light_at(clock.now()).r, 20 / 255.0, 1e-9);
-}
-
-TEST(SimdevModbusSim, HostPortParsing) {
-  auto hp = parse_host_port("127.0.0.1:1502");
-  ASSERT_TRUE(hp.ok());
-  EXPECT_EQ(hp->first, "127.0.0.1");
-  EXPECT_EQ(hp->second, 1502);
-  EXPECT_FALSE(parse_host_port("127.0.0.1").ok());
-  EXPECT_FALSE(parse_host_port("127.0.0.1:70000").ok());
-  EXPECT_FALSE(parse_host_port(":1502").ok());
 }
 
 }  // namespace

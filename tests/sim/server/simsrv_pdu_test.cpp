@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The Modbus request rules of the slave, without sockets (Modbus Application Protocol 1.1b3 and
+// Modbus Messaging on TCP/IP 1.0b): replies and exception PDUs per function code, function codes
+// of 0x80 and above are exceptions and never look like a normal reply, and the MBAP header is
+// checked (protocol id 0, length = unit id + PDU, 2..254).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sim/devices/modbus_dimmer_emulator.h"
+#include "sim/server/modbus_pdu.h"
+
+namespace ae::sim {
+namespace {
+
+struct Rig {
+  VirtualClock clock;
+  ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, {}};
+};
+
+TEST(SimsrvPdu, ReadHoldingAndWriteMultiple) {
+  Rig rig;
+  const Bytes write{0x10, 0x00, 0x00, 0x00, 0x03, 0x06, 0x00, 0x0A, 0x00, 0x14, 0x00, 0x1E};
+  EXPECT_EQ(answer_pdu(rig.dev, write), (Bytes{0x10, 0x00, 0x00, 0x00, 0x03}));
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x03, 0x00, 0x00, 0x00, 0x03}),
+            (Bytes{0x03, 0x06, 0x00, 0x0A, 0x00, 0x14, 0x00, 0x1E}));
+  const Bytes single{0x06, 0x00, 0x01, 0x00, 0x63};
+  EXPECT_EQ(answer_pdu(rig.dev, single), single);  // the echo
+  EXPECT_EQ(rig.dev.holding(1), 0x63);
+}
+
+TEST(SimsrvPdu, RefusalsAreExceptionPdus) {
+  Rig rig;
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x03, 0x00, 0x32, 0x00, 0x01}), (Bytes{0x83, 0x02}));  // unmapped
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x03, 0x00, 0x00, 0x00, 0x00}), (Bytes{0x83, 0x03}));  // count 0
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x03, 0x00, 0x00, 0x00, 0x7E}), (Bytes{0x83, 0x03}));  // count 126
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x03, 0x00, 0x00}), (Bytes{0x83, 0x03}));              // short
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x10, 0x00, 0x00, 0x00, 0x02, 0x04, 0x00}), (Bytes{0x90, 0x03}));  // byte count
+  EXPECT_EQ(answer_pdu(rig.dev, Bytes{0x2B, 0x0E, 0x01, 0x00}), (Bytes{0xAB, 0x01}));        // not served
+  EXPECT_TRUE(answer_pdu(rig.dev, Bytes{}).empty());
+}
+
+TEST(SimsrvPdu, FunctionCodesFrom0x80AreIllegalFunctionNeverANormalReply) {
+  Rig rig;
+  // libmodbus' reply_exception adds 0x80 in a byte: 0x83 came back as 0x03, a "normal" read reply.
+  for (unsigned fc : {0x80u, 0x83u, 0x86u, 0x90u, 0xFFu}) {
+    const Bytes reply = answer_pdu(rig.dev, Bytes{static_cast<std::uint8_t>(fc), 0x00, 0x00, 0x00, 0x01});
+    ASSERT_EQ(reply.size(), 2u) << fc;
+    EXPECT_EQ(reply[0], static_cast<std::uint8_t>(fc | 0x80)) << fc;
+    EXPECT_TRUE(is_exception(reply)) << fc;
+    EXPECT_EQ(reply[1], 0x01) << fc;
+  }
+  EXPECT_EQ(rig.dev.holding(0), 0);  // nothing written
+}
+
+TEST(SimsrvPdu, MbapFramesAreSplitByTheirLength) {
+  const Bytes one{0x12, 0x34, 0x00, 0x00, 0x00, 0x06, 0x01, 0x03, 0x00, 0x00, 0x00, 0x03};
+  Bytes stream = one;
+  stream.push_back(0x00);  // the next frame's first byte
+  const MbapSplit s = split_mbap(stream);
+  EXPECT_EQ(s.status, MbapStatus::frame);
+  EXPECT_EQ(s.size, one.size());
+  EXPECT_EQ(s.header.transaction, 0x1234);
+  EXPECT_EQ(s.header.unit, 1);
+  for (std::size_t n = 0; n < one.size(); ++n)
+    EXPECT_EQ(split_mbap(std::span<const std::uint8_t>(one.data(), n)).status, MbapStatus::need_more) << n;
+  const Bytes reply = mbap_frame(s.header, Bytes{0x03, 0x02, 0x00, 0x07});
+  EXPECT_EQ(reply, (Bytes{0x12, 0x34, 0x00, 0x00, 0x00, 0x05, 0x01, 0x03, 0x02, 0x00, 0x07}));
+}
+
+TEST(SimsrvPdu, MbapProtocolIdAndLengthAreChecked) {
+  // Protocol id 1: not Modbus, a whole frame to drop without a reply.
+  const Bytes other{0x00, 0x01, 0x00, 0x01, 0x00, 0x06, 0x01, 0x03, 0x00, 0x00, 0x00, 0x03};
+  EXPECT_EQ(split_mbap(other).status, MbapStatus::discard);
+  EXPECT_EQ(split_mbap(other).size, other.size());
+  // Length 0, 1 (no function code) and 255+ cannot be a Modbus frame: the stream is lost.
+  for (unsigned length : {0u, 1u, 255u, 0xFFFFu}) {
+    const Bytes bad{0x00, 0x01, 0x00, 0x00, static_cast<std::uint8_t>(length >> 8), static_cast<std::uint8_t>(length),
+                    0x01, 0x03};
+    EXPECT_EQ(split_mbap(bad).status, MbapStatus::bad_length) << length;
+  }
+}
+
+}  // namespace
+}  // namespace ae::sim
