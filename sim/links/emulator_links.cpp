@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "sim/links/emulator_links.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace ae::sim {
+
+namespace {
+
+using controller::Opened;
+using Presence = EmulatorLinks::Presence;
+
+/// ok() while the device this link was opened on is still the one plugged in.
+class Handle {
+ public:
+  Handle(std::shared_ptr<const Presence> presence, std::string name)
+      : presence_{std::move(presence)}, generation_{presence_->generation}, name_{std::move(name)} {}
+  [[nodiscard]] bool alive() const { return presence_->present && presence_->generation == generation_; }
+  [[nodiscard]] Status check(const char* what) const {
+    if (alive()) return ok();
+    return fail(ErrorKind::device_gone, std::string("failed to ") + what + " on " + name_ + ": device gone (unplugged)");
+  }
+  [[nodiscard]] std::function<bool()> alive_fn() const {
+    return [presence = presence_, generation = generation_] {
+      return presence->present && presence->generation == generation;
+    };
+  }
+
+ private:
+  std::shared_ptr<const Presence> presence_;
+  std::uint64_t generation_;
+  std::string name_;
+};
+
+class EmulatedHid final : public HidLink {
+ public:
+  EmulatedHid(HidLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
+  Status send_feature(std::span<const std::uint8_t> report) override {
+    AE_TRY(handle_.check("send a feature report"), "failed to write");
+    return target_.send_feature(report);
+  }
+  Result<Bytes> get_feature(std::uint8_t id, std::size_t size) override {
+    if (Status s = handle_.check("read a feature report"); !s) return s.error();
+    return target_.get_feature(id, size);
+  }
+  Status send_output(std::span<const std::uint8_t> report) override {
+    AE_TRY(handle_.check("send an output report"), "failed to write");
+    return target_.send_output(report);
+  }
+  Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override {
+    if (Status s = handle_.check("read an input report"); !s) return s.error();
+    return target_.read_input(size, timeout);
+  }
+
+ private:
+  HidLink& target_;
+  Handle handle_;
+};
+
+class EmulatedUsb final : public UsbLink {
+ public:
+  EmulatedUsb(UsbLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
+  Status control_out(const ControlSetup& setup, std::span<const std::uint8_t> data) override {
+    AE_TRY(handle_.check("send a control transfer"), "failed to write");
+    return target_.control_out(setup, data);
+  }
+  Result<Bytes> control_in(const ControlSetup& setup, std::uint16_t length) override {
+    if (Status s = handle_.check("read a control transfer"); !s) return s.error();
+    return target_.control_in(setup, length);
+  }
+
+ private:
+  UsbLink& target_;
+  Handle handle_;
+};
+
+class EmulatedModbus final : public ModbusLink {
+ public:
+  EmulatedModbus(ModbusLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
+  Result<Registers> read_holding(std::uint16_t address, std::uint16_t count) override {
+    if (Status s = handle_.check("read holding registers"); !s) return s.error();
+    return target_.read_holding(address, count);
+  }
+  Result<Registers> read_input(std::uint16_t address, std::uint16_t count) override {
+    if (Status s = handle_.check("read input registers"); !s) return s.error();
+    return target_.read_input(address, count);
+  }
+  Status write_holding(std::uint16_t address, std::span<const std::uint16_t> values) override {
+    AE_TRY(handle_.check("write holding registers"), "failed to write");
+    return target_.write_holding(address, values);
+  }
+  Status write_single(std::uint16_t address, std::uint16_t value) override {
+    AE_TRY(handle_.check("write a holding register"), "failed to write");
+    return target_.write_single(address, value);
+  }
+
+ private:
+  ModbusLink& target_;
+  Handle handle_;
+};
+
+std::string describe_ids(const std::vector<controller::UsbId>& ids, const std::optional<std::string>& serial) {
+  std::string text;
+  for (const auto& id : ids) text += (text.empty() ? "" : ", ") + controller::to_string(id);
+  if (text.empty()) text = "no usb ids";
+  if (serial) text += ", serial " + *serial;
+  return text;
+}
+
+std::string describe(const controller::ModbusEndpoint& e) {
+  const std::string where = e.kind == controller::ModbusEndpoint::Kind::tcp
+                                ? "tcp " + e.host + ":" + std::to_string(e.port)
+                                : "rtu " + e.device;
+  return where + " unit " + std::to_string(e.unit);
+}
+
+bool same_place(const controller::ModbusEndpoint& a, const controller::ModbusEndpoint& b) {
+  if (a.kind != b.kind || a.unit != b.unit) return false;
+  return a.kind == controller::ModbusEndpoint::Kind::tcp ? (a.host == b.host && a.port == b.port) : a.device == b.device;
+}
+
+}  // namespace
+
+void EmulatorLinks::add_hid(controller::UsbId id, std::optional<std::string> serial, HidLink& link,
+                            EmulatedDevice& device) {
+  Entry e;
+  e.kind = Entry::Kind::hid;
+  e.id = id;
+  e.serial = std::move(serial);
+  e.hid = &link;
+  e.device = &device;
+  entries_.push_back(std::move(e));
+}
+
+void EmulatorLinks::add_usb(controller::UsbId id, std::optional<std::string> serial, UsbLink& link,
+                            EmulatedDevice& device) {
+  Entry e;
+  e.kind = Entry::Kind::usb;
+  e.id = id;
+  e.serial = std::move(serial);
+  e.usb = &link;
+  e.device = &device;
+  entries_.push_back(std::move(e));
+}
+
+void EmulatorLinks::add_modbus(const controller::ModbusEndpoint& endpoint, ModbusDevice& device) {
+  Entry e;
+  e.kind = Entry::Kind::modbus;
+  e.endpoint = endpoint;
+  e.modbus = &device;
+  e.device = &device;
+  entries_.push_back(std::move(e));
+}
+
+EmulatorLinks::Entry* EmulatorLinks::entry_of(const EmulatedDevice& device) {
+  const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.device == &device; });
+  return it == entries_.end() ? nullptr : &*it;
+}
+
+void EmulatorLinks::unplug(EmulatedDevice& device) {
+  if (Entry* e = entry_of(device)) {
+    e->presence->present = false;
+    ++e->presence->generation;
+  }
+  device.unplug();
+}
+
+void EmulatorLinks::replug(EmulatedDevice& device) {
+  device.replug();
+  if (Entry* e = entry_of(device)) e->presence->present = true;
+}
+
+EmulatorLinks::Entry* EmulatorLinks::find_usb(Entry::Kind kind, const std::vector<controller::UsbId>& ids,
+                                              const std::optional<std::string>& serial) {
+  for (Entry& e : entries_) {
+    if (e.kind != kind || !e.presence->present) continue;
+    if (std::find(ids.begin(), ids.end(), e.id) == ids.end()) continue;
+    if (serial && e.serial != serial) continue;
+    return &e;
+  }
+  return nullptr;
+}
+
+Result<controller::Opened<HidLink>> EmulatorLinks::open_hid(const controller::HidTarget& target,
+                                                            const std::string& name) {
+  Entry* e = find_usb(Entry::Kind::hid, target.ids, target.serial);
+  if (e == nullptr)
+    return fail(ErrorKind::not_found, "failed to open " + name + ": no emulated hid device plugged in with " +
+                                          describe_ids(target.ids, target.serial));
+  Handle handle{e->presence, name};
+  auto alive = handle.alive_fn();
+  ++opens_;
+  return Opened<HidLink>{std::make_unique<EmulatedHid>(*e->hid, std::move(handle)), std::move(alive)};
+}
+
+Result<controller::Opened<UsbLink>> EmulatorLinks::open_usb(const controller::UsbTarget& target,
+                                                            const std::string& name) {
+  Entry* e = find_usb(Entry::Kind::usb, target.ids, target.serial);
+  if (e == nullptr)
+    return fail(ErrorKind::not_found, "failed to open " + name + ": no emulated usb device plugged in with " +
+                                          describe_ids(target.ids, target.serial));
+  Handle handle{e->presence, name};
+  auto alive = handle.alive_fn();
+  ++opens_;
+  return Opened<UsbLink>{std::make_unique<EmulatedUsb>(*e->usb, std::move(handle)), std::move(alive)};
+}
+
+Result<controller::Opened<ModbusLink>> EmulatorLinks::open_modbus(const controller::ModbusEndpoint& endpoint,
+                                                                  const std::string& name) {
+  const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) {
+    return e.kind == Entry::Kind::modbus && e.presence->present && same_place(e.endpoint, endpoint);
+  });
+  if (it == entries_.end())
+    return fail(ErrorKind::not_found,
+                "failed to open " + name + ": no emulated modbus unit plugged in at " + describe(endpoint));
+  Handle handle{it->presence, name};
+  auto alive = handle.alive_fn();
+  ++opens_;
+  return Opened<ModbusLink>{std::make_unique<EmulatedModbus>(*it->modbus, std::move(handle)), std::move(alive)};
+}
+
+}  // namespace ae::sim

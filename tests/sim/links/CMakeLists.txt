@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Lights from the catalogue driving emulators in process through EmulatorLinks.
+if(NOT TARGET ae_sim_links)
+  return()
+endif()
+ae_add_test(simlinks_test SOURCES simlinks_test.cpp DEPS ae::sim_links LABELS sim TIMEOUT 60)
+target_compile_definitions(simlinks_test PRIVATE "AE_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

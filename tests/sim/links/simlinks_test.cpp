@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// EmulatorLinks: lights built from the catalogue (the drivers and Writer of controller/devices)
+// drive the sim/devices emulators in process. A colour set on the Light shows in the emulator's
+// light for a HID family (blink(1)), uDMX and a Modbus map (Wiren Board); unplugging through the
+// provider gives ErrorKind::device_gone, and after a replug (a power cycle: dark) the Writer
+// reopens and replays the state.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include "controller/devices/address.h"
+#include "controller/devices/catalogue.h"
+#include "controller/devices/light.h"
+#include "controller/devices/registry.h"
+#include "sim/devices/blink1_emulator.h"
+#include "sim/devices/map_library.h"
+#include "sim/devices/modbus_dimmer_emulator.h"
+#include "sim/devices/udmx_emulator.h"
+#include "sim/links/emulator_links.h"
+
+namespace ae::sim {
+namespace {
+
+using namespace std::chrono_literals;
+using controller::TimePoint;
+
+std::filesystem::path devices_dir() { return std::filesystem::path(AE_TEST_SOURCE_DIR) / "configs" / "devices"; }
+
+const fw::Rgbw16 kRed{65535, 0, 0, 0};
+const fw::Rgbw16 kBlue{0, 0, 65535, 0};
+
+/// The catalogue, the provider and a way to build drivers from addresses.
+struct Rig {
+  VirtualClock clock;
+  EmulatorLinks links;
+  controller::Catalogue catalogue;
+  Rig() {
+    auto cat = controller::load_catalogue(devices_dir());
+    EXPECT_TRUE(cat.ok()) << (cat.ok() ? "" : cat.error().message());
+    if (cat) catalogue = *cat;
+  }
+  controller::UsbId first_id(std::string_view driver) const {
+    const auto ids = catalogue.ids_for(driver);
+    EXPECT_FALSE(ids.empty()) << driver;
+    return ids.empty() ? controller::UsbId{} : ids.front();
+  }
+  std::unique_ptr<controller::Driver> driver(const std::string& address) {
+    auto a = controller::parse_address(address);
+    EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().message());
+    if (!a) return nullptr;
+    auto d = controller::make_driver(controller::default_registry(), *a,
+                                     controller::DriverContext{links, catalogue, devices_dir(), {}});
+    EXPECT_TRUE(d.ok()) << (d.ok() ? "" : d.error().message());
+    return d ? std::move(*d) : nullptr;
+  }
+};
+
+/// Tick `light` on a fake steady time (and the emulators' virtual clock alongside) until `done`
+/// holds or `limit` has passed; true when it held.
+bool tick_until(controller::Light& light, VirtualClock& clock, TimePoint& now, const std::function<bool()>& done,
+                std::chrono::milliseconds limit = 30s) {
+  const TimePoint end = now + limit;
+  while (now < end) {
+    (void)light.tick(now);
+    if (done()) return true;
+    now += 10ms;
+    clock.advance(10ms);
+  }
+  return false;
+}
+
+bool shows(const LightState& s, double r, double g, double b) {
+  return std::abs(s.r - r) < 1e-3 && std::abs(s.g - g) < 1e-3 && std::abs(s.b - b) < 1e-3;
+}
+
+/// The whole story for one device: set shows, unplug is device_gone, replug replays.
+void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& address) {
+  // The driver directly: an unplugged device's write is device_gone, and it reports itself closed.
+  {
+    auto d = rig.driver(address);
+    ASSERT_TRUE(d);
+    ASSERT_TRUE(d->open().ok());
+    ASSERT_TRUE(d->write({kBlue, 0ms}).ok());
+    EXPECT_TRUE(shows(emulator.light_at(rig.clock.now()), 0, 0, 1)) << address;
+    rig.links.unplug(emulator);
+    const Status st = d->write({kRed, 0ms});
+    ASSERT_FALSE(st.ok()) << address;
+    EXPECT_EQ(st.error().kind(), ErrorKind::device_gone) << st.error().message();
+    EXPECT_FALSE(d->is_open()) << address;
+    const Status reopened = d->open();
+    ASSERT_FALSE(reopened.ok());
+    EXPECT_EQ(reopened.error().kind(), ErrorKind::not_found) << reopened.error().message();
+    rig.links.replug(emulator);
+    EXPECT_TRUE(shows(emulator.light_at(rig.clock.now()), 0, 0, 0)) << "replug is a power cycle";
+  }
+  // A Light: the Writer keeps the state through the unplug and replays it on the new link.
+  auto d = rig.driver(address);
+  ASSERT_TRUE(d);
+  controller::Light light{std::move(d)};
+  TimePoint now{std::chrono::seconds{1000}};
+  light.set(kRed);
+  ASSERT_TRUE(tick_until(light, rig.clock, now, [&] { return shows(emulator.light_at(rig.clock.now()), 1, 0, 0); }))
+      << address << ": " << light.health().last_error;
+  EXPECT_EQ(light.health().state, controller::HealthState::ok);
+
+  rig.links.unplug(emulator);
+  ASSERT_TRUE(tick_until(light, rig.clock, now,
+                         [&] { return light.health().state == controller::HealthState::disconnected; }))
+      << address;
+  EXPECT_NE(light.health().last_error.find("unplugged"), std::string::npos) << light.health().last_error;
+
+  rig.links.replug(emulator);  // dark again
+  ASSERT_TRUE(tick_until(light, rig.clock, now, [&] { return shows(emulator.light_at(rig.clock.now()), 1, 0, 0); }))
+      << address << ": not replayed; " << light.health().last_error;
+  EXPECT_EQ(light.health().state, controller::HealthState::ok);
+  EXPECT_GE(light.stats().opens, 2u);
+}
+
+TEST(SimLinks, Blink1FromTheCatalogue) {
+  Rig rig;
+  Blink1Emulator blink1{rig.clock};
+  rig.links.add_hid(rig.first_id("blink1"), "2000ab12", blink1);
+  set_unplug_replug(rig, blink1, "blink1:2000ab12");
+}
+
+TEST(SimLinks, UdmxFixture) {
+  Rig rig;
+  UdmxOptions options;
+  options.fixtures = {DmxFixture{"par", 1, "RGB", DmxFixture::OnLoss::blackout}};
+  UdmxEmulator udmx{rig.clock, options};
+  rig.links.add_usb(rig.first_id("udmx"), std::nullopt, udmx);
+  set_unplug_replug(rig, udmx, "udmx/1");
+}
+
+TEST(SimLinks, WirenBoardModbusMap) {
+  Rig rig;
+  auto map = load_map(devices_dir(), "wirenboard-mrgb");
+  ASSERT_TRUE(map.ok()) << map.error().message();
+  ModbusDimmerEmulator dimmer{*map, rig.clock, {}};
+  controller::ModbusEndpoint at;
+  at.host = "10.0.0.7";
+  at.port = 502;
+  at.unit = 1;
+  rig.links.add_modbus(at, dimmer);
+  set_unplug_replug(rig, dimmer, "modbus-tcp://10.0.0.7:502/1?map=wirenboard-mrgb");
+}
+
+TEST(SimLinks, NothingPluggedInIsNotFoundNamingWhatWasAsked) {
+  Rig rig;
+  Blink1Emulator blink1{rig.clock};
+  rig.links.add_hid(rig.first_id("blink1"), "2000ab12", blink1);
+  auto other_serial = rig.driver("blink1:99999999");
+  ASSERT_TRUE(other_serial);
+  const Status st = other_serial->open();
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.error().kind(), ErrorKind::not_found);
+  EXPECT_NE(st.error().message().find("serial 99999999"), std::string::npos) << st.error().message();
+  auto modbus = rig.driver("modbus-tcp://10.0.0.8:502/1?map=wirenboard-mrgb");
+  ASSERT_TRUE(modbus);
+  EXPECT_FALSE(modbus->open().ok());
+  EXPECT_EQ(rig.links.opens(), 0);
+}
+
+}  // namespace
+}  // namespace ae::sim
