@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/sim/devices/child_process.h"
+#include "tests/sim/cli/child_process.h"
 #include "tests/support/shared_data.h"
 
 #ifndef AE_TEST_SOURCE_DIR
@@ -149,10 +149,62 @@ TEST_F(SimdevCli, UnknownMapAndBadArgumentsFail) {
   EXPECT_NE(bad.err.find("failed to load map \"nope\""), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("known: ledsc, wb"), std::string::npos) << bad.err;
   auto none = run({sim_, "modbus", "--map", "wb", "--maps-dir", maps_.string()}, dir_.path(), "none", 5s);
-  EXPECT_EQ(none.code, 1);
+  EXPECT_EQ(none.code, 2);  // usage: neither --tcp nor --rtu
   auto port = run({sim_, "modbus", "--tcp", "127.0.0.1:99999", "--map", "wb", "--maps-dir", maps_.string()}, dir_.path(), "port", 5s);
-  EXPECT_EQ(port.code, 1);
+  EXPECT_EQ(port.code, 2);
   EXPECT_NE(port.err.find("failed to parse port"), std::string::npos) << port.err;
+}
+
+TEST_F(SimdevCli, ArgumentErrorsExitTwoNotCli11Codes) {
+  // CLI11 returned 104-106 for these; common/exit_codes.h says 2.
+  const std::vector<std::vector<std::string>> bad{
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--unit", "0"},
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--parity", "X"},
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--no-such-option"},
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--duration", "nan"},
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--duration", "1e300"},
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--set", "999=5"},
+      {"modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--set", "13=9999"},
+      {"modbus", "--tcp", "no-such-host.invalid:0", "--map", "wb"},
+      {"no-such-command"},
+      {}};
+  int i = 0;
+  for (auto args : bad) {
+    args.insert(args.begin(), sim_);
+    args.insert(args.end(), {"--maps-dir", maps_.string()});
+    if (args.size() == 3) args.resize(1);  // no subcommand at all
+    auto r = run(args, dir_.path(), "bad" + std::to_string(i++), 5s);
+    ASSERT_TRUE(r.code.has_value()) << args.back();
+    EXPECT_EQ(*r.code, 2) << args[1] << " " << (args.size() > 6 ? args[6] : "") << ": " << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+}
+
+TEST_F(SimdevCli, QuietPrintsNothingAndLocalhostNamesTheBoundPort) {
+  auto quiet = run({sim_, "modbus", "--tcp", "localhost:0", "--map", "wb", "--maps-dir", maps_.string(), "--log", "",
+                    "--duration", "0.1", "-q"},
+                   dir_.path(), "quiet", 5s);
+  ASSERT_EQ(quiet.code, 0) << quiet.err;
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_EQ(quiet.err, "");
+  auto loud = run({sim_, "modbus", "--tcp", "localhost:0", "--map", "wb", "--maps-dir", maps_.string(), "--log", "",
+                   "--duration", "0.1"},
+                  dir_.path(), "loud", 5s);
+  ASSERT_EQ(loud.code, 0) << loud.err;
+  const std::regex re{R"(on tcp (127\.0\.0\.1|\[::1\]):([1-9]\d*)\n)"};
+  EXPECT_TRUE(std::regex_search(loud.err, re)) << loud.err;
+  EXPECT_EQ(loud.err.find("255.255.255.255"), std::string::npos) << loud.err;
+}
+
+TEST_F(SimdevCli, AFullStdoutIsAnErrorNotASilentlyCutLog) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  Child c{{sim_, "modbus", "--tcp", "127.0.0.1:0", "--map", "wb", "--maps-dir", maps_.string(), "--log", "-",
+           "--duration", "0.2"},
+          "/dev/full", dir_ / "full.err"};
+  const auto rc = c.wait(5s);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_EQ(*rc, 1) << c.err();
+  EXPECT_NE(c.err().find("failed to write stdout"), std::string::npos) << c.err();
 }
 
 TEST_F(SimdevCli, MbpollWritesGreenRedBlueAndReadsBackOverTcp) {
