@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ostream>
+#include <utility>
 
 #include "common/exit_codes.h"
 #include "sim/devices/clock.h"
@@ -33,12 +34,6 @@ Status check_member(const char* option, const std::string& value, std::span<cons
   if (std::find(accepted.begin(), accepted.end(), value) != accepted.end()) return ok();
   return fail(ErrorKind::invalid_input,
               std::string("failed to read ") + option + " \"" + value + "\": expected " + join(accepted, ", "));
-}
-
-Result<std::optional<std::filesystem::path>> maps_dir_of(const std::optional<std::filesystem::path>& given) {
-  auto dir = resolve_maps_dir(given);
-  if (!dir) return dir.error();
-  return std::optional<std::filesystem::path>{*dir};
 }
 
 /// The light log's stream: stdout, a file opened for writing, or none. Closes a file it opened.
@@ -111,9 +106,9 @@ Status validate(const ModbusArgs& a) {
 }
 
 int run_list_maps(const ListMapsArgs& args, std::ostream& out, std::ostream& err) {
-  const auto dir = maps_dir_of(args.maps_dir);
+  const auto dir = resolve_maps_dir(args.maps_dir);
   if (!dir) return report(err, dir.error());
-  auto maps = list_maps(**dir);
+  auto maps = list_maps(*dir);
   if (!maps) return report(err, maps.error());
   for (const auto& m : *maps) {
     char line[512];
@@ -126,9 +121,9 @@ int run_list_maps(const ListMapsArgs& args, std::ostream& out, std::ostream& err
 
 int run_modbus(const ModbusArgs& args, const volatile std::sig_atomic_t& stop, std::ostream& err) {
   if (Status valid = validate(args); !valid) return report(err, valid.error());
-  const auto dir = maps_dir_of(args.maps_dir);
+  const auto dir = resolve_maps_dir(args.maps_dir);
   if (!dir) return report(err, dir.error());
-  auto map = load_map(**dir, args.map);
+  auto map = load_map(*dir, args.map);
   if (!map) return report(err, map.error());
 
   std::vector<RegisterSetting> settings;

@@ -11,33 +11,34 @@ namespace {
 using controller::Opened;
 using Presence = EmulatorLinks::Presence;
 
-/// ok() while the device this link was opened on is still the one plugged in.
+/// ok() while the device this link was opened on is still the one plugged in. Like an OS handle,
+/// the link learns that the device is gone from the first call that fails: alive() turns false
+/// then (the driver closes it and the Writer reopens), not at the moment of the unplug.
 class Handle {
  public:
   Handle(std::shared_ptr<const Presence> presence, std::string name)
       : presence_{std::move(presence)}, generation_{presence_->generation}, name_{std::move(name)} {}
-  [[nodiscard]] bool alive() const { return presence_->present && presence_->generation == generation_; }
   [[nodiscard]] Status check(const char* what) const {
-    if (alive()) return ok();
+    if (presence_->present && presence_->generation == generation_) return ok();
+    *failed_ = true;
     return fail(ErrorKind::device_gone, std::string("failed to ") + what + " on " + name_ + ": device gone (unplugged)");
   }
   [[nodiscard]] std::function<bool()> alive_fn() const {
-    return [presence = presence_, generation = generation_] {
-      return presence->present && presence->generation == generation;
-    };
+    return [failed = failed_] { return !*failed; };
   }
 
  private:
   std::shared_ptr<const Presence> presence_;
   std::uint64_t generation_;
   std::string name_;
+  std::shared_ptr<bool> failed_ = std::make_shared<bool>(false);
 };
 
 class EmulatedHid final : public HidLink {
  public:
   EmulatedHid(HidLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
   Status send_feature(std::span<const std::uint8_t> report) override {
-    AE_TRY(handle_.check("send a feature report"), "failed to write");
+    if (Status s = handle_.check("send a feature report"); !s) return s;
     return target_.send_feature(report);
   }
   Result<Bytes> get_feature(std::uint8_t id, std::size_t size) override {
@@ -45,7 +46,7 @@ class EmulatedHid final : public HidLink {
     return target_.get_feature(id, size);
   }
   Status send_output(std::span<const std::uint8_t> report) override {
-    AE_TRY(handle_.check("send an output report"), "failed to write");
+    if (Status s = handle_.check("send an output report"); !s) return s;
     return target_.send_output(report);
   }
   Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override {
@@ -62,7 +63,7 @@ class EmulatedUsb final : public UsbLink {
  public:
   EmulatedUsb(UsbLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
   Status control_out(const ControlSetup& setup, std::span<const std::uint8_t> data) override {
-    AE_TRY(handle_.check("send a control transfer"), "failed to write");
+    if (Status s = handle_.check("send a control transfer"); !s) return s;
     return target_.control_out(setup, data);
   }
   Result<Bytes> control_in(const ControlSetup& setup, std::uint16_t length) override {
@@ -87,11 +88,11 @@ class EmulatedModbus final : public ModbusLink {
     return target_.read_input(address, count);
   }
   Status write_holding(std::uint16_t address, std::span<const std::uint16_t> values) override {
-    AE_TRY(handle_.check("write holding registers"), "failed to write");
+    if (Status s = handle_.check("write holding registers"); !s) return s;
     return target_.write_holding(address, values);
   }
   Status write_single(std::uint16_t address, std::uint16_t value) override {
-    AE_TRY(handle_.check("write a holding register"), "failed to write");
+    if (Status s = handle_.check("write a holding register"); !s) return s;
     return target_.write_single(address, value);
   }
 
@@ -118,6 +119,18 @@ std::string describe(const controller::ModbusEndpoint& e) {
 bool same_place(const controller::ModbusEndpoint& a, const controller::ModbusEndpoint& b) {
   if (a.kind != b.kind || a.unit != b.unit) return false;
   return a.kind == controller::ModbusEndpoint::Kind::tcp ? (a.host == b.host && a.port == b.port) : a.device == b.device;
+}
+
+/// A new link on `target`, alive while the device stays plugged in.
+template <typename Wrapper, typename Link>
+Opened<Link> open_link(Link& target, const std::shared_ptr<Presence>& presence, const std::string& name) {
+  Handle handle{presence, name};
+  auto alive = handle.alive_fn();
+  return Opened<Link>{std::make_unique<Wrapper>(target, std::move(handle)), std::move(alive)};
+}
+
+Error not_plugged(const std::string& name, const std::string& what) {
+  return fail(ErrorKind::not_found, "failed to open " + name + ": no emulated " + what + " plugged in");
 }
 
 }  // namespace
@@ -185,25 +198,17 @@ EmulatorLinks::Entry* EmulatorLinks::find_usb(Entry::Kind kind, const std::vecto
 Result<controller::Opened<HidLink>> EmulatorLinks::open_hid(const controller::HidTarget& target,
                                                             const std::string& name) {
   Entry* e = find_usb(Entry::Kind::hid, target.ids, target.serial);
-  if (e == nullptr)
-    return fail(ErrorKind::not_found, "failed to open " + name + ": no emulated hid device plugged in with " +
-                                          describe_ids(target.ids, target.serial));
-  Handle handle{e->presence, name};
-  auto alive = handle.alive_fn();
+  if (e == nullptr) return not_plugged(name, "hid device with " + describe_ids(target.ids, target.serial));
   ++opens_;
-  return Opened<HidLink>{std::make_unique<EmulatedHid>(*e->hid, std::move(handle)), std::move(alive)};
+  return open_link<EmulatedHid>(*e->hid, e->presence, name);
 }
 
 Result<controller::Opened<UsbLink>> EmulatorLinks::open_usb(const controller::UsbTarget& target,
                                                             const std::string& name) {
   Entry* e = find_usb(Entry::Kind::usb, target.ids, target.serial);
-  if (e == nullptr)
-    return fail(ErrorKind::not_found, "failed to open " + name + ": no emulated usb device plugged in with " +
-                                          describe_ids(target.ids, target.serial));
-  Handle handle{e->presence, name};
-  auto alive = handle.alive_fn();
+  if (e == nullptr) return not_plugged(name, "usb device with " + describe_ids(target.ids, target.serial));
   ++opens_;
-  return Opened<UsbLink>{std::make_unique<EmulatedUsb>(*e->usb, std::move(handle)), std::move(alive)};
+  return open_link<EmulatedUsb>(*e->usb, e->presence, name);
 }
 
 Result<controller::Opened<ModbusLink>> EmulatorLinks::open_modbus(const controller::ModbusEndpoint& endpoint,
@@ -211,13 +216,9 @@ Result<controller::Opened<ModbusLink>> EmulatorLinks::open_modbus(const controll
   const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) {
     return e.kind == Entry::Kind::modbus && e.presence->present && same_place(e.endpoint, endpoint);
   });
-  if (it == entries_.end())
-    return fail(ErrorKind::not_found,
-                "failed to open " + name + ": no emulated modbus unit plugged in at " + describe(endpoint));
-  Handle handle{it->presence, name};
-  auto alive = handle.alive_fn();
+  if (it == entries_.end()) return not_plugged(name, "modbus unit at " + describe(endpoint));
   ++opens_;
-  return Opened<ModbusLink>{std::make_unique<EmulatedModbus>(*it->modbus, std::move(handle)), std::move(alive)};
+  return open_link<EmulatedModbus>(*it->modbus, it->presence, name);
 }
 
 }  // namespace ae::sim

@@ -36,9 +36,10 @@ class EmulatorLinks final : public controller::LinkProvider {
   /// unit id. Nothing listens anywhere: the link calls the emulator directly.
   void add_modbus(const controller::ModbusEndpoint& endpoint, ModbusDevice& device);
 
-  /// Make `device` vanish: the emulator is unplugged (dark), every link opened on it fails with
-  /// ErrorKind::device_gone from now on (also after a replug, like a stale OS handle), and opens
-  /// fail with ErrorKind::not_found until replug().
+  /// Make `device` vanish: the emulator is unplugged (dark), every call on a link opened on it
+  /// fails with ErrorKind::device_gone from now on (also after a replug, like a stale OS handle;
+  /// the link reports itself dead after its first failed call), and opens fail with
+  /// ErrorKind::not_found until replug().
   void unplug(EmulatedDevice& device);
   /// Plug it back in: a power cycle (the emulator's replug()); opens find it again.
   void replug(EmulatedDevice& device);

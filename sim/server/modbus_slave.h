@@ -10,8 +10,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 
+#include "firmware_iface/core/bytes.h"
 #include "firmware_iface/core/result.h"
 #include "sim/devices/modbus_device.h"
 

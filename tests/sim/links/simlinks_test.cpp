@@ -6,6 +6,7 @@
 // reopens and replays the state.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -83,6 +84,7 @@ void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& ad
     ASSERT_TRUE(d);
     ASSERT_TRUE(d->open().ok());
     ASSERT_TRUE(d->write({kBlue, 0ms}).ok());
+    rig.clock.advance(100ms);  // past a Modbus dimmer's minimum fade
     EXPECT_TRUE(shows(emulator.light_at(rig.clock.now()), 0, 0, 1)) << address;
     rig.links.unplug(emulator);
     const Status st = d->write({kRed, 0ms});
@@ -106,10 +108,12 @@ void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& ad
   EXPECT_EQ(light.health().state, controller::HealthState::ok);
 
   rig.links.unplug(emulator);
+  light.set(kRed);  // the next write finds the device gone (an idle writer with no refresh sends nothing)
   ASSERT_TRUE(tick_until(light, rig.clock, now,
                          [&] { return light.health().state == controller::HealthState::disconnected; }))
       << address;
-  EXPECT_NE(light.health().last_error.find("unplugged"), std::string::npos) << light.health().last_error;
+  // The write failed (device gone: "unplugged"), then reopens find nothing ("plugged in").
+  EXPECT_NE(light.health().last_error.find("plugged"), std::string::npos) << light.health().last_error;
 
   rig.links.replug(emulator);  // dark again
   ASSERT_TRUE(tick_until(light, rig.clock, now, [&] { return shows(emulator.light_at(rig.clock.now()), 1, 0, 0); }))

@@ -7,7 +7,9 @@
 
 #include <vector>
 
+#include "sim/devices/edutainer_lamp_emulator.h"
 #include "sim/devices/modbus_dimmer_emulator.h"
+#include "sim/server/modbus_sim.h"
 #include "sim/server/modbus_pdu.h"
 
 namespace ae::sim {
@@ -79,6 +81,34 @@ TEST(SimsrvPdu, MbapProtocolIdAndLengthAreChecked) {
                     0x01, 0x03};
     EXPECT_EQ(split_mbap(bad).status, MbapStatus::bad_length) << length;
   }
+}
+
+TEST(SimsrvSim, LampMapGetsTheLampEmulator) {
+  fw::modbus::ModbusMap m;
+  m.name = "lamp";
+  m.driver = "modbus_rgb";
+  m.signature = fw::modbus::Signature{100, "AELAMP", 2};
+  VirtualClock clock;
+  auto dev = make_modbus_emulator(m, clock, {});
+  EXPECT_NE(dynamic_cast<EdutainerLampModbusEmulator*>(dev.get()), nullptr);
+  auto generic = make_modbus_emulator(wirenboard_mrgbw_map(), clock, {});
+  EXPECT_NE(dynamic_cast<ModbusDimmerEmulator*>(generic.get()), nullptr);
+}
+
+TEST(SimsrvSim, HostPortParsing) {
+  auto hp = parse_host_port("127.0.0.1:1502");
+  ASSERT_TRUE(hp.ok());
+  EXPECT_EQ(hp->first, "127.0.0.1");
+  EXPECT_EQ(hp->second, 1502);
+  EXPECT_FALSE(parse_host_port("127.0.0.1").ok());
+  EXPECT_FALSE(parse_host_port("127.0.0.1:70000").ok());
+  EXPECT_FALSE(parse_host_port(":1502").ok());
+  auto v6 = parse_host_port("[::1]:1502");
+  ASSERT_TRUE(v6.ok());
+  EXPECT_EQ(v6->first, "::1");
+  EXPECT_FALSE(parse_host_port("::1:1502").ok());  // ambiguous without brackets
+  EXPECT_FALSE(parse_host_port("[::1:1502").ok());
+  EXPECT_EQ(parse_host_port("localhost:x").error().kind(), ErrorKind::invalid_input);
 }
 
 }  // namespace
