@@ -34,24 +34,27 @@ class Handle {
   std::shared_ptr<bool> failed_ = std::make_shared<bool>(false);
 };
 
+/// `call()` on the emulator, or device_gone when the link's device is gone.
+template <typename Call>
+auto guarded(const Handle& handle, const char* what, Call&& call) -> decltype(call()) {
+  if (Status s = handle.check(what); !s) return s.error();
+  return call();
+}
+
 class EmulatedHid final : public HidLink {
  public:
   EmulatedHid(HidLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
   Status send_feature(std::span<const std::uint8_t> report) override {
-    if (Status s = handle_.check("send a feature report"); !s) return s;
-    return target_.send_feature(report);
+    return guarded(handle_, "send a feature report", [&] { return target_.send_feature(report); });
   }
   Result<Bytes> get_feature(std::uint8_t id, std::size_t size) override {
-    if (Status s = handle_.check("read a feature report"); !s) return s.error();
-    return target_.get_feature(id, size);
+    return guarded(handle_, "read a feature report", [&] { return target_.get_feature(id, size); });
   }
   Status send_output(std::span<const std::uint8_t> report) override {
-    if (Status s = handle_.check("send an output report"); !s) return s;
-    return target_.send_output(report);
+    return guarded(handle_, "send an output report", [&] { return target_.send_output(report); });
   }
   Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override {
-    if (Status s = handle_.check("read an input report"); !s) return s.error();
-    return target_.read_input(size, timeout);
+    return guarded(handle_, "read an input report", [&] { return target_.read_input(size, timeout); });
   }
 
  private:
@@ -63,12 +66,10 @@ class EmulatedUsb final : public UsbLink {
  public:
   EmulatedUsb(UsbLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
   Status control_out(const ControlSetup& setup, std::span<const std::uint8_t> data) override {
-    if (Status s = handle_.check("send a control transfer"); !s) return s;
-    return target_.control_out(setup, data);
+    return guarded(handle_, "send a control transfer", [&] { return target_.control_out(setup, data); });
   }
   Result<Bytes> control_in(const ControlSetup& setup, std::uint16_t length) override {
-    if (Status s = handle_.check("read a control transfer"); !s) return s.error();
-    return target_.control_in(setup, length);
+    return guarded(handle_, "read a control transfer", [&] { return target_.control_in(setup, length); });
   }
 
  private:
@@ -80,20 +81,16 @@ class EmulatedModbus final : public ModbusLink {
  public:
   EmulatedModbus(ModbusLink& target, Handle handle) : target_{target}, handle_{std::move(handle)} {}
   Result<Registers> read_holding(std::uint16_t address, std::uint16_t count) override {
-    if (Status s = handle_.check("read holding registers"); !s) return s.error();
-    return target_.read_holding(address, count);
+    return guarded(handle_, "read holding registers", [&] { return target_.read_holding(address, count); });
   }
   Result<Registers> read_input(std::uint16_t address, std::uint16_t count) override {
-    if (Status s = handle_.check("read input registers"); !s) return s.error();
-    return target_.read_input(address, count);
+    return guarded(handle_, "read input registers", [&] { return target_.read_input(address, count); });
   }
   Status write_holding(std::uint16_t address, std::span<const std::uint16_t> values) override {
-    if (Status s = handle_.check("write holding registers"); !s) return s;
-    return target_.write_holding(address, values);
+    return guarded(handle_, "write holding registers", [&] { return target_.write_holding(address, values); });
   }
   Status write_single(std::uint16_t address, std::uint16_t value) override {
-    if (Status s = handle_.check("write a holding register"); !s) return s;
-    return target_.write_single(address, value);
+    return guarded(handle_, "write a holding register", [&] { return target_.write_single(address, value); });
   }
 
  private:
