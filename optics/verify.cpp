@@ -91,6 +91,22 @@ Status check_lights(const std::vector<LayerSpec>& layers, const std::map<std::st
   return ok();
 }
 
+Status check_thresholds(const Thresholds& t) {
+  const auto in_unit = [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; };
+  if (!in_unit(t.min_iou) || !in_unit(t.max_leak))
+    return fail(ErrorKind::invalid_input,
+                fmt::format("thresholds must be numbers in [0, 1], got min_iou {} and max_leak {}", t.min_iou, t.max_leak));
+  return ok();
+}
+
+bool figures_finite(const LayerFigures& f) {
+  for (const double v : {f.coverage, f.ink_luminance, f.threshold, f.iou, f.dice, f.iou_single, f.dice_single, f.ssim})
+    if (!std::isfinite(v)) return false;
+  for (const auto& [other, ghost] : f.leak_by_layer)
+    if (!std::isfinite(ghost)) return false;
+  return true;
+}
+
 // SSIM's size for an image: area-downscaled so the longer side is at most max_side (0 = as is).
 cv::Size ssim_size(cv::Size size, int max_side) {
   const int side = std::max(size.width, size.height);
@@ -199,6 +215,7 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
   if (auto s = check_print_and_layers(cmy_page, layers_page); !s.ok()) return s.error().context("failed to verify print");
   if (!cv::checkRange(cmy_page)) return fail("failed to verify print: print contains NaN or infinite ink amounts");
   PreparedPrint p;
+  p.has_ink = cv::countNonZero(cmy_page.reshape(1) > 0.0F) > 0;
   p.box = content_box(cmy_page, layers_page);
   p.cmy = cmy_page(p.box);
   p.options = options;
@@ -228,6 +245,7 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
 Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::string, Light>& light_for_primary,
                              InkModelKind kind, const Thresholds& thresholds) {
   if (auto s = check_lights(prepared.layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
+  if (auto s = check_thresholds(thresholds); !s.ok()) return s.error().context("failed to verify print");
   const cv::Mat& cmy = prepared.cmy;
   const std::vector<LayerSpec>& layers = prepared.layers;
   const std::vector<cv::Mat>& masks = prepared.masks;
@@ -256,9 +274,14 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
     if (seen.insert(message).second) failures.push_back(std::move(message));
   };
 
+  if (!prepared.has_ink) add_failure("the page has no ink: nothing can be revealed");
   for (std::size_t li = 0; li < layers.size(); ++li) {
     const LayerSpec& layer = layers[li];
     const cv::Mat& mask = masks[li];
+    // An empty mask would compare equal to an empty dark region (IoU 1): a structure that covers
+    // nothing in the view is not revealed.
+    const bool covers_nothing = cv::countNonZero(mask) == 0;
+    if (covers_nothing) add_failure(fmt::format("{} covers nothing in the view: its mask is empty", layer.name));
     const std::array<double, 3>& cov = prepared.coverage[li];  // typical C, M, Y of the layer's own inks
 
     struct Row {
@@ -316,8 +339,8 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
     dont_care &= ~mask;
     const cv::Mat care = ~dont_care;
     const Overlap rule_overlap = tolerant_overlap(region & care, mask);
-    const bool revealed = rule_overlap.iou >= thresholds.min_iou;
-    if (!revealed)
+    const bool revealed = !covers_nothing && rule_overlap.iou >= thresholds.min_iou;
+    if (!revealed && !covers_nothing)
       add_failure(fmt::format("{} not revealed under {}: IoU {:.2f} < {:.2f}", layer.name, join(light_names, " and "),
                               rule_overlap.iou, thresholds.min_iou));
 
@@ -339,6 +362,10 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
       f.ssim = ssim255(expected_small, by_primary_small[row.primary]);
       f.leak_by_layer = ghosts[row.primary];
       f.revealed = revealed;
+      if (!figures_finite(f)) {
+        f.revealed = false;
+        add_failure(fmt::format("{} under {}: a figure is not a finite number", layer.name, row.light->name));
+      }
       for (const auto& [other, ghost] : f.leak_by_layer) {
         if (ghost > thresholds.max_leak) {
           f.leak_ok = false;

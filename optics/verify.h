@@ -82,7 +82,10 @@ struct Verdict {
 ///                              layers need must be present, and each light's `reveals` must match its key
 /// @param[in] kind              ink model
 /// @param[in] thresholds        pass bars
-/// @return figures and verdict, or an error for bad inputs (type, size, missing light)
+/// A layer whose mask is empty (its structure covers nothing in the view), a page with no ink at
+/// all and a figure that is not finite are failures of the verdict, never a pass.
+/// @return figures and verdict, or an error for bad inputs (type, size, missing light, thresholds
+///         not finite or outside [0, 1])
 [[nodiscard]] Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
                                            const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
                                            const Thresholds& thresholds, const VerifyOptions& options = {});
@@ -96,6 +99,7 @@ struct PreparedPrint {
   std::vector<cv::Mat> masks;                   ///< binary (0 / 255) masks, cropped
   std::vector<cv::Mat> wide_masks;              ///< the same dilated by ±1 px
   std::vector<std::array<double, 3>> coverage;  ///< median C, M, Y of each layer's own inks inside its mask
+  bool has_ink = false;                         ///< any pixel of the page carries ink
   cv::Size ssim_size;                           ///< the crop's size after SSIM's downscale
   std::vector<cv::Mat> ssim_fill;               ///< each mask's area fraction (0–1) at ssim_size
   VerifyOptions options;

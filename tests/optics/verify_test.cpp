@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <opencv2/imgproc.hpp>
 #include <opencv2/quality/qualityssim.hpp>
 
@@ -299,6 +301,56 @@ TEST(OpticsVerify, BadInputsAreClearErrors) {
             "failed to verify print: light \"green-led\" is given as the red light but reveals green");
 
   EXPECT_EQ(light_by_name("purple-gel").error().message().rfind("failed to find light \"purple-gel\" (known lights: ", 0), 0U);
+}
+
+TEST(OpticsVerify, LayerThatCoversNothingIsNotRevealed) {
+  // One triangle seen edge-on: the layer's mask is empty. Empty against empty used to give IoU 1.
+  Synthetic s = synthetic_print();
+  s.layers[0].mask = blank_mask();
+  s.cmy.setTo(cv::Scalar(0, 0, 0), s.layers[0].mask);
+  auto v = verify_print(s.cmy, s.layers, lights({"red", "green", "blue"}), InkModelKind::ideal, {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_FALSE(v->pass);
+  EXPECT_FALSE(row(*v, "bones", "red").revealed);
+  EXPECT_TRUE(row(*v, "organs", "green").revealed);
+  ASSERT_FALSE(v->failures.empty());
+  EXPECT_EQ(v->failures.front(), "bones covers nothing in the view: its mask is empty");
+}
+
+TEST(OpticsVerify, PageWithoutInkFails) {
+  Synthetic s = synthetic_print();
+  s.cmy.setTo(cv::Scalar(0, 0, 0));
+  for (auto& layer : s.layers) layer.mask = blank_mask();
+  auto v = verify_print(s.cmy, s.layers, lights({"red", "green", "blue"}), InkModelKind::ideal, {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_FALSE(v->pass);
+  ASSERT_FALSE(v->failures.empty());
+  EXPECT_EQ(v->failures.front(), "the page has no ink: nothing can be revealed");
+}
+
+TEST(OpticsVerify, NonFiniteFigureIsAFailure) {
+  const Synthetic s = synthetic_print();
+  auto rgb = lights({"red-led", "green-led", "blue-led"});
+  rgb["red"].primaries[1] = std::numeric_limits<double>::quiet_NaN();  // C under red  // a broken measurement
+  auto v = verify_print(s.cmy, s.layers, rgb, InkModelKind::measured, {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_FALSE(v->pass);
+  EXPECT_FALSE(row(*v, "bones", "red-led").revealed);
+  bool named = false;
+  for (const auto& f : v->failures) named |= f == "bones under red-led: a figure is not a finite number";
+  EXPECT_TRUE(named) << ::testing::PrintToString(v->failures);
+}
+
+TEST(OpticsVerify, ThresholdsOutsideTheUnitRangeAreRefused) {
+  const Synthetic s = synthetic_print();
+  const auto rgb = lights({"red", "green", "blue"});
+  for (const Thresholds t : {Thresholds{std::numeric_limits<double>::quiet_NaN(), 0.15}, Thresholds{0.9, -1},
+                             Thresholds{std::numeric_limits<double>::infinity(), 0.15}}) {
+    auto v = verify_print(s.cmy, s.layers, rgb, InkModelKind::ideal, t);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(v.error().message().find("thresholds must be numbers in [0, 1]"), std::string::npos);
+  }
 }
 
 }  // namespace
