@@ -6,14 +6,27 @@
 #include <cstdint>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace ae::render {
 
 namespace {
 
-bool valid(const LayerImage& layer) {
+Status check(const LayerImage& layer, const BrightenOptions& options) {
   const cv::Mat& d = layer.density;
   const cv::Mat& m = layer.mask;
-  return !d.empty() && d.type() == CV_32FC1 && m.type() == CV_8UC1 && d.size() == m.size();
+  if (d.empty()) return fail(ErrorKind::invalid_input, "the rendered density is empty");
+  if (d.type() != CV_32FC1 || m.type() != CV_8UC1)
+    return fail(ErrorKind::invalid_input, fmt::format("density must be CV_32FC1 and mask CV_8UC1, got types {} and {}",
+                                                      d.type(), m.type()));
+  if (d.size() != m.size())
+    return fail(ErrorKind::invalid_input, fmt::format("density is {}x{} but mask is {}x{}", d.cols, d.rows, m.cols, m.rows));
+  if (!std::isfinite(options.floor) || !std::isfinite(options.gamma) || !std::isfinite(options.normalise_percentile) ||
+      options.gamma <= 0)
+    return fail(ErrorKind::invalid_input, fmt::format("options must be finite with gamma > 0 (floor {}, gamma {}, "
+                                                      "percentile {})", options.floor, options.gamma,
+                                                      options.normalise_percentile));
+  return ok();
 }
 
 // `out` may be layer.density itself: each pixel is read once, then written.
@@ -60,17 +73,17 @@ void brighten_into(const LayerImage& layer, const BrightenOptions& options, cv::
 
 }  // namespace
 
-cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options) {
-  if (!valid(layer)) return {};
+Result<cv::Mat> brighten(const LayerImage& layer, const BrightenOptions& options) {
+  AE_TRY(check(layer, options), "failed to brighten");
   cv::Mat out(layer.density.size(), CV_32FC1);  // every pixel written (parallel first touch)
   brighten_into(layer, options, out);
   return out;
 }
 
-bool brighten_in_place(LayerImage& layer, const BrightenOptions& options) {
-  if (!valid(layer)) return false;
+Status brighten_in_place(LayerImage& layer, const BrightenOptions& options) {
+  AE_TRY(check(layer, options), "failed to brighten");
   brighten_into(layer, options, layer.density);
-  return true;
+  return ok();
 }
 
 }  // namespace ae::render

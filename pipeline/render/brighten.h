@@ -17,6 +17,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "firmware_iface/core/result.h"
 #include "pipeline/render/render_layers.h"
 
 namespace ae::render {
@@ -31,11 +32,12 @@ struct BrightenOptions {
 /// @param[in] layer    density (CV_32FC1, [0, 1]) and mask (CV_8UC1, 0/255) of the same size
 /// @param[in] options  floor, gamma, percentile
 /// @return ink coverage, CV_32FC1 in [0, 1], same size (0 outside the mask; `floor` everywhere inside
-///         when the layer has no density); an empty Mat when the inputs are empty or mismatched
-[[nodiscard]] cv::Mat brighten(const LayerImage& layer, const BrightenOptions& options);
+///         when the layer has no density); an invalid_input error when the inputs are empty or
+///         mismatched or an option is not finite (gamma must be > 0)
+[[nodiscard]] Result<cv::Mat> brighten(const LayerImage& layer, const BrightenOptions& options);
 
 /// brighten, with the coverage written over layer.density (saves a page-sized image per layer).
-/// @return false, leaving the layer untouched, when brighten would return an empty Mat
-[[nodiscard]] bool brighten_in_place(LayerImage& layer, const BrightenOptions& options);
+/// @return brighten's error, leaving the layer untouched
+[[nodiscard]] Status brighten_in_place(LayerImage& layer, const BrightenOptions& options);
 
 }  // namespace ae::render

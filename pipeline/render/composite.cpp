@@ -5,21 +5,43 @@
 #include <array>
 #include <cstdint>
 
+#include <fmt/format.h>
+
 namespace ae::render {
+
+namespace {
+
+std::string size_text(const cv::Mat& m) { return fmt::format("{}x{}", m.cols, m.rows); }
+
+Status check_layers(const std::vector<InkedCoverage>& layers) {
+  if (layers.empty()) return fail(ErrorKind::invalid_input, "failed to composite: no layers");
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const cv::Mat* c = layers[i].coverage;
+    if (c == nullptr) return fail(ErrorKind::invalid_input, fmt::format("failed to composite: layer {} has no coverage", i));
+    if (c->type() != CV_32FC1)
+      return fail(ErrorKind::invalid_input, fmt::format("failed to composite: layer {} is not CV_32FC1 (type {})", i, c->type()));
+    if (c->size() != layers.front().coverage->size())
+      return fail(ErrorKind::invalid_input, fmt::format("failed to composite: layer {} is {} but layer 0 is {}", i,
+                                                        size_text(*c), size_text(*layers.front().coverage)));
+  }
+  return ok();
+}
+
+}  // namespace
 
 // Pages are large (A4 at 300 dpi: 8.7 Mpx, 104 MB per 3-channel float image) and first-touching
 // fresh memory is costly, so each function allocates its output once and fills it in one parallel
 // pass over rows, without temporaries.
 
-bool composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out) {
-  if (layers.empty() || layers.front().coverage == nullptr) return false;
+Status composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out) {
+  AE_TRY(check_layers(layers), "failed to composite the layers");
   const cv::Size size = layers.front().coverage->size();
-  if (out.type() != CV_32FC3 || out.size() != size) return false;
+  if (out.type() != CV_32FC3 || out.size() != size)
+    return fail(ErrorKind::invalid_input, fmt::format("failed to composite the layers: the output is {} of type {}, "
+                                                      "the layers are {} (CV_32FC3 wanted)",
+                                                      size_text(out), out.type(), size_text(*layers.front().coverage)));
   std::vector<std::array<float, 3>> components;
-  for (const InkedCoverage& l : layers) {
-    if (l.coverage == nullptr || l.coverage->type() != CV_32FC1 || l.coverage->size() != size) return false;
-    components.push_back(optics::process_components(l.ink));
-  }
+  for (const InkedCoverage& l : layers) components.push_back(optics::process_components(l.ink));
   cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       auto* amount = out.ptr<cv::Vec3f>(y);
@@ -36,18 +58,20 @@ bool composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out) {
         for (int ch = 0; ch < 3; ++ch) amount[x][ch] = 1.0f - amount[x][ch];  // amount = 1 − reflectance
     }
   });
-  return true;
+  return ok();
 }
 
-cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers) {
-  if (layers.empty() || layers.front().coverage == nullptr) return {};
+Result<cv::Mat> composite_cmy(const std::vector<InkedCoverage>& layers) {
+  AE_TRY(check_layers(layers), "failed to composite the layers");
   cv::Mat amount(layers.front().coverage->size(), CV_32FC3);
-  if (!composite_cmy_into(layers, amount)) return {};
+  AE_TRY(composite_cmy_into(layers, amount), "failed to composite the layers");
   return amount;
 }
 
-cv::Mat cmy_to_rgb(const cv::Mat& cmy) {
-  if (cmy.type() != CV_32FC3) return {};
+Result<cv::Mat> cmy_to_rgb(const cv::Mat& cmy) {
+  if (cmy.type() != CV_32FC3)
+    return fail(ErrorKind::invalid_input, fmt::format("failed to convert ink amounts to light: the image is type {}, "
+                                                      "not CV_32FC3 (C, M, Y)", cmy.type()));
   cv::Mat rgb(cmy.size(), CV_32FC3);
   cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
@@ -64,9 +88,11 @@ void cmy_row_to_rgb8(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8) {
     for (int i = 0; i < 3; ++i) rgb8[i] = cv::saturate_cast<std::uint8_t>((1.0F - cmy[x][i]) * 255.0F);
 }
 
-cv::Mat rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order) {
+Result<cv::Mat> rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order) {
   const cv::Mat& rgb = rgb8_in_rgb_order;
-  if (rgb.type() != CV_8UC3) return {};
+  if (rgb.type() != CV_8UC3)
+    return fail(ErrorKind::invalid_input, fmt::format("failed to convert light to ink amounts: the image is type {}, "
+                                                      "not CV_8UC3 (R, G, B)", rgb.type()));
   cv::Mat cmy(rgb.size(), CV_32FC3);
   cv::parallel_for_(cv::Range(0, rgb.rows), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {

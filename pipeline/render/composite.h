@@ -14,6 +14,7 @@
 
 #include <vector>
 
+#include "firmware_iface/core/result.h"
 #include "optics/ink.h"
 
 namespace ae::render {
@@ -24,18 +25,18 @@ struct InkedCoverage {
 };
 
 /// @param[in] layers  coverages of equal size with their inks (null coverages are an error)
-/// @return CV_32FC3 (C, M, Y) ink amounts in [0, 1]; an empty Mat when `layers` is empty, a coverage
-///         is null, not CV_32FC1, or of a different size than the first
-[[nodiscard]] cv::Mat composite_cmy(const std::vector<InkedCoverage>& layers);
+/// @return CV_32FC3 (C, M, Y) ink amounts in [0, 1]; an invalid_input error naming the layer when
+///         `layers` is empty, a coverage is null, not CV_32FC1, or of a different size than the first
+[[nodiscard]] Result<cv::Mat> composite_cmy(const std::vector<InkedCoverage>& layers);
 
 /// composite_cmy into an existing image, e.g. the image area of a page (a view into it).
 /// @param[out] out  CV_32FC3 of the coverages' size; its pixels are overwritten
-/// @return false, leaving `out` untouched, for the inputs composite_cmy rejects or a wrong `out`
-[[nodiscard]] bool composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out);
+/// @return an error, leaving `out` untouched, for the inputs composite_cmy rejects or a wrong `out`
+[[nodiscard]] Status composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out);
 
 /// @param[in] cmy  CV_32FC3 (C, M, Y) in [0, 1]
-/// @return CV_32FC3 (R, G, B) = 1 − (C, M, Y); empty for another type
-[[nodiscard]] cv::Mat cmy_to_rgb(const cv::Mat& cmy);
+/// @return CV_32FC3 (R, G, B) = 1 − (C, M, Y); an error for another type
+[[nodiscard]] Result<cv::Mat> cmy_to_rgb(const cv::Mat& cmy);
 
 /// One row of cmy_to_rgb as 8-bit R, G, B (× 255, rounded, clamped), for streamed PNG output.
 /// @param[in]  cmy    `count` pixels of (C, M, Y)
@@ -44,7 +45,7 @@ void cmy_row_to_rgb8(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8);
 
 /// For the verifier that reads print.png back (convert OpenCV's BGR to RGB before calling).
 /// @param[in] rgb8_in_rgb_order  CV_8UC3 (R, G, B)
-/// @return CV_32FC3 (C, M, Y) = 1 − (R, G, B) / 255; empty for another type
-[[nodiscard]] cv::Mat rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order);
+/// @return CV_32FC3 (C, M, Y) = 1 − (R, G, B) / 255; an error for another type
+[[nodiscard]] Result<cv::Mat> rgb8_to_cmy(const cv::Mat& rgb8_in_rgb_order);
 
 }  // namespace ae::render

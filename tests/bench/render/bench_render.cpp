@@ -210,12 +210,12 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     const double c0 = cpu_seconds();
     std::vector<cv::Mat> coverage;
-    for (const ae::render::LayerImage& img : images) coverage.push_back(ae::render::brighten(img, {}));
+    for (const ae::render::LayerImage& img : images) coverage.push_back(ae::render::brighten(img, {}).value());
     const double t_brighten = seconds_since(t0);
     const ae::optics::Ink inks[] = {ae::optics::Ink::cyan, ae::optics::Ink::magenta, ae::optics::Ink::yellow};
     std::vector<ae::render::InkedCoverage> inked;
     for (std::size_t i = 0; i < coverage.size(); ++i) inked.push_back({&coverage[i], inks[i % 3]});
-    const cv::Mat rgb = ae::render::cmy_to_rgb(ae::render::composite_cmy(inked));
+    const cv::Mat rgb = ae::render::cmy_to_rgb(ae::render::composite_cmy(inked).value()).value();
     std::printf("brighten %.3f s, composite + cmy_to_rgb %.3f s wall (%.3f s cpu in all), %d x %d\n", t_brighten,
                 seconds_since(t0) - t_brighten, cpu_seconds() - c0, rgb.cols, rgb.rows);
   }
