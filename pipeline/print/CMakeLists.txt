@@ -6,6 +6,7 @@ ae_add_module(print
     legend.cpp
     output_set.cpp
     page.cpp
+    read_cmyk_pdf.cpp
     read_png.cpp
     winansi.cpp
     write_cmyk_pdf.cpp

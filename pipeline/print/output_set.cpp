@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <fstream>
+#include <set>
 #include <system_error>
 #include <utility>
 
@@ -123,7 +125,25 @@ void remove_stale_side_files(const fs::path& dir) {
   }
 }
 
+// The names in a folder's manifest (none when it is missing or unreadable).
+std::vector<std::string> read_manifest(const fs::path& dir) {
+  std::vector<std::string> names;
+  const fs::path file = dir / kOutputManifest;
+  struct stat info {};
+  if (::lstat(file.c_str(), &info) != 0 || !S_ISREG(info.st_mode) || info.st_size > (1 << 20)) return names;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);)
+    if (is_plain_name(line) && line != kOutputManifest) names.push_back(line);
+  return names;
+}
+
 }  // namespace
+
+std::vector<std::string> OutputSet::names() const {
+  std::vector<std::string> out;
+  for (const Staged& s : staged_) out.push_back(s.name);
+  return out;
+}
 
 Result<OutputSet> OutputSet::open(const fs::path& dir) {
   std::error_code ec;
@@ -227,7 +247,25 @@ Status OutputSet::commit() {
     done.push_back(std::move(d));
   }
   cleanup_backups();
+
+  // 3. The set replaces the previous set: its files that this set did not write go, and the
+  //    manifest names this set. The new files are in place already, so a failure here leaves a
+  //    complete new set (with, at worst, a stale old file and manifest).
+  const std::vector<std::string> previous = read_manifest(dir_);
+  std::set<std::string> current;
+  std::string manifest;
+  for (const Staged& s : staged_) {
+    current.insert(s.name);
+    manifest += s.name + "\n";
+  }
   staged_.clear();
+  for (const std::string& name : previous) {
+    if (current.count(name) != 0) continue;
+    struct stat info {};
+    const fs::path old = dir_ / name;
+    if (::lstat(old.c_str(), &info) == 0 && S_ISREG(info.st_mode)) remove_quietly(old);
+  }
+  AE_TRY(write_file_atomically(dir_ / kOutputManifest, manifest), "failed to commit the outputs in " + dir_.string());
   return fsync_dir(dir_).context("failed to commit the outputs in " + dir_.string());
 }
 

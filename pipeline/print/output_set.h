@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Atomic outputs: every file of a run is written under a temporary name in the output folder and
 // renamed to its final name only when the whole run succeeded. A failed run therefore leaves no
-// half-written file, no stray temporary file, and the previous run's outputs untouched.
+// half-written file, no stray temporary file, and the previous run's outputs untouched. A commit
+// replaces the whole set: the files of the previous set that this one does not write go (the set's
+// names are kept in the folder's manifest, ".outputs"; other files in the folder are never touched).
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +15,17 @@
 #include "firmware_iface/core/result.h"
 
 namespace ae::print {
+
+/// One output of a run: its file name and how to write it from the run's `Page` to a path.
+/// A new output format is one more entry in a list of these.
+template <class Page>
+struct OutputWriter {
+  std::string name;
+  std::function<Status(const Page& page, const std::filesystem::path& file)> write;
+};
+
+/// The name of the manifest a committed set leaves in its folder: one output name per line.
+inline constexpr const char* kOutputManifest = ".outputs";
 
 /// The files of one run in one folder.
 ///   auto set = OutputSet::open(dir);                       // creates dir if needed
@@ -39,10 +53,29 @@ class OutputSet {
   /// same name twice returns the same path. `name` must be a plain file name (checked by commit).
   [[nodiscard]] std::filesystem::path stage(const std::string& name);
 
+  /// One task per writer, writing `page` to the writer's staged path (stage(name)); a failure
+  /// names the file. `page` and the writers must outlive the tasks, which may run in parallel.
+  template <class Page>
+  [[nodiscard]] std::vector<std::function<Status()>> tasks_for(const std::vector<OutputWriter<Page>>& writers,
+                                                               const Page& page) {
+    std::vector<std::function<Status()>> tasks;
+    for (const OutputWriter<Page>& writer : writers) {
+      tasks.emplace_back([&writer, &page, file = stage(writer.name)]() -> Status {
+        return writer.write(page, file).context("failed to write " + writer.name);
+      });
+    }
+    return tasks;
+  }
+
+  /// The names staged so far, in staging order.
+  [[nodiscard]] std::vector<std::string> names() const;
+
   /// fsync every staged file, then rename each to its final name and fsync the folder. Fails,
   /// before renaming anything, when a staged file was never written or a name is not a plain file
   /// name. If a rename fails midway, the files already renamed are rolled back to their previous
-  /// versions (kept as hard links meanwhile). On failure every staged file is removed.
+  /// versions (kept as hard links meanwhile). On failure every staged file is removed. On success
+  /// the manifest is replaced by this set's names, and each regular file the previous manifest
+  /// named that this set does not is removed (a name that is not a plain file name is ignored).
   [[nodiscard]] Status commit();
 
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }

@@ -412,6 +412,23 @@ Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout
   return read_document(doc);
 }
 
+Status check_legend_fits(const PageLayout& layout, const PageSpec& spec, const Legend& legend) {
+  HpdfDoc doc;
+  AE_TRY(doc.check("create the document"), "failed to check the legend");
+  Canvas c;
+  c.bleed_pt = mm(layout.bleed_mm);
+  c.trim_w_pt = mm(layout.width_mm);
+  c.trim_h_pt = mm(layout.height_mm);
+  c.pt_per_px = 72.0 / spec.dpi;
+  c.page = HPDF_AddPage(doc.get());
+  c.regular = HPDF_GetFont(doc.get(), "Helvetica", "WinAnsiEncoding");
+  c.bold = HPDF_GetFont(doc.get(), "Helvetica-Bold", "WinAnsiEncoding");
+  AE_TRY(doc.check("load the legend fonts"), "failed to check the legend");
+  if (Status drawn = draw_legend(c, layout.legend_area_px, legend); !drawn.ok())
+    return fail(ErrorKind::invalid_input, drawn.error().context("the legend does not fit").message());
+  return ok();
+}
+
 Status write_cmyk_pdf(const std::filesystem::path& file, const cv::Mat& cmy, const PageLayout& layout,
                       const PageSpec& spec, const Legend& legend) {
   auto bytes = render_cmyk_pdf(cmy, layout, spec, legend);

@@ -37,6 +37,12 @@ inline constexpr const char* kPdfProducer = "Anatomical Edutainer";
 [[nodiscard]] Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout, const PageSpec& spec,
                                                   const Legend& legend);
 
+/// Whether `legend` fits the strip of `layout`, as render_cmyk_pdf would draw it, without the
+/// image: cheap, for checking a run before its work starts.
+/// @return render_cmyk_pdf's error for the legend (an entry, the title or the notes do not fit),
+///         with kind invalid_input
+[[nodiscard]] Status check_legend_fits(const PageLayout& layout, const PageSpec& spec, const Legend& legend);
+
 /// render_cmyk_pdf, then write_file_atomically(file): no half-written PDF on failure.
 [[nodiscard]] Status write_cmyk_pdf(const std::filesystem::path& file, const cv::Mat& cmy, const PageLayout& layout,
                                     const PageSpec& spec, const Legend& legend);

@@ -49,8 +49,9 @@ TEST(PrintOutputSet, CommitRenamesEveryStagedFile) {
   ASSERT_TRUE(write_file_atomically(set->stage("report.json"), "{}").ok());
   EXPECT_EQ(names_in(dir.path()).count("sheet.pdf"), 0U);  // not visible before commit
   ASSERT_TRUE(set->commit().ok());
-  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"report.json", "sheet.pdf"}));
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{kOutputManifest, "report.json", "sheet.pdf"}));
   EXPECT_EQ(test::read_bytes(dir / "sheet.pdf"), "pdf");
+  EXPECT_EQ(test::read_bytes(dir / kOutputManifest), "sheet.pdf\nreport.json\n");
   EXPECT_EQ(test::read_bytes(dir / "report.json"), "{}");
 }
 
@@ -62,7 +63,61 @@ TEST(PrintOutputSet, CommitReplacesPreviousOutputs) {
   put(set->stage("sheet.pdf"), "new");
   ASSERT_TRUE(set->commit().ok());
   EXPECT_EQ(test::read_bytes(dir / "sheet.pdf"), "new");
-  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"sheet.pdf"}));  // no backup left
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{kOutputManifest, "sheet.pdf"}));  // no backup left
+}
+
+TEST(PrintOutputSet, CommitReplacesTheWholeSetAndLeavesOtherFilesAlone) {
+  // A rerun with other layer names used to leave the old mask-*.png beside the new set.
+  ae::test::TempDir dir;
+  put(dir / "notes.txt", "mine");
+  {
+    auto set = OutputSet::open(dir.path());
+    ASSERT_TRUE(set.ok());
+    for (const char* name : {"print.png", "mask-bones.png", "mask-skin.png"}) put(set->stage(name), "first");
+    ASSERT_TRUE(set->commit().ok());
+  }
+  auto set = OutputSet::open(dir.path());
+  ASSERT_TRUE(set.ok());
+  for (const char* name : {"print.png", "mask-organs.png"}) put(set->stage(name), "second");
+  ASSERT_TRUE(set->commit().ok());
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{kOutputManifest, "mask-organs.png", "notes.txt", "print.png"}));
+  EXPECT_EQ(test::read_bytes(dir / "notes.txt"), "mine");
+}
+
+TEST(PrintOutputSet, AHostileManifestRemovesNothingOutsideTheSet) {
+  ae::test::TempDir dir;
+  fs::create_directories(dir / "sub");
+  put(dir / "sub" / "keep.png", "x");
+  put(dir / "keep.png", "x");
+  fs::create_symlink(dir / "keep.png", dir / "link.png");
+  put(dir / kOutputManifest, "../keep.png\nsub/keep.png\n/etc/passwd\nsub\nlink.png\n..\n");
+  auto set = OutputSet::open(dir.path());
+  ASSERT_TRUE(set.ok());
+  put(set->stage("print.png"), "new");
+  ASSERT_TRUE(set->commit().ok());
+  EXPECT_TRUE(fs::exists(dir / "sub" / "keep.png"));
+  EXPECT_TRUE(fs::exists(dir / "keep.png"));
+  EXPECT_TRUE(fs::is_symlink(dir / "link.png"));  // only regular files of the set are removed
+  EXPECT_EQ(test::read_bytes(dir / kOutputManifest), "print.png\n");
+}
+
+TEST(PrintOutputSet, TasksForWriteEachEntryToItsStagedFile) {
+  ae::test::TempDir dir;
+  auto set = OutputSet::open(dir.path());
+  ASSERT_TRUE(set.ok());
+  const std::string page = "page";
+  const std::vector<OutputWriter<std::string>> writers = {
+      {"a.txt", [](const std::string& p, const fs::path& file) { return write_file_atomically(file, p + "-a"); }},
+      {"b.txt", [](const std::string&, const fs::path&) -> Status { return fail("disk full"); }},
+  };
+  auto tasks = set->tasks_for(writers, page);
+  ASSERT_EQ(tasks.size(), 2U);
+  EXPECT_TRUE(tasks[0]().ok());
+  const Status failed = tasks[1]();
+  ASSERT_FALSE(failed.ok());
+  EXPECT_EQ(failed.error().message(), "failed to write b.txt: disk full");
+  EXPECT_EQ(set->names(), (std::vector<std::string>{"a.txt", "b.txt"}));
+  EXPECT_EQ(test::read_bytes(set->stage("a.txt")), "page-a");
 }
 
 TEST(PrintOutputSet, DestructionWithoutCommitLeavesNothing) {

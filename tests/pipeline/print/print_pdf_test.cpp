@@ -7,10 +7,13 @@
 #include <cmath>
 #include <sstream>
 
+#include <sys/stat.h>
+
 #include <opencv2/core.hpp>
 
 #include "pdf_inspect.h"
 #include "pipeline/print/hpdf_doc.h"
+#include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/write_cmyk_pdf.h"
 #include "tests/support/shared_data.h"
 
@@ -365,6 +368,71 @@ TEST(PrintPdf, LibharuErrorsBecomeAStatusWithContext) {
   // The first error is kept; later ones do not overwrite it.
   HPDF_Page_SetFontAndSize(page, nullptr, -1);
   EXPECT_NE(doc.check("x").error().message().find("invalid page size"), std::string::npos);
+}
+
+TEST(PrintPdfReadBack, TheImageReadBackIsTheOneWritten) {
+  const Rendered r = render({.dpi = 72});
+  auto image = parse_cmyk_pdf_image(r.pdf);
+  ASSERT_TRUE(image.ok()) << image.error().message();
+  ASSERT_EQ(image->type(), CV_8UC4);
+  ASSERT_EQ(image->cols, r.layout.width_px);
+  ASSERT_EQ(image->rows, r.layout.height_px);
+  const auto* stream = image_stream(streams(r.pdf));
+  ASSERT_NE(stream, nullptr);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(image->data), image->total() * 4), stream->data);
+}
+
+TEST(PrintPdfReadBack, HostileFilesAreClearErrorsNeverCrashes) {
+  const Rendered r = render({.dpi = 72});
+  const auto message = [](std::string_view pdf) {
+    auto image = parse_cmyk_pdf_image(pdf);
+    return image.ok() ? std::string("ok") : image.error().message();
+  };
+  const auto has = [&](std::string_view pdf, const std::string& part) {
+    const std::string m = message(pdf);
+    EXPECT_NE(m.find(part), std::string::npos) << m;
+    EXPECT_EQ(parse_cmyk_pdf_image(pdf).ok() ? ErrorKind::failed : parse_cmyk_pdf_image(pdf).error().kind(),
+              ErrorKind::invalid_input);
+  };
+  has("", "not a pdf file");
+  has("garbage that is not a pdf", "not a pdf file");
+  has("%PDF-1.3\n", "the pdf has no image");
+  const std::size_t at = r.pdf.find("/Subtype /Image");
+  ASSERT_NE(at, std::string::npos);
+  // Truncated anywhere inside the stream.
+  const std::size_t body = r.pdf.find("stream", at) + 7;
+  for (const std::size_t cut : {body, body + 10, body + (r.pdf.size() - body) / 3}) has(r.pdf.substr(0, cut), "failed to read");
+  // Sizes that do not match the stream, or are out of bounds.
+  std::string wide = r.pdf;
+  const std::size_t w = wide.find("/Width", at);
+  ASSERT_NE(w, std::string::npos);
+  wide.replace(w, 6, "/Width 99999999 /W");
+  has(wide, "outside 1..");
+  std::string smaller = r.pdf;
+  smaller.replace(smaller.find("/Height", at), 7, "/Height 3 /H");
+  has(smaller, "holds more than");
+  std::string gray = r.pdf;
+  gray.replace(gray.find("/DeviceCMYK", at), 11, "/DeviceGray");
+  has(gray, "not /DeviceCMYK");
+  std::string two = r.pdf + "/Subtype /Image";
+  has(two, "more than one image");
+  // Corrupt compressed bytes.
+  std::string corrupt = r.pdf;
+  for (std::size_t i = body + 2; i < body + 64; ++i) corrupt[i] = static_cast<char>(corrupt[i] ^ 0x5a);
+  has(corrupt, "failed to read");
+}
+
+TEST(PrintPdfReadBack, FilesThatAreNotRegularAreRefusedWithoutWaiting) {
+  ae::test::TempDir dir;
+  EXPECT_EQ(read_cmyk_pdf_image(dir / "missing.pdf").error().kind(), ErrorKind::not_found);
+  const auto folder = read_cmyk_pdf_image(dir.path());
+  ASSERT_FALSE(folder.ok());
+  EXPECT_NE(folder.error().message().find("not a regular file"), std::string::npos) << folder.error().message();
+  const auto fifo = dir / "fifo.pdf";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(read_cmyk_pdf_image(fifo).ok());  // would block forever if it were opened
+  std::filesystem::create_symlink(dir / "loop.pdf", dir / "loop.pdf");
+  EXPECT_FALSE(read_cmyk_pdf_image(dir / "loop.pdf").ok());
 }
 
 }  // namespace
