@@ -4,8 +4,10 @@ ae_add_module(app
   SOURCES
     layer_loader.cpp
     print2d.cpp
+    print_outputs.cpp
     progress.cpp
     report.cpp
     run_in_parallel.cpp
+    verification.cpp
     verify_dir.cpp
   DEPS ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics nlohmann_json::nlohmann_json fmt::fmt)

@@ -5,26 +5,26 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <opencv2/core.hpp>
+#include <set>
 
 #include "pipeline/app/layer_loader.h"
+#include "pipeline/app/print_outputs.h"
 #include "pipeline/app/run_in_parallel.h"
 #include "pipeline/app/report.h"
+#include "pipeline/app/verification.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/write_cmyk_pdf.h"
-#include "pipeline/print/write_png.h"
 #include "pipeline/render/brighten.h"
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
 #include "pipeline/camera/camera.h"
 #include "optics/ink_model.h"
-#include "optics/light.h"
 
 namespace ae::app {
 namespace {
-
-constexpr const char* kPreviewLights[3][2] = {{"red", "red-led"}, {"green", "green-led"}, {"blue", "blue-led"}};
 
 // The image area's pixels placed into a white page.
 cv::Mat place_on_page(const cv::Mat& area_image, const print::PageLayout& layout, const cv::Scalar& background) {
@@ -45,7 +45,8 @@ std::string light_words(optics::Ink ink) {
   return "";
 }
 
-print::Legend make_legend(const recipe::Recipe& recipe, const camera::Camera& camera, const print::PageLayout& layout) {
+// The legend without its scale, which needs the camera.
+print::Legend make_legend(const recipe::Recipe& recipe) {
   print::Legend legend;
   legend.title = recipe.title;
   legend.attribution = recipe.attribution;
@@ -54,23 +55,86 @@ print::Legend make_legend(const recipe::Recipe& recipe, const camera::Camera& ca
     legend.entries.push_back({light_words(layer.ink), layer.name, c});  // the legend adds the ink name
   }
   legend.notes = recipe.warnings;
-  if (recipe.view.projection == camera::Projection::orthographic) {
-    const double model_mm_per_px = camera.mm_per_pixel(layout.image_area_px.height);
-    const double page_mm_per_px = 25.4 / double(recipe.page.dpi);
-    legend.mm_per_pixel_of_model = model_mm_per_px / page_mm_per_px;  // model mm per page mm
-  }
   return legend;
+}
+
+// Model mm per page mm of an orthographic view, 0 for a perspective one (no single scale).
+double model_scale(const recipe::Recipe& recipe, const camera::Camera& camera, const print::PageLayout& layout) {
+  if (recipe.view.projection != camera::Projection::orthographic) return 0;
+  const double model_mm_per_px = camera.mm_per_pixel(layout.image_area_px.height);
+  const double page_mm_per_px = 25.4 / double(recipe.page.dpi);
+  return model_mm_per_px / page_mm_per_px;
+}
+
+bool finite(const camera::Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+Status check_view(const camera::ViewSpec& view) {
+  const auto bad = [](const std::string& what) {
+    return fail(ErrorKind::invalid_input, "failed to check the view: " + what + " is not a finite number");
+  };
+  if (!std::isfinite(view.azimuth_deg)) return bad("azimuth");
+  if (!std::isfinite(view.elevation_deg)) return bad("elevation");
+  if (!std::isfinite(view.roll_deg)) return bad("roll");
+  if (!std::isfinite(view.fit_margin)) return bad("fit_margin");
+  if (!std::isfinite(view.fov_deg)) return bad("fov");
+  for (const auto& [what, v] : {std::pair{"view_direction", view.view_direction}, std::pair{"up", view.up}})
+    if (v && !(std::isfinite((*v)[0]) && std::isfinite((*v)[1]) && std::isfinite((*v)[2]))) return bad(what);
+  return ok();
+}
+
+// A layer's name becomes a file name (mask-NAME.png) and a report key.
+Status check_layer_name(const std::string& name) {
+  const auto bad = [&](const char* why) {
+    return fail(ErrorKind::invalid_input, fmt::format("failed to check layer \"{}\": its name {}", name, why));
+  };
+  if (name.empty()) return fail(ErrorKind::invalid_input, "failed to check the layers: a layer has no name");
+  if (name.front() == '.') return bad("starts with a dot");
+  for (const char c : name) {
+    if (c == '/' || c == '\\') return bad("holds a slash");
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return bad("holds a control character");
+  }
+  return ok();
 }
 
 }  // namespace
 
+Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe) {
+  auto layout = print::layout_page(recipe.page);
+  if (!layout) return fail(ErrorKind::invalid_input, layout.error().context("failed to lay out the page").message());
+  if (recipe.layers.empty()) return fail(ErrorKind::invalid_input, "failed to check the layers: the recipe has none");
+  std::set<std::string> names;
+  for (const recipe::LayerRecipe& layer : recipe.layers) {
+    AE_TRY(check_layer_name(layer.name), "failed to check the recipe");
+    if (!names.insert(layer.name).second)
+      return fail(ErrorKind::invalid_input, fmt::format("failed to check the recipe: layer \"{}\" given twice", layer.name));
+    const auto c = optics::process_components(layer.ink);
+    if (c[0] + c[1] + c[2] <= 0)
+      return fail(ErrorKind::invalid_input, fmt::format("failed to check the recipe: layer \"{}\" has no ink", layer.name));
+  }
+  const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
+  for (const double t : {thresholds.min_iou, thresholds.max_leak})
+    if (!std::isfinite(t) || t < 0 || t > 1)
+      return fail(ErrorKind::invalid_input, fmt::format("failed to check the recipe: verify thresholds must be numbers in "
+                                                        "[0, 1], got min_iou {} and max_leak {}",
+                                                        thresholds.min_iou, thresholds.max_leak));
+  AE_TRY(check_view(recipe.view), "failed to check the recipe");
+  // The scale bar needs the camera, so it is checked with a stand-in scale; it shrinks to fit.
+  print::Legend legend = make_legend(recipe);
+  if (recipe.view.projection == camera::Projection::orthographic) legend.mm_per_pixel_of_model = 1;
+  AE_TRY(print::check_legend_fits(*layout, recipe.page, legend), "failed to check the recipe");
+  return layout;
+}
+
 Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::filesystem::path& out_dir,
-                                  Progress& progress) {
+                                  Progress& user_progress) {
   const auto started = std::chrono::steady_clock::now();
+  // What can be checked before the work starts is checked first: a bad recipe fails in
+  // milliseconds with exit 2, not after rendering.
+  auto layout = check_print_plan(recipe);
+  if (!layout) return layout.error();
+  WarningLog progress(user_progress);  // every warning printed also goes into the report
   for (const std::string& w : recipe.warnings) progress.warn(w);
 
-  auto layout = print::layout_page(recipe.page);
-  if (!layout) return layout.error().context("failed to lay out the page");
   // Context creation, shader compilation and the first page-sized buffers cost about a second;
   // they overlap with mesh loading instead of adding to it.
   const render::GlWarmUp warm_up =  // waits on every return path, the early errors too
@@ -93,6 +157,10 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   const cv::Rect area = layout->image_area_px;
   auto camera = camera::fit_camera(recipe.view, box, double(area.width) / double(area.height));
   if (!camera) return camera.error().context("failed to place the camera");
+  if (!finite(camera->eye) || !finite(camera->target) || !finite(camera->up) || !std::isfinite(camera->ortho_half_height) ||
+      !std::isfinite(camera->near) || !std::isfinite(camera->far))
+    return fail(ErrorKind::invalid_input, "failed to place the camera: it is not finite (check the view's numbers and the "
+                                          "meshes' coordinates)");
 
   progress.begin(fmt::format("rendering {} layers at {} x {}", geometry.size(), area.width, area.height));
   render::RenderOptions options = recipe.render;
@@ -110,75 +178,53 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   std::vector<render::InkedCoverage> inked;
   for (std::size_t i = 0; i < rendered->size(); ++i) {
     render::LayerImage& image = (*rendered)[i];
-    if (!render::brighten_in_place(image, recipe.brighten))
-      return fail(fmt::format("failed to brighten layer \"{}\": its rendered image is empty", recipe.layers[i].name));
+    AE_TRY(render::brighten_in_place(image, recipe.brighten), fmt::format("failed to ink layer \"{}\"", recipe.layers[i].name));
     inked.push_back({&image.density, recipe.layers[i].ink});  // density now holds the ink coverage
   }
   cv::Mat cmy(layout->height_px, layout->width_px, CV_32FC3, cv::Scalar::all(0));  // margins are bare paper
-  if (!render::composite_cmy_into(inked, cmy(area))) return fail("failed to composite the layers: their images disagree");
-  std::vector<cv::Mat> masks;
-  for (const render::LayerImage& image : *rendered) masks.push_back(place_on_page(image.mask, *layout, cv::Scalar::all(0)));
+  AE_TRY(render::composite_cmy_into(inked, cmy(area)), "failed to make the page");
+  PrintedPage page;
+  page.layout = *layout;
+  page.spec = recipe.page;
+  page.legend = make_legend(recipe);
+  page.legend.mm_per_pixel_of_model = model_scale(recipe, *camera, *layout);
+  for (std::size_t i = 0; i < rendered->size(); ++i)
+    page.masks.push_back({recipe.layers[i].name, place_on_page((*rendered)[i].mask, *layout, cv::Scalar::all(0))});
+  page.cmy = cmy;
   inked.clear();
   rendered->clear();  // page-sized float images: release them before verification allocates more
   progress.end();
 
   progress.begin("verifying under simulated light and writing outputs");
   std::vector<optics::LayerSpec> specs;
-  for (std::size_t i = 0; i < masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, masks[i]});
+  for (std::size_t i = 0; i < page.masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, page.masks[i].mask});
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
   auto prepared = prepare_verification(cmy, specs);
   if (!prepared) return prepared.error().context("failed to verify the print");
 
   auto outputs = print::OutputSet::open(out_dir);
   if (!outputs) return outputs.error();
-  std::vector<std::string> files;
-  const auto stage = [&](const std::string& name) {
-    files.push_back(name);
-    return outputs->stage(name);
-  };
-  const print::Legend legend = make_legend(recipe, *camera, *layout);
   // The three verifications and the outputs only read the page: they share both cores, longest
   // first. The verifications' single-threaded parts would otherwise leave a core idle.
   Verdicts verdicts;
   std::vector<std::function<Status()>> tasks;
   for (auto& job : verification_jobs(*prepared, thresholds, verdicts))
     tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
-  tasks.emplace_back([&, path = stage("print.pdf")] {
-    return print::write_cmyk_pdf(path, cmy, *layout, recipe.page, legend).context("failed to write print.pdf");
-  });
-  // PNGs are made row by row from the page's ink amounts: no page-sized RGB copies.
-  tasks.emplace_back([&, path = stage("print.png")] {
-    return print::write_png_rows(path, cmy.cols, cmy.rows, 3, recipe.page.dpi, [&](int y, std::uint8_t* row) {
-             render::cmy_row_to_rgb8(cmy.ptr<cv::Vec3f>(y), cmy.cols, row);
-           }).context("failed to write print.png");
-  });
-  for (const auto& [primary, light_name] : kPreviewLights) {
-    const std::string name = fmt::format("preview-{}.png", primary);
-    tasks.emplace_back([&, name, light_name = std::string(light_name), path = stage(name)]() -> Status {
-      auto light = optics::light_by_name(light_name);
-      if (!light) return light.error();
-      const optics::PreviewPainter painter(*light, optics::InkModelKind::measured);  // cmy was checked by prepare_print
-      return print::write_png_rows(path, cmy.cols, cmy.rows, 3, recipe.page.dpi, [&](int y, std::uint8_t* row) {
-               painter.paint_row(cmy.ptr<cv::Vec3f>(y), cmy.cols, row);
-             }).context("failed to write " + name);
-    });
-  }
-  for (std::size_t i = 0; i < masks.size(); ++i) {
-    const std::string name = fmt::format("mask-{}.png", recipe.layers[i].name);
-    tasks.emplace_back([&, i, name, path = stage(name)] {
-      return print::write_png_gray(path, masks[i]).context("failed to write " + name);
-    });
-  }
+  const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
+  for (auto& task : outputs->tasks_for(writers, page)) tasks.push_back(std::move(task));
   if (Status s = run_in_parallel(tasks, 2); !s) return s.error();
+  const std::vector<std::string> files = outputs->names();
   Print2dResult result;
   result.out_dir = out_dir;
   result.verdict = verdicts.judged(recipe.verify.model);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const nlohmann::json report = make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds);
-  AE_TRY(write_text_file(stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
+  const nlohmann::json report =
+      make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings());
+  AE_TRY(print::write_file_atomically(outputs->stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
   AE_TRY(outputs->commit(), "failed to publish the outputs in " + out_dir.string());
   progress.end();
   result.files = files;
+  result.files.push_back("report.json");
   return result;
 }
 

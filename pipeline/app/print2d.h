@@ -12,6 +12,7 @@
 
 #include "firmware_iface/core/result.h"
 #include "pipeline/app/progress.h"
+#include "pipeline/print/page.h"
 #include "pipeline/recipe/recipe.h"
 #include "optics/verify.h"
 
@@ -24,8 +25,16 @@ struct Print2dResult {
   double seconds = 0;
 };
 
+/// What can be checked of a recipe before any work: the page, the layers (names usable as file
+/// names, unique, inked), the verify thresholds, the view's numbers, and that the legend fits its
+/// strip. run_print2d starts with it.
+/// @return the page layout, or an invalid_input error (exit 2)
+[[nodiscard]] Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe);
+
 /// Make the print set of `recipe` in `out_dir` (created if missing). On failure nothing in
-/// out_dir is changed: earlier outputs stay as they were, no partial file is left.
+/// out_dir is changed: earlier outputs stay as they were, no partial file is left. On success the
+/// set replaces the previous one (OutputSet): files of an earlier run that this one does not
+/// write (masks of renamed layers) are removed; report.json lists the files of the set.
 [[nodiscard]] Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::filesystem::path& out_dir,
                                                 Progress& progress);
 

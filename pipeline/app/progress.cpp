@@ -49,4 +49,17 @@ void StreamProgress::draw(double fraction) {
   std::fflush(stream_);
 }
 
+void WarningLog::warn(std::string_view message) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    warnings_.emplace_back(message);
+  }
+  inner_.warn(message);
+}
+
+std::vector<std::string> WarningLog::warnings() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return warnings_;
+}
+
 }  // namespace ae::app

@@ -4,8 +4,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ae::app {
 
@@ -39,6 +41,24 @@ class StreamProgress final : public Progress {
   std::string step_;
   std::chrono::steady_clock::time_point started_;
   int last_percent_ = -1;
+};
+
+/// Passes everything on to another Progress and keeps each warning, for the report. warn() may
+/// be called from several threads.
+class WarningLog final : public Progress {
+ public:
+  explicit WarningLog(Progress& inner) : inner_{inner} {}
+  void begin(std::string_view step) override { inner_.begin(step); }
+  void update(double fraction) override { inner_.update(fraction); }
+  void end() override { inner_.end(); }
+  void warn(std::string_view message) override;
+  /// The warnings so far, in the order they were given.
+  [[nodiscard]] std::vector<std::string> warnings() const;
+
+ private:
+  Progress& inner_;
+  mutable std::mutex mutex_;
+  std::vector<std::string> warnings_;
 };
 
 /// Discards everything (tests, library use).

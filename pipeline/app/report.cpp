@@ -3,69 +3,14 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <functional>
-
-#include "pipeline/app/run_in_parallel.h"
-#include "optics/light.h"
+#include "pipeline/app/print_outputs.h"
 
 namespace ae::app {
 
-std::vector<std::string> judging_lights(optics::InkModelKind model) {
-  if (model == optics::InkModelKind::ideal) return {"red", "green", "blue"};
-  return {"red-led", "green-led", "blue-led"};
-}
-
-Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                                     optics::InkModelKind model, const std::vector<std::string>& lights,
-                                     const optics::Thresholds& thresholds) {
-  auto light_map = optics::light_map(lights);
-  if (!light_map) return light_map.error();
-  return optics::verify_print(cmy, layers, *light_map, model, thresholds);
-}
-
-Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers) {
-  optics::VerifyOptions options;
-  options.keep_revealed = false;  // only the figures go into the report
-  return optics::prepare_print(cmy, layers, options);
-}
-
-std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
-                                                       const optics::Thresholds& thresholds, Verdicts& out) {
-  struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
-  const Run runs[] = {
-      {&out.ideal, optics::InkModelKind::ideal, judging_lights(optics::InkModelKind::ideal)},
-      {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
-      {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
-  };
-  std::vector<std::function<Status()>> jobs;
-  for (const Run& run : runs) {
-    jobs.emplace_back([&print, thresholds, run]() -> Status {
-      auto light_map = optics::light_map(run.lights);
-      if (!light_map) return light_map.error();
-      auto verdict = optics::verify_print(print, *light_map, run.model, thresholds);
-      if (!verdict) return verdict.error();
-      *run.verdict = std::move(verdict).value();
-      return ok();
-    });
-  }
-  return jobs;
-}
-
-Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                            const optics::Thresholds& thresholds) {
-  auto prepared = prepare_verification(cmy, layers);
-  if (!prepared) return prepared.error();
-  Verdicts out;
-  // Two sets at a time: a set's reveals use every core, but its mask figures and SSIM run on
-  // one, which leaves the other core to the next set.
-  if (Status s = run_in_parallel(verification_jobs(*prepared, thresholds, out), 2); !s) return s.error();
-  return out;
-}
-
 nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<LoadedLayer>& layers,
                            const camera::Camera& camera, const print::PageLayout& layout, const Verdicts& verdicts,
-                           double seconds) {
+                           double seconds, const std::vector<std::string>& files,
+                           const std::vector<std::string>& warnings) {
   using nlohmann::json;
   json report;
   report["format"] = "anatomical-edutainer-report/1";
@@ -99,7 +44,7 @@ nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<Loade
     }
     layer_list.push_back({{"name", layer.recipe->name},
                           {"ink", optics::name(layer.recipe->ink)},
-                          {"mask", fmt::format("mask-{}.png", layer.recipe->name)},
+                          {"mask", mask_file(layer.recipe->name)},
                           {"triangles", layer.triangle_count()},
                           {"meshes", meshes}});
   }
@@ -110,18 +55,10 @@ nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<Loade
                             {"ideal", optics::to_json(verdicts.ideal)},
                             {"measured", optics::to_json(verdicts.measured_led)},
                             {"measured_gels", optics::to_json(verdicts.measured_gel)}};
-  report["warnings"] = recipe.warnings;
+  report["files"] = files;
+  report["warnings"] = warnings;
   report["seconds"] = seconds;
   return report;
-}
-
-Status write_text_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) return fail(fmt::format("failed to create \"{}\"", file.string()));
-  out << text;
-  out.flush();
-  if (!out) return fail(fmt::format("failed to write \"{}\"", file.string()));
-  return ok();
 }
 
 }  // namespace ae::app

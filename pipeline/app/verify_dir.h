@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// `edutainer verify DIR`: recompute the reveal figures of a print set from its own files
-// (print.png, mask-NAME.png, report.json) so that a print can be re-checked, by a person or by
-// CI, without re-rendering it.
+// `edutainer verify DIR`: re-check a print set from its own files, without re-rendering it, so a
+// print can be checked by a person or by CI. It trusts nothing it checks: report.json only says
+// which layers (name, ink) the set has; the pass bars are verify's own defaults or its flags; the
+// reveal figures are recomputed from print.png and the masks; print.pdf's CMYK image must match
+// print.png and every preview must match the page painted again under its light. Every file is
+// read from inside the folder only (plain names, no symlink out, regular files).
 #pragma once
 
 #include <filesystem>
@@ -14,16 +17,21 @@
 namespace ae::app {
 
 struct VerifyOverrides {
-  std::optional<optics::InkModelKind> model;   // default: the report's judged_by
-  std::optional<double> min_iou;               // default: the report's threshold
+  std::optional<optics::InkModelKind> model;   // default: default_model()
+  std::optional<double> min_iou;               // default: default_thresholds()
   std::optional<double> max_leak;
 };
 
 struct VerifyOutcome {
   optics::InkModelKind model = optics::InkModelKind::ideal;
+  /// The reveal verdict, with a failure added for each output that is missing, unreadable or does
+  /// not match the page ("print.pdf does not match print.png: ..."); pass only when none.
   optics::Verdict verdict;
 };
 
+/// @return the outcome (a failed check is an outcome, not an error), or an invalid_input /
+///         not_found error when `dir` is not a print folder: no or bad report.json, no print.png,
+///         a mask path outside the folder, thresholds outside [0, 1]
 [[nodiscard]] Result<VerifyOutcome> verify_print_dir(const std::filesystem::path& dir, const VerifyOverrides& overrides);
 
 }  // namespace ae::app
