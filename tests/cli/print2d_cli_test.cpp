@@ -8,6 +8,9 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <sys/stat.h>
 
 #include "tests/cli/run_command.h"
 #include "tests/support/shared_data.h"
@@ -187,6 +190,198 @@ TEST_F(Print2dCli, AFailedRunKeepsThePreviousOutputs) {
   EXPECT_GT(run.exit_code, 0);
   EXPECT_EQ(fs::last_write_time(out / "print.pdf"), before);
   EXPECT_TRUE(fs::exists(out / "mask-bones.png"));
+}
+
+// ---- verify trusts nothing it checks ----
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+void write_json(const fs::path& file, const nlohmann::json& j) { std::ofstream(file) << j.dump(2); }
+
+class VerifyCli : public Print2dCli {
+ protected:
+  void SetUp() override {
+    Print2dCli::SetUp();
+    const auto run = run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string()));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  CommandResult verify(const std::string& flags = "") const {
+    return run_command(edutainer() + " verify " + quote(out.string()) + flags);
+  }
+  fs::path out = tmp / "out";
+};
+
+TEST_F(VerifyCli, TheUntouchedSetPasses) {
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto report = read_json(out / "report.json");
+  EXPECT_THAT(report["files"].dump(), HasSubstr("print.pdf"));
+  EXPECT_THAT(report["files"].dump(), HasSubstr("mask-vessels.png"));
+}
+
+TEST_F(VerifyCli, FailsWithPrintPdfDeleted) {
+  fs::remove(out / "print.pdf");
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("print.pdf"));
+}
+
+TEST_F(VerifyCli, FailsWithPrintPdfGarbage) {
+  std::ofstream(out / "print.pdf") << "%PDF-1.3\nnot really\n";
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("print.pdf is not the print"));
+}
+
+TEST_F(VerifyCli, FailsWhenThePdfShowsAnotherPage) {
+  const fs::path other = tmp / "other";
+  ASSERT_EQ(run_command(edutainer() + " print2d -q --layer bones:cyan:" + (tmp / "side.obj").string() +
+                        " --dpi 72 --out " + quote(other.string())).exit_code, 0);
+  fs::copy_file(other / "print.pdf", out / "print.pdf", fs::copy_options::overwrite_existing);
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("print.pdf does not match print.png"));
+}
+
+TEST_F(VerifyCli, FailsWithABlankedPreview) {
+  const cv::Mat page = cv::imread((out / "preview-green.png").string());
+  ASSERT_FALSE(page.empty());
+  ASSERT_TRUE(cv::imwrite((out / "preview-green.png").string(), cv::Mat(page.size(), CV_8UC3, cv::Scalar::all(255))));
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("preview-green.png does not show the page under green-led"));
+}
+
+TEST_F(VerifyCli, ThresholdsInTheReportAreIgnored) {
+  // A white print.png with the report's thresholds edited to 0 and 1 used to pass.
+  const cv::Mat page = cv::imread((out / "print.png").string());
+  ASSERT_TRUE(cv::imwrite((out / "print.png").string(), cv::Mat(page.size(), CV_8UC3, cv::Scalar::all(255))));
+  auto report = read_json(out / "report.json");
+  report["verification"]["min_iou"] = 0;
+  report["verification"]["max_leak"] = 1;
+  write_json(out / "report.json", report);
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("the page has no ink"));
+  EXPECT_THAT(run.output, HasSubstr("< 0.90"));  // verify's own bar
+}
+
+TEST_F(VerifyCli, FlagsSetTheThresholds) {
+  EXPECT_EQ(verify(" --min-iou 1 --max-leak 0").exit_code, 3);
+  EXPECT_EQ(verify(" --min-iou nan").exit_code, 2);
+  EXPECT_EQ(verify(" --max-leak 2").exit_code, 2);
+}
+
+TEST_F(VerifyCli, MasksAreReadOnlyInsideTheFolder) {
+  fs::copy_file(out / "mask-bones.png", tmp / "elsewhere.png");
+  auto report = read_json(out / "report.json");
+  for (const std::string path : {(tmp / "elsewhere.png").string(), std::string("../elsewhere.png"), std::string("/etc/passwd")}) {
+    SCOPED_TRACE(path);
+    report["layers"][1]["mask"] = path;
+    write_json(out / "report.json", report);
+    const auto run = verify();
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_THAT(run.output, HasSubstr("verify reads only \"mask-bones.png\""));
+  }
+}
+
+TEST_F(VerifyCli, AMaskSymlinkOutOfTheFolderIsRefused) {
+  fs::rename(out / "mask-bones.png", tmp / "elsewhere.png");
+  fs::create_symlink(tmp / "elsewhere.png", out / "mask-bones.png");
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("a symlink out of the print folder"));
+}
+
+TEST_F(VerifyCli, AMaskThatIsAFolderOrAFifoIsRefused) {
+  fs::remove(out / "mask-bones.png");
+  fs::create_directory(out / "mask-bones.png");
+  EXPECT_EQ(verify().exit_code, 2);
+  fs::remove(out / "mask-bones.png");
+  ASSERT_EQ(::mkfifo((out / "mask-bones.png").c_str(), 0600), 0);
+  const auto run = verify();  // would hang if the FIFO were opened
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("not a regular file"));
+}
+
+TEST_F(VerifyCli, NotAPrintFolderIsAnInputError) {
+  fs::remove(out / "report.json");
+  const auto run = verify();
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("not a print folder"));
+}
+
+TEST_F(VerifyCli, ARerunWithOtherLayersReplacesTheWholeSet) {
+  const auto run = run_command(edutainer() + " print2d -q --layer skin:magenta:" + (tmp / "outer.obj").string() +
+                               " --layer organs:cyan:" + (tmp / "inner.obj").string() + " --dpi 72 --out " +
+                               quote(out.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_FALSE(fs::exists(out / "mask-bones.png"));
+  EXPECT_FALSE(fs::exists(out / "mask-vessels.png"));
+  EXPECT_TRUE(fs::exists(out / "mask-organs.png"));
+  EXPECT_EQ(verify().exit_code, 0);
+}
+
+// ---- the reveal check and the checks before the work ----
+
+TEST_F(Print2dCli, ALayerSeenEdgeOnIsNotRevealed) {
+  // One triangle in the x = 0 plane, seen edge-on from the front: it covers nothing.
+  std::ofstream(tmp / "edge.obj") << "v 0 -10 0\nv 0 10 0\nv 0 0 10\nf 1 2 3\n";
+  const std::string layers = " --layer skin:magenta:" + (tmp / "outer.obj").string() + " --layer flat:cyan:" +
+                             (tmp / "edge.obj").string() + " --dpi 72 --view anterior";
+  const auto strict = run_command(edutainer() + " print2d -q --strict" + layers + " --out " + quote((tmp / "a").string()));
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
+  EXPECT_THAT(strict.output, HasSubstr("flat covers nothing in the view"));
+  EXPECT_THAT(strict.output, ::testing::Not(HasSubstr("IoU 1.000  Dice 1.000  SSIM 1.000  leak: none  ok")));
+  const auto lax = run_command(edutainer() + " print2d" + layers + " --out " + quote((tmp / "b").string()));
+  EXPECT_EQ(lax.exit_code, 0) << lax.output;
+  // The open-mesh warning was printed: the report keeps it.
+  EXPECT_THAT(lax.output, HasSubstr("warning: layer \"flat\""));
+  const auto report = read_json(tmp / "b" / "report.json");
+  ASSERT_FALSE(report["warnings"].empty()) << report["warnings"].dump();
+  EXPECT_THAT(report["warnings"].dump(), HasSubstr("flat"));
+}
+
+TEST_F(Print2dCli, TenLayersWhoseLegendDoesNotFitFailBeforeAnyWork) {
+  std::string layers;
+  const char* inks[] = {"cyan", "magenta", "yellow"};
+  for (int i = 0; i < 10; ++i)
+    layers += " --layer structure-number-" + std::to_string(i) + ":" + inks[i % 3] + ":" + (tmp / "inner.obj").string();
+  const fs::path out = tmp / "out";
+  const auto run = run_command(edutainer() + " print2d" + layers + " --dpi 300 --out " + quote(out.string()));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("does not fit"));
+  EXPECT_THAT(run.output, ::testing::Not(HasSubstr("rendering")));  // failed before the work
+  EXPECT_TRUE(folder_is_empty_or_missing(out));
+}
+
+TEST_F(Print2dCli, NonFiniteViewAndFlagsAreInputErrors) {
+  const fs::path recipe = tmp / "inf.toml";
+  std::ofstream(recipe) << "[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"inner.obj\"]\n\n[camera]\nazimuth = inf\n";
+  const auto inf = run_command(edutainer() + " print2d -q " + quote(recipe.string()) + " --out " + quote((tmp / "o").string()));
+  EXPECT_EQ(inf.exit_code, 2) << inf.output;
+  EXPECT_THAT(inf.output, HasSubstr("azimuth"));
+  EXPECT_TRUE(folder_is_empty_or_missing(tmp / "o"));
+  const std::string layer = " --layer bones:cyan:" + (tmp / "inner.obj").string() + " --out " + quote((tmp / "o").string());
+  EXPECT_EQ(run_command(edutainer() + " print2d -q --margin-mm nan" + layer).exit_code, 2);
+  EXPECT_EQ(run_command(edutainer() + " print2d -q --margin-mm -10" + layer).exit_code, 2);
+  EXPECT_EQ(run_command(edutainer() + " print2d -q --layer bad/name:cyan:" + (tmp / "inner.obj").string() + " --out " +
+                        quote((tmp / "o").string())).exit_code, 2);
+  EXPECT_EQ(run_command(edutainer() + " print2d -q --view sideways" + layer).exit_code, 2);
+  EXPECT_EQ(run_command(edutainer() + " print2d --no-such-flag").exit_code, 2);
+  EXPECT_EQ(run_command(edutainer()).exit_code, 2);
+  EXPECT_TRUE(folder_is_empty_or_missing(tmp / "o"));
+}
+
+TEST_F(Print2dCli, HelpListsTheAcceptedValues) {
+  const auto run = run_command(edutainer() + " print2d --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_THAT(run.output, HasSubstr("anterior | posterior | left | right | superior | inferior"));
+  EXPECT_THAT(run.output, HasSubstr("A4 | A3 | Letter"));
+  EXPECT_THAT(run.output, HasSubstr("cyan | magenta | yellow | blue | red | green"));
 }
 
 // The seed paper's pelvis scene: bones, muscles and vessels each revealed under their ideal
