@@ -337,6 +337,17 @@ std::vector<HPDF_BYTE> to_cmyk_bytes(const cv::Mat& cmy) {
   return out;
 }
 
+// A new page of `doc` with the layout's geometry (fonts not loaded yet).
+Canvas page_canvas(const HpdfDoc& doc, const PageLayout& layout, const PageSpec& spec) {
+  Canvas c;
+  c.bleed_pt = mm(layout.bleed_mm);
+  c.trim_w_pt = mm(layout.width_mm);
+  c.trim_h_pt = mm(layout.height_mm);
+  c.pt_per_px = 72.0 / spec.dpi;
+  c.page = HPDF_AddPage(doc.get());
+  return c;
+}
+
 Result<std::string> read_document(const HpdfDoc& doc) {
   HPDF_SaveToStream(doc.get());
   AE_TRY(doc.check("serialise the document"), "failed to render pdf");
@@ -370,12 +381,7 @@ Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout
   HPDF_SetInfoAttr(doc.get(), HPDF_INFO_CREATOR, kPdfProducer);
   if (!legend.title.empty()) HPDF_SetInfoAttr(doc.get(), HPDF_INFO_TITLE, to_winansi(legend.title).c_str());
 
-  Canvas c;
-  c.bleed_pt = mm(layout.bleed_mm);
-  c.trim_w_pt = mm(layout.width_mm);
-  c.trim_h_pt = mm(layout.height_mm);
-  c.pt_per_px = 72.0 / spec.dpi;
-  c.page = HPDF_AddPage(doc.get());
+  Canvas c = page_canvas(doc, layout, spec);
   AE_TRY(doc.check("add a page"), "failed to render pdf");
   HPDF_Page_SetWidth(c.page, static_cast<HPDF_REAL>(c.trim_w_pt + 2 * c.bleed_pt));
   HPDF_Page_SetHeight(c.page, static_cast<HPDF_REAL>(c.trim_h_pt + 2 * c.bleed_pt));
@@ -415,12 +421,7 @@ Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout
 Status check_legend_fits(const PageLayout& layout, const PageSpec& spec, const Legend& legend) {
   HpdfDoc doc;
   AE_TRY(doc.check("create the document"), "failed to check the legend");
-  Canvas c;
-  c.bleed_pt = mm(layout.bleed_mm);
-  c.trim_w_pt = mm(layout.width_mm);
-  c.trim_h_pt = mm(layout.height_mm);
-  c.pt_per_px = 72.0 / spec.dpi;
-  c.page = HPDF_AddPage(doc.get());
+  Canvas c = page_canvas(doc, layout, spec);
   c.regular = HPDF_GetFont(doc.get(), "Helvetica", "WinAnsiEncoding");
   c.bold = HPDF_GetFont(doc.get(), "Helvetica-Bold", "WinAnsiEncoding");
   AE_TRY(doc.check("load the legend fonts"), "failed to check the legend");
