@@ -91,7 +91,7 @@ Result<std::vector<Layer>> report_layers(const nlohmann::json& report, const fs:
       return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": layer \"{}\" given twice", where, name));
     // The mask is always mask-NAME.png: a "mask" entry may only repeat that.
     if (entry.contains("mask") && entry["mask"] != mask_file(name))
-      return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": layer \"{}\" names its mask \"{}\"; "
+      return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": layer \"{}\" names its mask {}; "
                                                         "verify reads only \"{}\"", where, name, entry["mask"].dump(),
                                                         mask_file(name)));
     layers.push_back({name, *ink});

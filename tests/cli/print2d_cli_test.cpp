@@ -270,7 +270,10 @@ TEST_F(VerifyCli, ThresholdsInTheReportAreIgnored) {
 }
 
 TEST_F(VerifyCli, FlagsSetTheThresholds) {
-  EXPECT_EQ(verify(" --min-iou 1 --max-leak 0").exit_code, 3);
+  EXPECT_EQ(verify(" --model ideal").exit_code, 0);
+  const auto strict = verify(" --model measured --max-leak 0");  // real inks leak a little
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
+  EXPECT_THAT(strict.output, HasSubstr("> 0.00"));
   EXPECT_EQ(verify(" --min-iou nan").exit_code, 2);
   EXPECT_EQ(verify(" --max-leak 2").exit_code, 2);
 }
@@ -278,7 +281,7 @@ TEST_F(VerifyCli, FlagsSetTheThresholds) {
 TEST_F(VerifyCli, MasksAreReadOnlyInsideTheFolder) {
   fs::copy_file(out / "mask-bones.png", tmp / "elsewhere.png");
   auto report = read_json(out / "report.json");
-  for (const std::string path : {(tmp / "elsewhere.png").string(), std::string("../elsewhere.png"), std::string("/etc/passwd")}) {
+  for (const std::string& path : {(tmp / "elsewhere.png").string(), std::string("../elsewhere.png"), std::string("/etc/passwd")}) {
     SCOPED_TRACE(path);
     report["layers"][1]["mask"] = path;
     write_json(out / "report.json", report);

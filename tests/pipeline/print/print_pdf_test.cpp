@@ -377,9 +377,15 @@ TEST(PrintPdfReadBack, TheImageReadBackIsTheOneWritten) {
   ASSERT_EQ(image->type(), CV_8UC4);
   ASSERT_EQ(image->cols, r.layout.width_px);
   ASSERT_EQ(image->rows, r.layout.height_px);
-  const auto* stream = image_stream(streams(r.pdf));
+  const auto all = streams(r.pdf);
+  const auto* stream = image_stream(all);
   ASSERT_NE(stream, nullptr);
-  EXPECT_EQ(std::string(reinterpret_cast<const char*>(image->data), image->total() * 4), stream->data);
+  const std::string read(reinterpret_cast<const char*>(image->data), image->total() * 4);
+  ASSERT_EQ(read.size(), stream->data.size());
+  std::size_t first_difference = read.size();
+  for (std::size_t i = 0; i < read.size() && first_difference == read.size(); ++i)
+    if (read[i] != stream->data[i]) first_difference = i;
+  EXPECT_EQ(first_difference, read.size()) << "the bytes read back differ from the stream";
 }
 
 TEST(PrintPdfReadBack, HostileFilesAreClearErrorsNeverCrashes) {
