@@ -2,3 +2,4 @@
 # End-to-end tests of the executables, run as a user runs them.
 ae_add_test(cli_print2d_test SOURCES print2d_cli_test.cpp DEPS nlohmann_json::nlohmann_json opencv::imgcodecs TIMEOUT 600)
 add_dependencies(cli_print2d_test edutainer)
+ae_add_test(cli_commands_test SOURCES commands_test.cpp DEPS ae::edutainer_cli)
