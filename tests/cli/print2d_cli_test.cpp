@@ -211,6 +211,12 @@ class VerifyCli : public Print2dCli {
   CommandResult verify(const std::string& flags = "") const {
     return run_command(edutainer() + " verify " + quote(out.string()) + flags);
   }
+  /// verify exits with `code` and its output says `says`.
+  void expect_verify(int code, const std::string& says) const {
+    const auto run = verify();
+    EXPECT_EQ(run.exit_code, code) << run.output;
+    EXPECT_THAT(run.output, HasSubstr(says));
+  }
   fs::path out = tmp / "out";
 };
 
@@ -224,16 +230,12 @@ TEST_F(VerifyCli, TheUntouchedSetPasses) {
 
 TEST_F(VerifyCli, FailsWithPrintPdfDeleted) {
   fs::remove(out / "print.pdf");
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("print.pdf"));
+  expect_verify(3, "print.pdf");
 }
 
 TEST_F(VerifyCli, FailsWithPrintPdfGarbage) {
   std::ofstream(out / "print.pdf") << "%PDF-1.3\nnot really\n";
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("print.pdf is not the print"));
+  expect_verify(3, "print.pdf is not the print");
 }
 
 TEST_F(VerifyCli, FailsWhenThePdfShowsAnotherPage) {
@@ -241,18 +243,14 @@ TEST_F(VerifyCli, FailsWhenThePdfShowsAnotherPage) {
   ASSERT_EQ(run_command(edutainer() + " print2d -q --layer bones:cyan:" + (tmp / "side.obj").string() +
                         " --dpi 72 --out " + quote(other.string())).exit_code, 0);
   fs::copy_file(other / "print.pdf", out / "print.pdf", fs::copy_options::overwrite_existing);
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("print.pdf does not match print.png"));
+  expect_verify(3, "print.pdf does not match print.png");
 }
 
 TEST_F(VerifyCli, FailsWithABlankedPreview) {
   const cv::Mat page = cv::imread((out / "preview-green.png").string());
   ASSERT_FALSE(page.empty());
   ASSERT_TRUE(cv::imwrite((out / "preview-green.png").string(), cv::Mat(page.size(), CV_8UC3, cv::Scalar::all(255))));
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("preview-green.png does not show the page under green-led"));
+  expect_verify(3, "preview-green.png does not show the page under green-led");
 }
 
 TEST_F(VerifyCli, ThresholdsInTheReportAreIgnored) {
@@ -263,10 +261,8 @@ TEST_F(VerifyCli, ThresholdsInTheReportAreIgnored) {
   report["verification"]["min_iou"] = 0;
   report["verification"]["max_leak"] = 1;
   write_json(out / "report.json", report);
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("the page has no ink"));
-  EXPECT_THAT(run.output, HasSubstr("< 0.90"));  // verify's own bar
+  expect_verify(3, "the page has no ink");
+  expect_verify(3, "< 0.90");  // verify's own bar
 }
 
 TEST_F(VerifyCli, FlagsSetTheThresholds) {
@@ -294,9 +290,7 @@ TEST_F(VerifyCli, MasksAreReadOnlyInsideTheFolder) {
 TEST_F(VerifyCli, AMaskSymlinkOutOfTheFolderIsRefused) {
   fs::rename(out / "mask-bones.png", tmp / "elsewhere.png");
   fs::create_symlink(tmp / "elsewhere.png", out / "mask-bones.png");
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("a symlink out of the print folder"));
+  expect_verify(2, "a symlink out of the print folder");
 }
 
 TEST_F(VerifyCli, AMaskThatIsAFolderOrAFifoIsRefused) {
@@ -312,9 +306,7 @@ TEST_F(VerifyCli, AMaskThatIsAFolderOrAFifoIsRefused) {
 
 TEST_F(VerifyCli, NotAPrintFolderIsAnInputError) {
   fs::remove(out / "report.json");
-  const auto run = verify();
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("not a print folder"));
+  expect_verify(2, "not a print folder");
 }
 
 TEST_F(VerifyCli, ARerunWithOtherLayersReplacesTheWholeSet) {
