@@ -126,8 +126,14 @@ Result<cv::Mat> parse_cmyk_pdf_image(std::string_view pdf) {
   } else {
     return bad("the image stream has no line end after \"stream\"");
   }
-  cv::Mat image(*height, *width, CV_8UC4);
   const std::size_t bytes = static_cast<std::size_t>(*width) * static_cast<std::size_t>(*height) * 4;
+  // Deflate expands at most 1032:1, so a size the stream cannot hold is refused before the
+  // image is allocated (a hostile header claiming 32768 x 32768 px would ask for 4 GiB).
+  constexpr std::size_t kMaxDeflateRatio = 1032;
+  if (bytes / kMaxDeflateRatio > pdf.size() - body)
+    return bad(fmt::format("the image claims {} x {} px, more than its {} stream bytes can hold", *width, *height,
+                           pdf.size() - body));
+  cv::Mat image(*height, *width, CV_8UC4);
   AE_TRY(inflate_exactly(pdf.substr(body), image.data, bytes),
          fmt::format("failed to read the pdf's {} x {} cmyk image", *width, *height));
   return image;

@@ -414,6 +414,10 @@ TEST(PrintPdfReadBack, HostileFilesAreClearErrorsNeverCrashes) {
   ASSERT_NE(w, std::string::npos);
   wide.replace(w, 6, "/Width 99999999 /W");
   has(wide, "outside 1..");
+  std::string huge = r.pdf;
+  huge.replace(huge.find("/Width", at), 6, "/Width 32768 /Height 32768 /W");
+  huge.replace(huge.find("/Height", huge.find("/W ", at)), 7, "/Hx");  // the image's own /Height no longer counts
+  has(huge.substr(0, huge.find("stream", at) + 4096), "more than its");
   std::string smaller = r.pdf;
   smaller.replace(smaller.find("/Height", at), 7, "/Height 3 /H");
   has(smaller, "holds more than");
@@ -439,6 +443,29 @@ TEST(PrintPdfReadBack, FilesThatAreNotRegularAreRefusedWithoutWaiting) {
   EXPECT_FALSE(read_cmyk_pdf_image(fifo).ok());  // would block forever if it were opened
   std::filesystem::create_symlink(dir / "loop.pdf", dir / "loop.pdf");
   EXPECT_FALSE(read_cmyk_pdf_image(dir / "loop.pdf").ok());
+}
+
+TEST(PrintPdfReadBack, RandomDamageNeverCrashesOrReadsOutOfBounds) {
+  // A small fuzz loop (the sanitizer build makes it strict): every truncation point class and
+  // byte flips anywhere in the file either read an image of the right size or fail cleanly.
+  const Rendered r = render({.dpi = 72});
+  std::uint32_t seed = 12345;
+  const auto next = [&seed] { return seed = seed * 1664525U + 1013904223U; };
+  for (int i = 0; i < 200; ++i) {
+    std::string damaged = r.pdf;
+    if (i % 2 == 0) {
+      damaged.resize(next() % damaged.size());
+    } else {
+      for (int k = 0; k < 4; ++k) damaged[next() % damaged.size()] = static_cast<char>(next() & 0xFF);
+    }
+    auto image = parse_cmyk_pdf_image(damaged);
+    if (image.ok()) {
+      EXPECT_EQ(image->type(), CV_8UC4);
+      EXPECT_LE(image->cols, kMaxPdfImageSide);
+    } else {
+      EXPECT_EQ(image.error().kind(), ErrorKind::invalid_input) << image.error().message();
+    }
+  }
 }
 
 }  // namespace
