@@ -132,6 +132,26 @@ TEST(PrintPng, ReadErrorsNameTheFile) {
   EXPECT_NE(cut.error().message().find("cut.png"), std::string::npos);
 }
 
+TEST(PrintPng, AHeaderClaimingMorePixelsThanItsFileIsRefusedBeforeAllocating) {
+  ae::test::TempDir dir;
+  cv::Mat rgb(64, 64, CV_32FC3, cv::Scalar::all(0.5));
+  auto png = encode_png_rgb(rgb, 0);
+  ASSERT_TRUE(png.ok());
+  std::string bytes = *png;
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  for (const int at : {16, 20}) {  // width, height: 30000 each (2.7 GB of pixels)
+    bytes[at] = 0, bytes[at + 1] = 0, bytes[at + 2] = char(0x75), bytes[at + 3] = char(0x30);
+  }
+  const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17);
+  for (int k = 0; k < 4; ++k) bytes[29 + k] = static_cast<char>((crc >> (24 - 8 * k)) & 0xFF);
+  std::ofstream(dir / "huge.png", std::ios::binary) << bytes;
+  auto huge = read_png(dir / "huge.png", PngPixels::rgb);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message().find("30000 x 30000 pixels is more than its"), std::string::npos)
+      << huge.error().message();
+  EXPECT_EQ(huge.error().kind(), ErrorKind::invalid_input);
+}
+
 TEST(PrintPng, StoresTheDpiInPhys) {
   cv::Mat rgb(4, 4, CV_32FC3, cv::Scalar(1, 1, 1));
   auto png = encode_png_rgb(rgb, 300);
