@@ -3,9 +3,9 @@
 // structs, no memcpy into structs, no reinterpret_cast over buffers.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
-#include <stdexcept>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,16 +23,32 @@ class ByteWriter {
   /// Reserve a fixed-size report; `bytes()` returns exactly `size` bytes, zero padded.
   explicit ByteWriter(std::size_t size) : fixed_size_{size} { buffer_.reserve(size); }
 
-  ByteWriter& u8(std::uint8_t v) { buffer_.push_back(v); return *this; }
+  ByteWriter& u8(std::uint8_t v) {
+    if (fixed_size_ != 0 && buffer_.size() >= fixed_size_) {
+      ++overflow_;  // never grows past a fixed report: counted, see take()
+      return *this;
+    }
+    buffer_.push_back(v);
+    return *this;
+  }
   ByteWriter& u16be(std::uint16_t v) { return u8(std::uint8_t(v >> 8)).u8(std::uint8_t(v)); }
   ByteWriter& u16le(std::uint16_t v) { return u8(std::uint8_t(v)).u8(std::uint8_t(v >> 8)); }
   ByteWriter& u32be(std::uint32_t v) { return u16be(std::uint16_t(v >> 16)).u16be(std::uint16_t(v)); }
   ByteWriter& u32le(std::uint32_t v) { return u16le(std::uint16_t(v)).u16le(std::uint16_t(v >> 16)); }
   ByteWriter& u64be(std::uint64_t v) { return u32be(std::uint32_t(v >> 32)).u32be(std::uint32_t(v)); }
-  ByteWriter& bytes(std::span<const std::uint8_t> v) { buffer_.insert(buffer_.end(), v.begin(), v.end()); return *this; }
+  ByteWriter& bytes(std::span<const std::uint8_t> v) {
+    for (const std::uint8_t b : v) u8(b);
+    return *this;
+  }
   /// Zero bytes up to absolute offset `offset` (no-op if already past it).
   ByteWriter& pad_to(std::size_t offset) {
-    while (buffer_.size() < offset) buffer_.push_back(0);
+    while (buffer_.size() < offset) {
+      if (fixed_size_ != 0 && buffer_.size() >= fixed_size_) {
+        overflow_ += offset - buffer_.size();
+        break;
+      }
+      buffer_.push_back(0);
+    }
     return *this;
   }
 
@@ -41,18 +57,23 @@ class ByteWriter {
   void set(std::size_t offset, std::uint8_t v) { buffer_.at(offset) = v; }
   [[nodiscard]] std::span<const std::uint8_t> view() const { return buffer_; }
 
-  /// The finished buffer. For a fixed size writer: padded to the size; writing past it is a
-  /// programming error and throws std::length_error (the encoders' sizes are static).
+  /// Bytes that did not fit a fixed-size report and were not written (0 for a correct encoder).
+  [[nodiscard]] std::size_t overflow() const { return overflow_; }
+
+  /// The finished buffer; never throws (this layer has no exceptions). A fixed-size writer
+  /// returns exactly its size, zero padded; bytes written past it were dropped and counted in
+  /// overflow(). The encoders' sizes are static, so an overflow is a programming error: debug
+  /// and sanitizer builds stop on it here, and the encoders' byte-vector tests catch it in any
+  /// build. Encoders whose size depends on input check it first and return an Error.
   [[nodiscard]] Bytes take() {
-    if (fixed_size_ != 0) {
-      if (buffer_.size() > fixed_size_) throw std::length_error("ByteWriter: report overflow");
-      buffer_.resize(fixed_size_, 0);
-    }
+    assert(overflow_ == 0 && "ByteWriter: write past a fixed-size report");
+    if (fixed_size_ != 0) buffer_.resize(fixed_size_, 0);
     return std::move(buffer_);
   }
 
  private:
   std::size_t fixed_size_ = 0;
+  std::size_t overflow_ = 0;
   Bytes buffer_;
 };
 
