@@ -8,6 +8,7 @@ ae_add_module(optics
     neugebauer.cpp
     spectra.cpp
     light.cpp
+    lamp_light.cpp
     ink_model.cpp
     verify.cpp
     verify_json.cpp
