@@ -3,8 +3,8 @@
 
 namespace ae::controller {
 
-Light::Light(std::unique_ptr<Driver> driver, WriterConfig config)
-    : driver_{std::move(driver)}, writer_{*driver_, config} {}
+Light::Light(std::unique_ptr<Driver> driver, const Clock& clock, WriterConfig config)
+    : driver_{std::move(driver)}, clock_{clock}, writer_{*driver_, config} {}
 
 Light::~Light() { stop(); }
 
@@ -18,7 +18,7 @@ void Light::submit(const Frame& frame) {
 }
 
 void Light::start() {
-  if (!thread_) thread_ = std::make_unique<WriterThread>(writer_);
+  if (!thread_) thread_ = std::make_unique<WriterThread>(writer_, clock_);
 }
 
 void Light::stop() {

@@ -14,7 +14,8 @@ namespace ae::controller {
 
 class Light {
  public:
-  explicit Light(std::unique_ptr<Driver> driver, WriterConfig config = {});
+  /// @param[in] clock  the time base of start()'s thread; must outlive the Light
+  Light(std::unique_ptr<Driver> driver, const Clock& clock, WriterConfig config = {});
   ~Light();
   Light(const Light&) = delete;
   Light& operator=(const Light&) = delete;
@@ -29,8 +30,8 @@ class Light {
   [[nodiscard]] Health health() const { return writer_.health(); }
   [[nodiscard]] WriterStats stats() const { return writer_.stats(); }
 
-  /// Event-loop mode: do what is due; returns the next deadline. Not with start().
-  [[nodiscard]] TimePoint tick(TimePoint now) { return writer_.tick(now); }
+  /// Event-loop mode: do what is due at `now` (of the clock given); returns the next deadline. Not with start().
+  [[nodiscard]] ClockTime tick(ClockTime now) { return writer_.tick(now); }
   /// Thread mode: a WriterThread drives the writer until stop() or destruction.
   void start();
   void stop();
@@ -39,6 +40,7 @@ class Light {
   void submit(const Frame& frame);
 
   std::unique_ptr<Driver> driver_;
+  const Clock& clock_;
   Writer writer_;
   std::unique_ptr<WriterThread> thread_;
 };

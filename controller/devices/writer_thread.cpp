@@ -3,7 +3,8 @@
 
 namespace ae::controller {
 
-WriterThread::WriterThread(Writer& writer) : writer_{writer}, thread_{[this] { run(); }} {}
+WriterThread::WriterThread(Writer& writer, const Clock& clock)
+    : writer_{writer}, clock_{clock}, thread_{[this] { run(); }} {}
 
 WriterThread::~WriterThread() { stop(); }
 
@@ -29,9 +30,10 @@ void WriterThread::run() {
   std::unique_lock lock{mutex_};
   while (!stop_) {
     lock.unlock();
-    const TimePoint next = writer_.tick(SteadyClock::now());
+    const ClockTime next = writer_.tick(clock_.now());
     lock.lock();
-    wake_.wait_until(lock, next, [this] { return stop_ || woken_; });
+    // The clock's epoch is its own: wait for the time left, not until an absolute instant.
+    wake_.wait_for(lock, next - clock_.now(), [this] { return stop_ || woken_; });
     woken_ = false;
   }
 }

@@ -6,7 +6,7 @@ namespace ae::controller {
 PresenceTracker::PresenceTracker(Enumerate enumerate, std::chrono::milliseconds period)
     : enumerate_{std::move(enumerate)}, period_{period} {}
 
-Result<std::vector<PresenceChange>> PresenceTracker::tick(Clock::time_point now) {
+Result<std::vector<PresenceChange>> PresenceTracker::tick(ClockTime now) {
   std::vector<PresenceChange> changes;
   if (last_ && now < next_) return changes;
   last_ = now;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/clock/clock.h"
 #include "firmware_iface/core/result.h"
 
 namespace ae::controller {
@@ -24,25 +25,24 @@ struct PresenceChange {
 
 class PresenceTracker {
  public:
-  using Clock = std::chrono::steady_clock;
   using Enumerate = std::function<Result<std::vector<std::string>>()>;
 
   /// @param[in] enumerate  returns the keys of the devices present now
   /// @param[in] period     time between scans (node-busylight uses 2 s)
   PresenceTracker(Enumerate enumerate, std::chrono::milliseconds period);
 
-  /// Scan if `now` is at or past the next scan time; returns the changes since the last scan.
+  /// Scan if `now` (of one ae::Clock) is at or past the next scan time; returns the changes since the last scan.
   /// An enumeration error leaves the known set unchanged and is returned.
-  [[nodiscard]] Result<std::vector<PresenceChange>> tick(Clock::time_point now);
+  [[nodiscard]] Result<std::vector<PresenceChange>> tick(ClockTime now);
   /// When the next scan is due.
-  [[nodiscard]] Clock::time_point next_scan() const { return next_; }
+  [[nodiscard]] ClockTime next_scan() const { return next_; }
   [[nodiscard]] const std::set<std::string>& present() const { return present_; }
 
  private:
   Enumerate enumerate_;
   std::chrono::milliseconds period_;
-  std::optional<Clock::time_point> last_;
-  Clock::time_point next_{};
+  std::optional<ClockTime> last_;
+  ClockTime next_{};
   std::set<std::string> present_;
 };
 

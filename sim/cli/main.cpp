@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     if (log == nullptr) return report(ae::fail("failed to open log file " + log_path));
   }
 
-  ae::sim::SteadyClock clock;
+  ae::SteadyClock clock;
   auto device = ae::sim::make_modbus_emulator(*map, clock, dimmer);
   ae::sim::ModbusSimOptions options;
   if (!tcp.empty()) options.tcp = tcp;
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   options.unit = static_cast<std::uint8_t>(unit);
   options.log = log;
   options.log_interval = std::chrono::milliseconds{log_interval_ms};
-  if (duration > 0) options.duration = std::chrono::duration_cast<ae::sim::SimTime>(std::chrono::duration<double>(duration));
+  if (duration > 0) options.duration = std::chrono::duration_cast<ae::ClockTime>(std::chrono::duration<double>(duration));
   options.status = stderr;
 
   install_signal_handlers();

@@ -17,9 +17,9 @@ set(_ae_sim_devices_sources
 # The libmodbus slave and the edutainer-sim loop only with AE_WITH_MODBUS (modbus::modbus).
 if(TARGET modbus::modbus)
   list(APPEND _ae_sim_devices_sources modbus_slave.cpp modbus_sim.cpp)
-  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface PRIVATE_DEPS modbus::modbus)
+  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface ae::common_clock PRIVATE_DEPS modbus::modbus)
 else()
-  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface)
+  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface ae::common_clock)
 endif()
 # The source tree's maps, the last fallback of resolve_maps_dir().
 set_source_files_properties(map_library.cpp PROPERTIES

@@ -8,7 +8,7 @@ namespace ae::sim {
 namespace {
 
 constexpr std::uint8_t kReportId = 0x01;
-constexpr SimTime k10ms = std::chrono::milliseconds{10};
+constexpr ClockTime k10ms = std::chrono::milliseconds{10};
 
 std::string hex2(unsigned v) {
   static constexpr char kDigits[] = "0123456789abcdef";
@@ -58,7 +58,7 @@ Status Blink1Emulator::send_feature(std::span<const std::uint8_t> report) {
                 std::to_string(kReportSize) + " (" + to_hex(report) + ")");
   if (report[0] != kReportId)
     return fail("failed to parse blink1 feature report: report id " + hex2(report[0]) + ", expected 0x01");
-  const SimTime now = clock_.now();
+  const ClockTime now = clock_.now();
   settle(now);
   return handle(report, now);
 }
@@ -73,7 +73,7 @@ Result<Bytes> Blink1Emulator::get_feature(std::uint8_t id, std::size_t size) {
   return out;
 }
 
-Status Blink1Emulator::handle(std::span<const std::uint8_t> r, SimTime now) {
+Status Blink1Emulator::handle(std::span<const std::uint8_t> r, ClockTime now) {
   const std::uint8_t cmd = r[1];
   const auto leds = leds_.size();
   // LED selector n: 0 = all, 1..leds = one LED.
@@ -136,12 +136,12 @@ Status Blink1Emulator::handle(std::span<const std::uint8_t> r, SimTime now) {
         playing = playing_at(now);
         pos = play_->first;
         // Position: the line being faded at `now`.
-        SimTime cycle{0};
+        ClockTime cycle{0};
         for (std::size_t i = play_->first; i <= play_->last; ++i) cycle += pattern_[i].time_10ms * k10ms;
-        if (cycle > SimTime{0}) {
-          SimTime off = (now - play_->start) % cycle;
+        if (cycle > ClockTime{0}) {
+          ClockTime off = (now - play_->start) % cycle;
           for (std::size_t i = play_->first; i <= play_->last; ++i) {
-            const SimTime d = pattern_[i].time_10ms * k10ms;
+            const ClockTime d = pattern_[i].time_10ms * k10ms;
             if (off < d) { pos = i; break; }
             off -= d;
           }
@@ -203,21 +203,21 @@ Status Blink1Emulator::handle(std::span<const std::uint8_t> r, SimTime now) {
   }
 }
 
-void Blink1Emulator::settle(SimTime now) {
+void Blink1Emulator::settle(ClockTime now) {
   if (!watchdog_ || now < watchdog_->deadline) return;
   auto p = effective_play(now);
   watchdog_.reset();
   play_ = p;
 }
 
-void Blink1Emulator::stop_play(SimTime now) {
+void Blink1Emulator::stop_play(ClockTime now) {
   if (!play_) return;
   const auto levels = play_levels(*play_, now);
   for (std::size_t i = 0; i < leds_.size(); ++i) leds_[i].set(now, levels[i]);
   play_.reset();
 }
 
-std::optional<Blink1Emulator::Play> Blink1Emulator::effective_play(SimTime t) const {
+std::optional<Blink1Emulator::Play> Blink1Emulator::effective_play(ClockTime t) const {
   if (watchdog_ && t >= watchdog_->deadline) {
     Play p;
     p.start = watchdog_->deadline;
@@ -240,7 +240,7 @@ std::optional<Blink1Emulator::Play> Blink1Emulator::effective_play(SimTime t) co
   return std::nullopt;
 }
 
-std::vector<Levels> Blink1Emulator::play_levels(const Play& p, SimTime t) const {
+std::vector<Levels> Blink1Emulator::play_levels(const Play& p, ClockTime t) const {
   std::vector<Levels> cur = p.start_levels;
   auto apply = [&](const PatternLine& l, double u, std::vector<Levels>& levels) {
     const Levels target = rgb_levels(l.r, l.g, l.b);
@@ -252,14 +252,14 @@ std::vector<Levels> Blink1Emulator::play_levels(const Play& p, SimTime t) const 
   auto run_all = [&](std::vector<Levels>& levels) {
     for (std::size_t i = p.first; i <= p.last; ++i) apply(pattern_[i], 1.0, levels);
   };
-  SimTime cycle{0};
+  ClockTime cycle{0};
   for (std::size_t i = p.first; i <= p.last; ++i) cycle += pattern_[i].time_10ms * k10ms;
   if (t < p.start) return cur;
-  if (cycle == SimTime{0}) {  // instantaneous lines: the last colours stick
+  if (cycle == ClockTime{0}) {  // instantaneous lines: the last colours stick
     run_all(cur);
     return cur;
   }
-  SimTime offset = t - p.start;
+  ClockTime offset = t - p.start;
   if (offset >= cycle) {
     // After the first cycle every loop starts from the end colours of the previous one.
     run_all(cur);
@@ -268,7 +268,7 @@ std::vector<Levels> Blink1Emulator::play_levels(const Play& p, SimTime t) const 
     offset = (offset - cycle) % cycle;
   }
   for (std::size_t i = p.first; i <= p.last; ++i) {
-    const SimTime d = pattern_[i].time_10ms * k10ms;
+    const ClockTime d = pattern_[i].time_10ms * k10ms;
     if (offset < d) {
       apply(pattern_[i], seconds(offset) / seconds(d), cur);
       return cur;
@@ -279,16 +279,16 @@ std::vector<Levels> Blink1Emulator::play_levels(const Play& p, SimTime t) const 
   return cur;
 }
 
-bool Blink1Emulator::playing_at(SimTime t) const {
+bool Blink1Emulator::playing_at(ClockTime t) const {
   const auto p = effective_play(t);
   if (!p) return false;
   if (p->count == 0) return true;
-  SimTime cycle{0};
+  ClockTime cycle{0};
   for (std::size_t i = p->first; i <= p->last; ++i) cycle += pattern_[i].time_10ms * k10ms;
   return t - p->start < cycle * p->count;
 }
 
-std::vector<Levels> Blink1Emulator::levels_at(SimTime t) const {
+std::vector<Levels> Blink1Emulator::levels_at(ClockTime t) const {
   if (const auto p = effective_play(t)) return play_levels(*p, t);
   std::vector<Levels> out;
   out.reserve(leds_.size());
@@ -296,13 +296,13 @@ std::vector<Levels> Blink1Emulator::levels_at(SimTime t) const {
   return out;
 }
 
-std::array<std::uint8_t, 3> Blink1Emulator::rgb_at(std::size_t led, SimTime t) const {
+std::array<std::uint8_t, 3> Blink1Emulator::rgb_at(std::size_t led, ClockTime t) const {
   const auto levels = levels_at(t);
   const Levels& l = levels.at(led);
   return {to8(l[0]), to8(l[1]), to8(l[2])};
 }
 
-LightState Blink1Emulator::light_at(SimTime t) const {
+LightState Blink1Emulator::light_at(ClockTime t) const {
   if (!plug_.plugged()) return {};
   return mean_light(levels_at(t), options_.response);
 }

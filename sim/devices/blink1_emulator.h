@@ -45,40 +45,40 @@ class Blink1Emulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
   // EmulatedDevice
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "blink1 emulator " + options_.serial; }
   void unplug() override { plug_.unplug(); }
   void replug() override;
   [[nodiscard]] bool plugged() const override { return plug_.plugged(); }
 
   /// 8-bit colour of LED `led` (0-based) at `t`, as the firmware would report it.
-  [[nodiscard]] std::array<std::uint8_t, 3> rgb_at(std::size_t led, SimTime t) const;
+  [[nodiscard]] std::array<std::uint8_t, 3> rgb_at(std::size_t led, ClockTime t) const;
   /// Drive levels of every LED at `t`.
-  [[nodiscard]] std::vector<Levels> levels_at(SimTime t) const;
+  [[nodiscard]] std::vector<Levels> levels_at(ClockTime t) const;
   [[nodiscard]] bool watchdog_armed() const { return watchdog_.has_value(); }
   /// True once the watchdog has fired and the fallback pattern is playing.
-  [[nodiscard]] bool watchdog_fired_at(SimTime t) const { return watchdog_ && t >= watchdog_->deadline; }
-  [[nodiscard]] bool playing_at(SimTime t) const;
+  [[nodiscard]] bool watchdog_fired_at(ClockTime t) const { return watchdog_ && t >= watchdog_->deadline; }
+  [[nodiscard]] bool playing_at(ClockTime t) const;
   [[nodiscard]] const std::vector<PatternLine>& pattern() const { return pattern_; }
 
  private:
   struct Play {
-    SimTime start{0};
+    ClockTime start{0};
     std::size_t first = 0, last = 0;
     std::uint8_t count = 0;          // loops; 0 = forever
     std::vector<Levels> start_levels;
   };
   struct Watchdog {
-    SimTime deadline{0};
+    ClockTime deadline{0};
     bool stay_lit = false;
     std::uint8_t first = 0, last = 0;
   };
 
-  [[nodiscard]] Status handle(std::span<const std::uint8_t> r, SimTime now);
-  void settle(SimTime now);  // turn an expired watchdog into pattern playback
-  void stop_play(SimTime now);
-  [[nodiscard]] std::vector<Levels> play_levels(const Play& p, SimTime t) const;
-  [[nodiscard]] std::optional<Play> effective_play(SimTime t) const;
+  [[nodiscard]] Status handle(std::span<const std::uint8_t> r, ClockTime now);
+  void settle(ClockTime now);  // turn an expired watchdog into pattern playback
+  void stop_play(ClockTime now);
+  [[nodiscard]] std::vector<Levels> play_levels(const Play& p, ClockTime t) const;
+  [[nodiscard]] std::optional<Play> effective_play(ClockTime t) const;
 
   const Clock& clock_;
   Blink1Options options_;

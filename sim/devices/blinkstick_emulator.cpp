@@ -101,7 +101,7 @@ Result<Bytes> BlinkStickEmulator::get_feature(std::uint8_t id, std::size_t size)
   return out;
 }
 
-LightState BlinkStickEmulator::light_at(SimTime /*t*/) const {
+LightState BlinkStickEmulator::light_at(ClockTime /*t*/) const {
   if (!plug_.plugged()) return {};
   std::vector<Levels> levels;
   levels.reserve(leds_.size());

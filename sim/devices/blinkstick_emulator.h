@@ -31,7 +31,7 @@ class BlinkStickEmulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] Status send_output(std::span<const std::uint8_t> report) override;
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "blinkstick emulator " + options_.serial; }
   void unplug() override { plug_.unplug(); }
   void replug() override;

@@ -51,12 +51,12 @@ Status BlynclightEmulator::send_output(std::span<const std::uint8_t> r) {
   return ok();
 }
 
-LightState BlynclightEmulator::light_at(SimTime t) const {
+LightState BlynclightEmulator::light_at(ClockTime t) const {
   if (!plug_.plugged() || (flags_ & 0x80) != 0) return {};
   double k = (flags_ & 0x40) != 0 ? options_.dim_factor : 1.0;
   if ((flags_ & 0x20) != 0) {
     const unsigned speed = (flags_ >> 2) & 0x7;
-    const SimTime half = speed == 4 ? options_.fast : speed == 2 ? options_.medium : options_.slow;
+    const ClockTime half = speed == 4 ? options_.fast : speed == 2 ? options_.medium : options_.slow;
     if (t >= since_ && ((t - since_) / half) % 2 == 1) k = 0.0;
   }
   return {k * level8(rgb_[0]), k * level8(rgb_[1]), k * level8(rgb_[2]), 0.0};

@@ -16,9 +16,9 @@ namespace ae::sim {
 struct BlynclightOptions {
   double dim_factor = 0.5;  // light in dim mode relative to full (unverified)
   /// Flash half-periods for speed slow / medium / fast (unverified: not in the reference).
-  SimTime slow = std::chrono::milliseconds{1000};
-  SimTime medium = std::chrono::milliseconds{500};
-  SimTime fast = std::chrono::milliseconds{250};
+  ClockTime slow = std::chrono::milliseconds{1000};
+  ClockTime medium = std::chrono::milliseconds{500};
+  ClockTime fast = std::chrono::milliseconds{250};
 };
 
 class BlynclightEmulator final : public HidLink, public EmulatedDevice {
@@ -32,7 +32,7 @@ class BlynclightEmulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] Status send_output(std::span<const std::uint8_t> report) override;
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "blynclight emulator"; }
   void unplug() override { plug_.unplug(); }
   void replug() override;
@@ -52,7 +52,7 @@ class BlynclightEmulator final : public HidLink, public EmulatedDevice {
   std::uint8_t flags_ = 0x80;  // power-on: off
   std::uint8_t music_ = 0;
   std::uint8_t volume_ = 0;
-  SimTime since_{0};
+  ClockTime since_{0};
 };
 
 }  // namespace ae::sim

@@ -80,7 +80,7 @@ Result<Bytes> DelcomEmulator::get_feature(std::uint8_t id, std::size_t size) {
   return out;
 }
 
-LightState DelcomEmulator::light_at(SimTime /*t*/) const {
+LightState DelcomEmulator::light_at(ClockTime /*t*/) const {
   if (!plug_.plugged()) return {};
   auto pin = [&](std::size_t p) { return pin_on(p) ? pwm_[p] / 100.0 : 0.0; };
   return {pin(1), pin(0), pin(2), 0.0};  // P1.1 red, P1.0 green, P1.2 blue

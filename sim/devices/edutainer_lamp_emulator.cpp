@@ -7,7 +7,7 @@
 namespace ae::sim {
 namespace {
 
-constexpr SimTime k100ms = std::chrono::milliseconds{100};
+constexpr ClockTime k100ms = std::chrono::milliseconds{100};
 constexpr std::uint8_t kProtocolMajor = 1, kProtocolMinor = 0;
 
 Levels to_levels(const std::array<std::uint16_t, 4>& v) {
@@ -33,21 +33,21 @@ void EdutainerLampModel::power_on() {
   power_on_ = true;
   expired_ = false;
   faults_ = 0;
-  timeout_ = SimTime{0};
+  timeout_ = ClockTime{0};
   fed_ = clock_.now();
   safe_ = {};
-  safe_fade_ = SimTime{0};
+  safe_fade_ = ClockTime{0};
 }
 
-void EdutainerLampModel::settle(SimTime now) {
+void EdutainerLampModel::settle(ClockTime now) {
   if (!expiring_at(now)) return;
-  const SimTime at = fed_ + timeout_;
+  const ClockTime at = fed_ + timeout_;
   host_.start_fade(at, safe_, safe_fade_);
   expired_ = true;
 }
 
 void EdutainerLampModel::set_levels(const std::array<std::uint16_t, 4>& levels, std::uint16_t fade_ms, std::uint8_t mode) {
-  const SimTime now = clock_.now();
+  const ClockTime now = clock_.now();
   settle(now);
   host_.start_fade(now, to_levels(levels), std::chrono::milliseconds{fade_ms});
   mode_ = mode;
@@ -59,7 +59,7 @@ void EdutainerLampModel::set_levels(const std::array<std::uint16_t, 4>& levels, 
 
 void EdutainerLampModel::set_watchdog(std::uint16_t timeout_100ms, const std::array<std::uint16_t, 4>& safe,
                                       std::uint16_t safe_fade_ms) {
-  const SimTime now = clock_.now();
+  const ClockTime now = clock_.now();
   settle(now);
   timeout_ = timeout_100ms * k100ms;
   safe_ = to_levels(safe);
@@ -68,7 +68,7 @@ void EdutainerLampModel::set_watchdog(std::uint16_t timeout_100ms, const std::ar
   fed_ = now;
 }
 
-Levels EdutainerLampModel::shown_at(SimTime t) const {
+Levels EdutainerLampModel::shown_at(ClockTime t) const {
   if (expiring_at(t)) {
     Fade f = host_;
     f.start_fade(fed_ + timeout_, safe_, safe_fade_);
@@ -78,14 +78,14 @@ Levels EdutainerLampModel::shown_at(SimTime t) const {
   return host_.at(t);
 }
 
-LightState EdutainerLampModel::light_at(SimTime t) const {
+LightState EdutainerLampModel::light_at(ClockTime t) const {
   Levels l = shown_at(t);
   for (std::size_t i = 0; i < 4; ++i)
     if ((options_.channel_mask & (1U << i)) == 0) l[i] = 0.0;
   return {l[0], l[1], l[2], l[3]};
 }
 
-EdutainerLampModel::Snapshot EdutainerLampModel::snapshot(SimTime t) const {
+EdutainerLampModel::Snapshot EdutainerLampModel::snapshot(ClockTime t) const {
   Snapshot s;
   s.mode = mode_;
   const Levels l = shown_at(t);
@@ -93,12 +93,12 @@ EdutainerLampModel::Snapshot EdutainerLampModel::snapshot(SimTime t) const {
   const bool expired = expired_ || expiring_at(t);
   bool fading = host_.fading_at(t);
   if (expiring_at(t)) fading = t < fed_ + timeout_ + safe_fade_;
-  s.status_bits = static_cast<std::uint8_t>((fading ? kFading : 0) | (timeout_ > SimTime{0} ? kArmed : 0) |
+  s.status_bits = static_cast<std::uint8_t>((fading ? kFading : 0) | (timeout_ > ClockTime{0} ? kArmed : 0) |
                                             (expired ? kExpired : 0) | (power_on_ ? kPowerOn : 0));
   s.fault_bits = faults_;
-  if (timeout_ > SimTime{0} && !expired) {
-    const SimTime left = fed_ + timeout_ - t;
-    s.watchdog_left = static_cast<std::uint16_t>((left + k100ms - SimTime{1}) / k100ms);  // round up
+  if (timeout_ > ClockTime{0} && !expired) {
+    const ClockTime left = fed_ + timeout_ - t;
+    s.watchdog_left = static_cast<std::uint16_t>((left + k100ms - ClockTime{1}) / k100ms);  // round up
   }
   return s;
 }
@@ -162,7 +162,7 @@ Result<Bytes> EdutainerLampEmulator::get_feature(std::uint8_t id, std::size_t si
   return out;
 }
 
-LightState EdutainerLampEmulator::light_at(SimTime t) const {
+LightState EdutainerLampEmulator::light_at(ClockTime t) const {
   if (!plug_.plugged()) return {};
   return model_.light_at(t);
 }
@@ -230,7 +230,7 @@ ModbusException EdutainerLampModbusEmulator::write_registers(std::uint16_t addre
   return ModbusException::none;
 }
 
-LightState EdutainerLampModbusEmulator::light_at(SimTime t) const {
+LightState EdutainerLampModbusEmulator::light_at(ClockTime t) const {
   if (!plug_.plugged()) return {};
   return model_.light_at(t);
 }

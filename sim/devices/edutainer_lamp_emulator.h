@@ -44,14 +44,14 @@ class EdutainerLampModel {
   /// Arm (timeout in 100 ms units, 0 = off) with the safe colour and its fade; restarts the countdown.
   void set_watchdog(std::uint16_t timeout_100ms, const std::array<std::uint16_t, 4>& safe, std::uint16_t safe_fade_ms);
   void bad_request() { faults_ |= kBadRequest; }
-  [[nodiscard]] Snapshot snapshot(SimTime t) const;
-  [[nodiscard]] Levels shown_at(SimTime t) const;
-  [[nodiscard]] LightState light_at(SimTime t) const;
+  [[nodiscard]] Snapshot snapshot(ClockTime t) const;
+  [[nodiscard]] Levels shown_at(ClockTime t) const;
+  [[nodiscard]] LightState light_at(ClockTime t) const;
   [[nodiscard]] const EdutainerLampOptions& options() const { return options_; }
 
  private:
-  void settle(SimTime now);
-  [[nodiscard]] bool expiring_at(SimTime t) const { return timeout_ > SimTime{0} && !expired_ && t >= fed_ + timeout_; }
+  void settle(ClockTime now);
+  [[nodiscard]] bool expiring_at(ClockTime t) const { return timeout_ > ClockTime{0} && !expired_ && t >= fed_ + timeout_; }
 
   const Clock& clock_;
   EdutainerLampOptions options_;
@@ -60,10 +60,10 @@ class EdutainerLampModel {
   bool power_on_ = true;
   bool expired_ = false;
   std::uint16_t faults_ = 0;
-  SimTime timeout_{0};
-  SimTime fed_{0};
+  ClockTime timeout_{0};
+  ClockTime fed_{0};
   Levels safe_{};
-  SimTime safe_fade_{0};
+  ClockTime safe_fade_{0};
 };
 
 class EdutainerLampEmulator final : public HidLink, public EmulatedDevice {
@@ -77,7 +77,7 @@ class EdutainerLampEmulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] Status send_output(std::span<const std::uint8_t> report) override;
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "edutainer lamp emulator " + model_.options().serial; }
   void unplug() override { plug_.unplug(); }
   void replug() override;
@@ -102,7 +102,7 @@ class EdutainerLampModbusEmulator final : public ModbusDevice {
                                                 bool single) override;
   [[nodiscard]] std::uint16_t table_size(RegisterTable table) const override { return table == RegisterTable::holding ? 13 : 103; }
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "edutainer lamp modbus emulator " + model_.options().serial; }
   void unplug() override { plug_.unplug(); }
   void replug() override;

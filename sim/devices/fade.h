@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sim/devices/clock.h"
+#include "common/clock/clock.h"
 #include "sim/devices/light_state.h"
 
 namespace ae::sim {
@@ -19,17 +19,17 @@ using Levels = std::array<double, 4>;
 class Fade {
  public:
   /// Jump to `target` at once (a fade of zero length).
-  void set(SimTime now, const Levels& target) { start_fade(now, target, SimTime{0}); }
+  void set(ClockTime now, const Levels& target) { start_fade(now, target, ClockTime{0}); }
   /// Start fading from the current level at `now` to `target` over `length`.
-  void start_fade(SimTime now, const Levels& target, SimTime length) {
+  void start_fade(ClockTime now, const Levels& target, ClockTime length) {
     from_ = at(now);
     to_ = target;
     start_ = now;
-    length_ = length < SimTime{0} ? SimTime{0} : length;
+    length_ = length < ClockTime{0} ? ClockTime{0} : length;
   }
   /// Levels at time `t` (before the fade started: its start level).
-  [[nodiscard]] Levels at(SimTime t) const {
-    if (t >= start_ + length_ || length_ == SimTime{0}) return t < start_ ? from_ : to_;
+  [[nodiscard]] Levels at(ClockTime t) const {
+    if (t >= start_ + length_ || length_ == ClockTime{0}) return t < start_ ? from_ : to_;
     if (t <= start_) return from_;
     const double u = seconds(t - start_) / seconds(length_);
     Levels out{};
@@ -37,14 +37,14 @@ class Fade {
     return out;
   }
   [[nodiscard]] const Levels& target() const { return to_; }
-  [[nodiscard]] bool fading_at(SimTime t) const { return t >= start_ && t < start_ + length_; }
-  [[nodiscard]] SimTime end() const { return start_ + length_; }
+  [[nodiscard]] bool fading_at(ClockTime t) const { return t >= start_ && t < start_ + length_; }
+  [[nodiscard]] ClockTime end() const { return start_ + length_; }
 
  private:
   Levels from_{};
   Levels to_{};
-  SimTime start_{0};
-  SimTime length_{0};
+  ClockTime start_{0};
+  ClockTime length_{0};
 };
 
 /// The light of several LEDs seen together: the mean of their emitted light, so all LEDs at full

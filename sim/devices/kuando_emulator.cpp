@@ -4,7 +4,7 @@
 namespace ae::sim {
 namespace {
 
-constexpr SimTime kTenth = std::chrono::milliseconds{100};
+constexpr ClockTime kTenth = std::chrono::milliseconds{100};
 constexpr int kMaxWalk = 100000;  // bounded: every blinking step lasts at least 0.1 s
 
 }  // namespace
@@ -76,7 +76,7 @@ Status KuandoEmulator::send_output(std::span<const std::uint8_t> buffer) {
     steps[i] = s;
   }
 
-  const SimTime now = clock_.now();
+  const ClockTime now = clock_.now();
   // A report that comes after the timeout finds the light already dark; it starts afresh.
   if (now >= dark_after()) entry_.reset();
   last_report_ = now;
@@ -86,7 +86,7 @@ Status KuandoEmulator::send_output(std::span<const std::uint8_t> buffer) {
   for (std::size_t i = 0; i < kSteps; ++i) {
     const Step& s = steps[i];
     if (s.opcode == 0x8) {
-      timeout_ = s.param == 0 ? options_.default_keepalive : SimTime{std::chrono::seconds{s.param}};
+      timeout_ = s.param == 0 ? options_.default_keepalive : ClockTime{std::chrono::seconds{s.param}};
       continue;
     }
     if (s.opcode == 0x2) {  // reset: dark, default timeout
@@ -104,9 +104,9 @@ Status KuandoEmulator::send_output(std::span<const std::uint8_t> buffer) {
   return ok();
 }
 
-std::optional<KuandoEmulator::Step> KuandoEmulator::step_at(SimTime t) const {
+std::optional<KuandoEmulator::Step> KuandoEmulator::step_at(ClockTime t) const {
   if (!plug_.plugged() || !entry_ || t >= dark_after() || t < program_start_) return std::nullopt;
-  SimTime cursor = program_start_;
+  ClockTime cursor = program_start_;
   std::size_t i = *entry_;
   for (int guard = 0; guard < kMaxWalk; ++guard) {
     if (i >= kSteps) return std::nullopt;
@@ -117,12 +117,12 @@ std::optional<KuandoEmulator::Step> KuandoEmulator::step_at(SimTime t) const {
     }
     if (s.opcode != 0x1) return std::nullopt;  // end of program: dark
     if (s.on == 0 && s.off == 0) return s;     // steady
-    const SimTime on = s.on * kTenth;
-    const SimTime period = (s.on + s.off) * kTenth;
+    const ClockTime on = s.on * kTenth;
+    const ClockTime period = (s.on + s.off) * kTenth;
     if (s.repeat == 0) {  // blink here until the next report
       return (t - cursor) % period < on ? std::optional<Step>{s} : std::optional<Step>{Step{}};
     }
-    const SimTime length = period * s.repeat;
+    const ClockTime length = period * s.repeat;
     if (t < cursor + length) return (t - cursor) % period < on ? std::optional<Step>{s} : std::optional<Step>{Step{}};
     cursor += length;
     i = s.param;
@@ -130,7 +130,7 @@ std::optional<KuandoEmulator::Step> KuandoEmulator::step_at(SimTime t) const {
   return std::nullopt;
 }
 
-LightState KuandoEmulator::light_at(SimTime t) const {
+LightState KuandoEmulator::light_at(ClockTime t) const {
   const auto s = step_at(t);
   if (!s) return {};
   return {s->r / 100.0, s->g / 100.0, s->b / 100.0, 0.0};

@@ -18,7 +18,7 @@ namespace ae::sim {
 
 struct KuandoOptions {
   /// Timeout before any keep-alive step set one (the reference gives none; unverified).
-  SimTime default_keepalive = std::chrono::seconds{30};
+  ClockTime default_keepalive = std::chrono::seconds{30};
   std::string model = "UC Omega";
 };
 
@@ -43,17 +43,17 @@ class KuandoEmulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] Status send_output(std::span<const std::uint8_t> report) override;
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "kuando " + options_.model + " emulator"; }
   void unplug() override { plug_.unplug(); }
   void replug() override;
   [[nodiscard]] bool plugged() const override { return plug_.plugged(); }
 
   /// The keep-alive timeout now in force and when it runs out.
-  [[nodiscard]] SimTime keepalive_timeout() const { return timeout_; }
-  [[nodiscard]] SimTime dark_after() const { return last_report_ + timeout_; }
+  [[nodiscard]] ClockTime keepalive_timeout() const { return timeout_; }
+  [[nodiscard]] ClockTime dark_after() const { return last_report_ + timeout_; }
   /// The step currently shown (its colour) at `t`, or none when dark.
-  [[nodiscard]] std::optional<Step> step_at(SimTime t) const;
+  [[nodiscard]] std::optional<Step> step_at(ClockTime t) const;
   [[nodiscard]] std::uint8_t sensitivity() const { return footer_[0]; }
 
  private:
@@ -62,9 +62,9 @@ class KuandoEmulator final : public HidLink, public EmulatedDevice {
   PlugState plug_;
   std::array<Step, kSteps> program_{};
   std::optional<std::size_t> entry_;  // first jump step of the running program
-  SimTime program_start_{0};
-  SimTime last_report_{0};
-  SimTime timeout_{0};
+  ClockTime program_start_{0};
+  ClockTime last_report_{0};
+  ClockTime timeout_{0};
   std::array<std::uint8_t, 3> footer_{};
 };
 

@@ -8,14 +8,14 @@ namespace {
 constexpr double kSame = 1e-9;
 }
 
-std::string json_line(SimTime t, const LightState& s) {
+std::string json_line(ClockTime t, const LightState& s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, R"({"t": %.3f, "r": %.6f, "g": %.6f, "b": %.6f, "w": %.6f})", seconds(t), s.r, s.g, s.b,
                 s.w);
   return buf;
 }
 
-void LightLogger::sample(SimTime t, const LightState& s, bool force) {
+void LightLogger::sample(ClockTime t, const LightState& s, bool force) {
   const bool changed = !last_written_ || max_difference(*last_written_, s) > kSame;
   if (!force && !changed) {
     steady_ = true;

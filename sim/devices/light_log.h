@@ -8,33 +8,33 @@
 #include <optional>
 #include <string>
 
-#include "sim/devices/clock.h"
+#include "common/clock/clock.h"
 #include "sim/devices/light_state.h"
 
 namespace ae::sim {
 
 /// One log line (no trailing newline), values with 6 decimals, t with 3.
-[[nodiscard]] std::string json_line(SimTime t, const LightState& s);
+[[nodiscard]] std::string json_line(ClockTime t, const LightState& s);
 
 class LightLogger {
  public:
   /// @param[in] out       open stream (not owned); nullptr = log nothing
   /// @param[in] interval  minimum time between two lines while the light changes continuously
-  LightLogger(std::FILE* out, SimTime interval) : out_{out}, interval_{interval} {}
+  LightLogger(std::FILE* out, ClockTime interval) : out_{out}, interval_{interval} {}
 
   /// Record the light at `t`. Writes a line when it differs from the last line written and
   /// either the light had been steady (a sample after the last line showed no change: a new
   /// change starts, logged at once) or `interval` has passed since the last line (a fade in
   /// progress). `force` always writes (start and end of a run).
-  void sample(SimTime t, const LightState& s, bool force = false);
+  void sample(ClockTime t, const LightState& s, bool force = false);
   [[nodiscard]] int lines() const { return lines_; }
 
  private:
   std::FILE* out_;
-  SimTime interval_;
+  ClockTime interval_;
   std::optional<LightState> last_written_;
   bool steady_ = false;  // a sample after the last line matched it
-  SimTime last_time_{0};
+  ClockTime last_time_{0};
   int lines_ = 0;
 };
 

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "firmware_iface/core/result.h"
-#include "sim/devices/clock.h"
+#include "common/clock/clock.h"
 
 namespace ae::sim {
 
@@ -47,7 +47,7 @@ class LightSource {
   virtual ~LightSource() = default;
   /// The light emitted at time `t` (same epoch as the emulator's clock). For `t` at or after the
   /// last command this is exact (fades, blinking, keep-alive and watchdog expiry included).
-  [[nodiscard]] virtual LightState light_at(SimTime t) const = 0;
+  [[nodiscard]] virtual LightState light_at(ClockTime t) const = 0;
   /// A short name for logs and errors, e.g. "blink1 emulator".
   [[nodiscard]] virtual std::string name() const = 0;
 };

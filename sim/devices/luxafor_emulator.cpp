@@ -59,7 +59,7 @@ Result<std::vector<std::size_t>> LuxaforEmulator::select(std::uint8_t s) const {
   return out;
 }
 
-void LuxaforEmulator::settle(SimTime now) {
+void LuxaforEmulator::settle(ClockTime now) {
   // A finished strobe hands the LED back to its fade state.
   for (auto& s : strobes_)
     if (s && now >= s->start + 2 * s->half_period * s->repeat) s.reset();
@@ -70,7 +70,7 @@ Status LuxaforEmulator::send_output(std::span<const std::uint8_t> r) {
   if (r.size() != kBufferSize)
     return fail("failed to parse luxafor output report: " + std::to_string(r.size()) + " bytes, expected 9 (00 + 8)");
   if (r[0] != 0x00) return fail("failed to parse luxafor output report: report id " + std::to_string(r[0]) + ", expected 0");
-  const SimTime now = clock_.now();
+  const ClockTime now = clock_.now();
   settle(now);
   const std::uint8_t mode = r[1];
   switch (mode) {
@@ -78,7 +78,7 @@ Status LuxaforEmulator::send_output(std::span<const std::uint8_t> r) {
     case 0x02: {  // fade:   00 02 led R G B time
       auto sel = select(r[2]);
       if (!sel) return sel.error().context("luxafor mode " + std::to_string(mode));
-      const SimTime length = mode == 0x02 ? options_.unit * r[6] : SimTime{0};
+      const ClockTime length = mode == 0x02 ? options_.unit * r[6] : ClockTime{0};
       for (std::size_t i : *sel) {
         strobes_[i].reset();
         leds_[i].start_fade(now, rgb(r[3], r[4], r[5]), length);
@@ -105,7 +105,7 @@ Status LuxaforEmulator::send_output(std::span<const std::uint8_t> r) {
   return ok();
 }
 
-Levels LuxaforEmulator::led_at(std::size_t index, SimTime t) const {
+Levels LuxaforEmulator::led_at(std::size_t index, ClockTime t) const {
   const auto& s = strobes_.at(index);
   if (s && t >= s->start && t < s->start + 2 * s->half_period * s->repeat) {
     const auto phase = ((t - s->start) / s->half_period) % 2;
@@ -114,7 +114,7 @@ Levels LuxaforEmulator::led_at(std::size_t index, SimTime t) const {
   return leds_.at(index).at(t);
 }
 
-LightState LuxaforEmulator::light_at(SimTime t) const {
+LightState LuxaforEmulator::light_at(ClockTime t) const {
   if (!plug_.plugged()) return {};
   std::vector<Levels> levels;
   for (std::size_t i = 0; i < kLeds; ++i) levels.push_back(led_at(i, t));

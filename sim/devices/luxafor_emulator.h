@@ -20,7 +20,7 @@ namespace ae::sim {
 struct LuxaforOptions {
   /// Time per unit of the fade "time" byte and of the strobe "speed" byte. devices.md gives no
   /// unit (unverified); 10 ms keeps a 255 fade near the 2.5 s seen on hardware demos.
-  SimTime unit = std::chrono::milliseconds{10};
+  ClockTime unit = std::chrono::milliseconds{10};
   std::string product = "Flag";
 };
 
@@ -36,14 +36,14 @@ class LuxaforEmulator final : public HidLink, public EmulatedDevice {
   [[nodiscard]] Status send_output(std::span<const std::uint8_t> report) override;
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "luxafor " + options_.product + " emulator"; }
   void unplug() override { plug_.unplug(); }
   void replug() override;
   [[nodiscard]] bool plugged() const override { return plug_.plugged(); }
 
   /// Drive levels of LED `index` (0-based) at `t`.
-  [[nodiscard]] Levels led_at(std::size_t index, SimTime t) const;
+  [[nodiscard]] Levels led_at(std::size_t index, ClockTime t) const;
   /// The last mode byte received (1 static, 2 fade, 3 strobe, 4 wave, 6 pattern).
   [[nodiscard]] std::uint8_t last_mode() const { return last_mode_; }
   /// Press or release the Mute's button: queues input report 83 01|00.
@@ -51,13 +51,13 @@ class LuxaforEmulator final : public HidLink, public EmulatedDevice {
 
  private:
   struct Strobe {
-    SimTime start{0};
-    SimTime half_period{0};
+    ClockTime start{0};
+    ClockTime half_period{0};
     int repeat = 0;
     Levels colour{};
   };
   [[nodiscard]] Result<std::vector<std::size_t>> select(std::uint8_t selector) const;
-  void settle(SimTime now);
+  void settle(ClockTime now);
 
   const Clock& clock_;
   LuxaforOptions options_;

@@ -81,7 +81,7 @@ ModbusException ModbusDimmerEmulator::write_registers(std::uint16_t address, std
     }
   }
   for (std::size_t i = 0; i < values.size(); ++i) holding_[static_cast<std::uint16_t>(address + i)] = values[i];
-  const SimTime now = clock_.now();
+  const ClockTime now = clock_.now();
   if (!map_.latch) {
     if (colour) apply(now);
     return ModbusException::none;
@@ -97,16 +97,16 @@ ModbusException ModbusDimmerEmulator::write_registers(std::uint16_t address, std
   return ModbusException::none;
 }
 
-void ModbusDimmerEmulator::apply(SimTime now) {
+void ModbusDimmerEmulator::apply(ClockTime now) {
   Levels target = output_.target();
   for (const auto& c : map_.channels)
     target[static_cast<std::size_t>(c.channel)] = static_cast<double>(holding_[c.address]) / static_cast<double>(map_.scale);
-  SimTime length{0};
+  ClockTime length{0};
   if (map_.fade) length = std::chrono::milliseconds{std::int64_t{holding_[map_.fade->address]} * map_.fade->unit_ms};
   output_.start_fade(now, target, length);
 }
 
-LightState ModbusDimmerEmulator::light_at(SimTime t) const {
+LightState ModbusDimmerEmulator::light_at(ClockTime t) const {
   if (!plug_.plugged()) return {};
   const Levels l = output_.at(t);
   return {emitted(l[0], options_.response), emitted(l[1], options_.response), emitted(l[2], options_.response),

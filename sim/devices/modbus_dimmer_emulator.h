@@ -46,21 +46,21 @@ class ModbusDimmerEmulator final : public ModbusDevice {
                                                 bool single) override;
   [[nodiscard]] std::uint16_t table_size(RegisterTable table) const override;
 
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "modbus dimmer emulator (" + map_.name + ")"; }
   void unplug() override { plug_.unplug(); }
   void replug() override;
   [[nodiscard]] bool plugged() const override { return plug_.plugged(); }
 
   /// True while a device-side fade is running at `t`.
-  [[nodiscard]] bool fading_at(SimTime t) const { return output_.fading_at(t); }
+  [[nodiscard]] bool fading_at(ClockTime t) const { return output_.fading_at(t); }
   /// The drive levels being shown at `t` (r, g, b, w in 0..1 of the map's scale).
-  [[nodiscard]] Levels levels_at(SimTime t) const { return output_.at(t); }
+  [[nodiscard]] Levels levels_at(ClockTime t) const { return output_.at(t); }
   [[nodiscard]] std::uint16_t holding(std::uint16_t address) const { return holding_.at(address); }
   [[nodiscard]] const fw::modbus::ModbusMap& map() const { return map_; }
 
  private:
-  void apply(SimTime now);
+  void apply(ClockTime now);
   [[nodiscard]] std::optional<std::size_t> channel_index(std::uint16_t address) const;
 
   fw::modbus::ModbusMap map_;

@@ -59,7 +59,7 @@ Status run_modbus_sim(ModbusDevice& device, const Clock& clock, const ModbusSimO
   log.sample(clock.now(), device.light_at(clock.now()), true);
   const auto tick = std::chrono::duration_cast<std::chrono::milliseconds>(options.log_interval);
   while (stop == 0) {
-    const SimTime now = clock.now();
+    const ClockTime now = clock.now();
     if (options.duration && now >= *options.duration) break;
     auto served = slave->poll(std::clamp(tick, std::chrono::milliseconds{5}, std::chrono::milliseconds{200}));
     if (!served) return served.error().context("failed to serve " + where);

@@ -32,8 +32,8 @@ struct ModbusSimOptions {
   std::optional<SerialLine> rtu;      ///< or a serial line
   std::uint8_t unit = 1;
   std::FILE* log = nullptr;           ///< JSON lines; nullptr = no log
-  SimTime log_interval = std::chrono::milliseconds{50};
-  std::optional<SimTime> duration;    ///< stop by itself after this long
+  ClockTime log_interval = std::chrono::milliseconds{50};
+  std::optional<ClockTime> duration;    ///< stop by itself after this long
   std::FILE* status = nullptr;        ///< one "listening" line for people and scripts
 };
 

@@ -51,14 +51,14 @@ Result<Bytes> UdmxEmulator::control_in(const ControlSetup& s, std::uint16_t /*le
   return fail("failed to handle udmx control-in request " + std::to_string(s.request) + ": the udmx has no readable requests");
 }
 
-bool UdmxEmulator::signal_at(SimTime t) const {
-  SimTime last_packet = t;  // a retransmitting, plugged interface sends all the time
+bool UdmxEmulator::signal_at(ClockTime t) const {
+  ClockTime last_packet = t;  // a retransmitting, plugged interface sends all the time
   if (unplugged_at_) last_packet = *unplugged_at_;
   else if (!options_.retransmits) last_packet = last_write_;
   return t < last_packet + options_.loss_after;
 }
 
-LightState UdmxEmulator::fixture_light_at(std::size_t index, SimTime t) const {
+LightState UdmxEmulator::fixture_light_at(std::size_t index, ClockTime t) const {
   const DmxFixture& f = options_.fixtures.at(index);
   if (!signal_at(t) && f.on_loss == DmxFixture::OnLoss::blackout) return {};
   // Roles R, G, B, W, D: coarse slot value and, for 16-bit channels, the fine slot.
@@ -100,7 +100,7 @@ DmxFixture fixture_from_profile(const fw::dmx::FixtureProfile& profile, std::uin
   return f;
 }
 
-LightState UdmxEmulator::light_at(SimTime t) const {
+LightState UdmxEmulator::light_at(ClockTime t) const {
   if (options_.fixtures.empty()) return {};
   LightState sum;
   for (std::size_t i = 0; i < options_.fixtures.size(); ++i) {

@@ -43,7 +43,7 @@ struct UdmxOptions {
   /// The uDMX retransmits its buffer without host traffic; false models interfaces that only
   /// send when the host writes (then DMX is lost 1 s after the last write).
   bool retransmits = true;
-  SimTime loss_after = std::chrono::seconds{1};
+  ClockTime loss_after = std::chrono::seconds{1};
 };
 
 class UdmxEmulator final : public UsbLink, public EmulatedDevice {
@@ -59,26 +59,26 @@ class UdmxEmulator final : public UsbLink, public EmulatedDevice {
   [[nodiscard]] Result<Bytes> control_in(const ControlSetup& setup, std::uint16_t length) override;
 
   /// Mean light of all fixtures.
-  [[nodiscard]] LightState light_at(SimTime t) const override;
+  [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "udmx emulator"; }
   /// Unplugging stops the DMX signal; fixtures react after `loss_after`.
   void unplug() override;
   void replug() override;
   [[nodiscard]] bool plugged() const override { return plug_.plugged(); }
 
-  [[nodiscard]] LightState fixture_light_at(std::size_t index, SimTime t) const;
+  [[nodiscard]] LightState fixture_light_at(std::size_t index, ClockTime t) const;
   /// Slot value, 1-based DMX address.
   [[nodiscard]] std::uint8_t slot(std::uint16_t address) const { return universe_.at(address - 1U); }
   /// True while fixtures receive DMX at `t`.
-  [[nodiscard]] bool signal_at(SimTime t) const;
+  [[nodiscard]] bool signal_at(ClockTime t) const;
 
  private:
   const Clock& clock_;
   UdmxOptions options_;
   PlugState plug_;
   std::array<std::uint8_t, kUniverse> universe_{};
-  SimTime last_write_{0};
-  std::optional<SimTime> unplugged_at_;
+  ClockTime last_write_{0};
+  std::optional<ClockTime> unplugged_at_;
 };
 
 }  // namespace ae::sim

@@ -41,7 +41,7 @@ TEST(CtlSimInterop, MapDriverAgainstEdutainerSim) {
   Writer writer{**driver};
   const fw::Rgbw16 red{fw::kLevelMax, 0, 0, 0};
   writer.submit({red, 200ms});
-  (void)writer.tick(SteadyClock::now());
+  (void)writer.tick(SteadyClock{}.now());
   ASSERT_EQ(writer.health().state, HealthState::ok) << writer.health().last_error;  // signature "WBMRGB" matched
   auto back = (*driver)->read();
   ASSERT_TRUE(back.ok()) << back.error().message();

@@ -40,7 +40,7 @@ std::span<const std::uint8_t> bytes(const Buffer& b) {
 }
 
 TEST(SimdevCrosscheck, Blink1EncodersDriveTheEmulator) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   ASSERT_TRUE(dev.send_feature(bytes(fwb::blink1::encode(fwb::blink1::FadeTo{{255, 255, 255}, 5000ms, 0}))).ok());
   EXPECT_NEAR(dev.light_at(2500ms).g, 0.5, 1e-9);
@@ -65,7 +65,7 @@ TEST(SimdevCrosscheck, Blink1EncodersDriveTheEmulator) {
 }
 
 TEST(SimdevCrosscheck, BlinkStickEncodersDriveTheEmulator) {
-  VirtualClock clock;
+  FakeClock clock;
   BlinkStickEmulator dev{clock, BlinkStickOptions{.leds = 8}};
   ASSERT_TRUE(dev.send_feature(bytes(fwb::blinkstick::encode(fwb::blinkstick::SetColour{{1, 2, 3}}))).ok());
   EXPECT_EQ(dev.led(0), (std::array<std::uint8_t, 3>{1, 2, 3}));
@@ -81,7 +81,7 @@ TEST(SimdevCrosscheck, BlinkStickEncodersDriveTheEmulator) {
 }
 
 TEST(SimdevCrosscheck, LuxaforEmbravaDelcomEncodersDriveTheEmulators) {
-  VirtualClock clock;
+  FakeClock clock;
   LuxaforEmulator lux{clock};
   ASSERT_TRUE(lux.send_output(bytes(fwb::luxafor::encode(fwb::luxafor::Static{fwb::luxafor::kFrontLeds, {0, 255, 0}}))).ok());
   EXPECT_NEAR(lux.light_at(0s).g, 0.5, 1e-9);  // three of six LEDs
@@ -107,7 +107,7 @@ TEST(SimdevCrosscheck, LuxaforEmbravaDelcomEncodersDriveTheEmulators) {
 }
 
 TEST(SimdevCrosscheck, KuandoEncoderDrivesTheEmulator) {
-  VirtualClock clock;
+  FakeClock clock;
   KuandoEmulator dev{clock};
   fwb::kuando::Report colour;
   fwb::kuando::Jump j;
@@ -122,7 +122,7 @@ TEST(SimdevCrosscheck, KuandoEncoderDrivesTheEmulator) {
 }
 
 TEST(SimdevCrosscheck, EdutainerLampEncodersAndStatusDecoder) {
-  VirtualClock clock;
+  FakeClock clock;
   EdutainerLampEmulator dev{clock};
   fwb::edutainer_lamp::SetLevels set;
   set.levels = {65535, 0, 0, 32768};
@@ -158,7 +158,7 @@ TEST(SimdevCrosscheck, EdutainerLampEncodersAndStatusDecoder) {
 }
 
 TEST(SimdevCrosscheck, UdmxEncoderDrivesTheEmulator) {
-  VirtualClock clock;
+  FakeClock clock;
   UdmxEmulator dev{clock, UdmxOptions{}};
   auto req = fwb::udmx::encode(fwb::udmx::ChannelRange{0, {255, 0, 128}});
   ASSERT_TRUE(req.ok()) << req.error().message();
@@ -169,7 +169,7 @@ TEST(SimdevCrosscheck, UdmxEncoderDrivesTheEmulator) {
 TEST(SimdevCrosscheck, ModbusMapEncoderDrivesTheDimmers) {
   for (const auto& map : {wirenboard_mrgbw_map(), ledsc_rgbw_map()}) {
     SCOPED_TRACE(map.name);
-    VirtualClock clock;
+    FakeClock clock;
     ModbusDimmerEmulator dev{map, clock};
     for (const auto& w : fwb::modbus::encode_colour(map, fwb::Rgbw16{65535, 0, 32768, 0}, 0ms)) {
       const auto s = w.function == fwb::modbus::WriteFunction::fc06 ? dev.write_single(w.address, w.values.at(0))

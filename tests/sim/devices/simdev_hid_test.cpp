@@ -37,7 +37,7 @@ void expect_light(const LightState& s, double r, double g, double b, double w = 
 // ---- blink(1) (devices.md §3.1) ---------------------------------------------------------------
 
 TEST(SimdevBlink1, FadeToWhiteInFiveSecondsRunsOnTheVirtualClock) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   const Buf fade = {
       0x01,              // report id
@@ -56,7 +56,7 @@ TEST(SimdevBlink1, FadeToWhiteInFiveSecondsRunsOnTheVirtualClock) {
 }
 
 TEST(SimdevBlink1, SetNowThenReadRgbAnswersTheColour) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x6E, 0x10, 0x20, 0x30, 0x00, 0x00, 0x00, 0x00}).ok());  // 'n' R G B
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x72, 0x00, 0x00, 0x00, 0x00, 0x00, 0x01, 0x00}).ok());  // 'r', LED 1
@@ -66,7 +66,7 @@ TEST(SimdevBlink1, SetNowThenReadRgbAnswersTheColour) {
 }
 
 TEST(SimdevBlink1, FadeOfOneLedLeavesTheOther) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   // 01 63 FF 00 00 | T = 0x0064 = 100 -> 1 s | n = 1 (top LED)
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x63, 0xFF, 0x00, 0x00, 0x00, 0x64, 0x01, 0x00}).ok());
@@ -76,7 +76,7 @@ TEST(SimdevBlink1, FadeOfOneLedLeavesTheOther) {
 }
 
 TEST(SimdevBlink1, VersionReplyHoldsAsciiDigits) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock, Blink1Options{.version = 204}};
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x76, 0, 0, 0, 0, 0, 0, 0}).ok());  // 'v'
   auto reply = dev.get_feature(0x01, 9);
@@ -87,7 +87,7 @@ TEST(SimdevBlink1, VersionReplyHoldsAsciiDigits) {
 }
 
 TEST(SimdevBlink1, WatchdogFallsBackToTheDarkPatternWithoutTickles) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x6E, 0x00, 0xFF, 0x00, 0, 0, 0, 0}).ok());  // green now
   const Buf tickle = {
@@ -113,7 +113,7 @@ TEST(SimdevBlink1, WatchdogFallsBackToTheDarkPatternWithoutTickles) {
 }
 
 TEST(SimdevBlink1, WatchdogPlaysThePatternWrittenAsSafeState) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   // 'P' pattern line 0: R G B = 20 20 20, T = 0x0032 = 500 ms fade, pos 0
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x50, 0x20, 0x20, 0x20, 0x00, 0x32, 0x00, 0x00}).ok());
@@ -129,7 +129,7 @@ TEST(SimdevBlink1, WatchdogPlaysThePatternWrittenAsSafeState) {
 }
 
 TEST(SimdevBlink1, RejectsMalformedReports) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   EXPECT_FALSE(dev.send_feature(Buf{0x01, 0x63, 0xFF, 0xFF, 0xFF, 0x01, 0xF4, 0x00}).ok());  // 8 bytes
   EXPECT_FALSE(dev.send_feature(Buf{0x02, 0x63, 0, 0, 0, 0, 0, 0, 0}).ok());                 // id 2
@@ -141,7 +141,7 @@ TEST(SimdevBlink1, RejectsMalformedReports) {
 }
 
 TEST(SimdevBlink1, UnplugFailsEveryCallAndReplugPowerCycles) {
-  VirtualClock clock;
+  FakeClock clock;
   Blink1Emulator dev{clock};
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x6E, 0xFF, 0xFF, 0xFF, 0, 0, 0, 0}).ok());
   dev.unplug();
@@ -158,7 +158,7 @@ TEST(SimdevBlink1, UnplugFailsEveryCallAndReplugPowerCycles) {
 // ---- BlinkStick (devices.md §3.2) -------------------------------------------------------------
 
 TEST(SimdevBlinkStick, Report1SetsLedZeroAndReadsBack) {
-  VirtualClock clock;
+  FakeClock clock;
   BlinkStickEmulator dev{clock, BlinkStickOptions{.leds = 1}};
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0xFF, 0x80, 0x00}).ok());  // id 1, R G B
   expect_light(dev.light_at(clock.now()), 1, 0x80 / 255.0, 0);
@@ -168,7 +168,7 @@ TEST(SimdevBlinkStick, Report1SetsLedZeroAndReadsBack) {
 }
 
 TEST(SimdevBlinkStick, FrameReportsAreGreenRedBlue) {
-  VirtualClock clock;
+  FakeClock clock;
   BlinkStickEmulator dev{clock, BlinkStickOptions{.leds = 8}};
   Buf frame(26, 0);  // id 6: 2 + 3 * 8 bytes
   frame[0] = 0x06;   // report id
@@ -183,7 +183,7 @@ TEST(SimdevBlinkStick, FrameReportsAreGreenRedBlue) {
 }
 
 TEST(SimdevBlinkStick, InverseModeAndMalformedReports) {
-  VirtualClock clock;
+  FakeClock clock;
   BlinkStickEmulator dev{clock, BlinkStickOptions{.leds = 1}};
   ASSERT_TRUE(dev.send_feature(Buf{0x04, 0x01}).ok());  // mode 1: RGB inverse
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0xFF, 0xFF, 0xFF}).ok());
@@ -200,7 +200,7 @@ TEST(SimdevBlinkStick, InverseModeAndMalformedReports) {
 // ---- Luxafor (devices.md §3.3) ----------------------------------------------------------------
 
 TEST(SimdevLuxafor, StaticThenDeviceFade) {
-  VirtualClock clock;
+  FakeClock clock;
   LuxaforEmulator dev{clock};
   // 00 | 01 static | FF all | R G B | 00 00 00
   ASSERT_TRUE(dev.send_output(Buf{0x00, 0x01, 0xFF, 0xFF, 0x00, 0x00, 0x00, 0x00, 0x00}).ok());
@@ -212,7 +212,7 @@ TEST(SimdevLuxafor, StaticThenDeviceFade) {
 }
 
 TEST(SimdevLuxafor, FrontAndBackSelectors) {
-  VirtualClock clock;
+  FakeClock clock;
   LuxaforEmulator dev{clock};
   ASSERT_TRUE(dev.send_output(Buf{0x00, 0x01, 0x42, 0x00, 0xFF, 0x00, 0, 0, 0}).ok());  // 42 front green
   ASSERT_TRUE(dev.send_output(Buf{0x00, 0x01, 0x06, 0x00, 0x00, 0xFF, 0, 0, 0}).ok());  // 06 LED 6 blue
@@ -223,7 +223,7 @@ TEST(SimdevLuxafor, FrontAndBackSelectors) {
 }
 
 TEST(SimdevLuxafor, StrobeThenBackToTheColour) {
-  VirtualClock clock;
+  FakeClock clock;
   LuxaforEmulator dev{clock};
   ASSERT_TRUE(dev.send_output(Buf{0x00, 0x01, 0xFF, 0x00, 0x00, 0x40, 0, 0, 0}).ok());
   // 00 | 03 strobe | FF | FF FF FF | speed 10 (100 ms) | 00 | repeat 2
@@ -235,7 +235,7 @@ TEST(SimdevLuxafor, StrobeThenBackToTheColour) {
 }
 
 TEST(SimdevLuxafor, RejectsMalformedAndReportsTheMuteButton) {
-  VirtualClock clock;
+  FakeClock clock;
   LuxaforEmulator dev{clock};
   EXPECT_FALSE(dev.send_output(Buf{0x01, 0x01, 0xFF, 0, 0, 0, 0, 0, 0}).ok());  // a report id
   EXPECT_FALSE(dev.send_output(Buf{0x00, 0x01, 0xFF, 0, 0, 0, 0, 0}).ok());     // 8 bytes
@@ -270,7 +270,7 @@ const Buf kKuandoSteadyRed = kuando_report({{{0x10, 0x00, 0x64, 0x00, 0x00, 0x00
 const Buf kKuandoKeepAlive15 = kuando_report({{{0x8F, 0, 0, 0, 0, 0, 0, 0}}}, 0x038C);
 
 TEST(SimdevKuando, SteadyRedInPwmPercent) {
-  VirtualClock clock;
+  FakeClock clock;
   KuandoEmulator dev{clock};
   ASSERT_EQ(kKuandoSteadyRed.size(), 65U);
   const auto s = dev.send_output(kKuandoSteadyRed);
@@ -279,7 +279,7 @@ TEST(SimdevKuando, SteadyRedInPwmPercent) {
 }
 
 TEST(SimdevKuando, GoesDarkWithoutKeepAlive) {
-  VirtualClock clock;
+  FakeClock clock;
   KuandoEmulator dev{clock};
   ASSERT_TRUE(dev.send_output(kKuandoSteadyRed).ok());
   ASSERT_TRUE(dev.send_output(kKuandoKeepAlive15).ok());  // a keep-alive keeps the colour
@@ -288,7 +288,7 @@ TEST(SimdevKuando, GoesDarkWithoutKeepAlive) {
 }
 
 TEST(SimdevKuando, KeepAliveEveryTenSecondsKeepsItLit) {
-  VirtualClock clock;
+  FakeClock clock;
   KuandoEmulator dev{clock};
   ASSERT_TRUE(dev.send_output(kKuandoSteadyRed).ok());
   for (int i = 0; i < 5; ++i) {
@@ -301,7 +301,7 @@ TEST(SimdevKuando, KeepAliveEveryTenSecondsKeepsItLit) {
 }
 
 TEST(SimdevKuando, BlinkingStep) {
-  VirtualClock clock;
+  FakeClock clock;
   KuandoEmulator dev{clock};
   // jump 0, rep 0 (until the next report), R G B 100 %, on 5 (0.5 s), off 5, flags 0.
   // Sum: 0x10 + 3 * 0x64 + 5 + 5 + 765 = 16 + 300 + 10 + 765 = 1091 = 0x0443.
@@ -312,7 +312,7 @@ TEST(SimdevKuando, BlinkingStep) {
 }
 
 TEST(SimdevKuando, RejectsBadChecksumRangeAndPadding) {
-  VirtualClock clock;
+  FakeClock clock;
   KuandoEmulator dev{clock};
   EXPECT_FALSE(dev.send_output(kuando_report({{{0x10, 0x00, 0x64, 0, 0, 0, 0, 0}}}, 0x0372)).ok());  // sum off by one
   // R = 101 % is out of range (sum 0x10 + 0x65 + 765 = 882 = 0x0372)
@@ -329,7 +329,7 @@ TEST(SimdevKuando, RejectsBadChecksumRangeAndPadding) {
 // ---- Embrava Blynclight (devices.md §3.5) -----------------------------------------------------
 
 TEST(SimdevBlynclight, RedBlueGreenOrderFlagsAndFooter) {
-  VirtualClock clock;
+  FakeClock clock;
   BlynclightEmulator dev{clock};
   // 00 | R FF | B 00 | G 80 | flags 00 | music 00 | vol 00 | FF 22
   ASSERT_TRUE(dev.send_output(Buf{0x00, 0xFF, 0x00, 0x80, 0x00, 0x00, 0x00, 0xFF, 0x22}).ok());
@@ -346,7 +346,7 @@ TEST(SimdevBlynclight, RedBlueGreenOrderFlagsAndFooter) {
 // ---- Delcom (devices.md §3.6) -----------------------------------------------------------------
 
 TEST(SimdevDelcom, ResetSetPinsAndPwm) {
-  VirtualClock clock;
+  FakeClock clock;
   DelcomEmulator dev{clock};
   // 65 | 0C reset/set | LSB 01: reset pin 0 (green on) | MSB FF: set the others (off)
   ASSERT_TRUE(dev.send_feature(Buf{0x65, 0x0C, 0x01, 0xFF, 0, 0, 0, 0}).ok());
@@ -362,7 +362,7 @@ TEST(SimdevDelcom, ResetSetPinsAndPwm) {
 }
 
 TEST(SimdevDelcom, ReadsFirmwareInfoAndRejectsBadReports) {
-  VirtualClock clock;
+  FakeClock clock;
   DelcomEmulator dev{clock, DelcomOptions{.serial = 0x01020304, .version = 58}};
   auto info = dev.get_feature(10, 8);
   ASSERT_TRUE(info.ok());
@@ -377,7 +377,7 @@ TEST(SimdevDelcom, ReadsFirmwareInfoAndRejectsBadReports) {
 // ---- Edutainer lamp over HID (edutainer_lamp_protocol.h layout table) --------------------------
 
 TEST(SimdevEdutainerLamp, SetLevelsFadesLinearly) {
-  VirtualClock clock;
+  FakeClock clock;
   EdutainerLampEmulator dev{clock};
   const Buf set = {
       0x01,        // report 1: set levels
@@ -394,7 +394,7 @@ TEST(SimdevEdutainerLamp, SetLevelsFadesLinearly) {
 }
 
 TEST(SimdevEdutainerLamp, WatchdogFadesToTheSafeColourAndStatusSaysSo) {
-  VirtualClock clock;
+  FakeClock clock;
   EdutainerLampEmulator dev{clock};
   ASSERT_TRUE(dev.send_feature(Buf{0x01, 0x00, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x00, 0x00, 0x00, 0x00}).ok());
   const Buf watchdog = {
@@ -431,7 +431,7 @@ TEST(SimdevEdutainerLamp, WatchdogFadesToTheSafeColourAndStatusSaysSo) {
 }
 
 TEST(SimdevEdutainerLamp, RejectsBadReportsAndLatchesTheFault) {
-  VirtualClock clock;
+  FakeClock clock;
   EdutainerLampEmulator dev{clock};
   EXPECT_FALSE(dev.send_feature(Buf{0x01, 0x02, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}).ok());  // mode 2
   EXPECT_FALSE(dev.send_feature(Buf{0x01, 0x00, 0, 0}).ok());                          // short

@@ -42,7 +42,7 @@ ModbusDimmerOptions wb_options() {
 }
 
 TEST(SimdevModbusDimmer, WirenBoardRegistersAreGreenRedBlueWhite) {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, wb_options()};
   // FC16 at 0: G = 51, R = 102, B = 153, W = 204 (0.2, 0.4, 0.6, 0.8 of 255)
   ASSERT_TRUE(dev.write_holding(0, Regs{51, 102, 153, 204}).ok());
@@ -57,7 +57,7 @@ TEST(SimdevModbusDimmer, WirenBoardRegistersAreGreenRedBlueWhite) {
 }
 
 TEST(SimdevModbusDimmer, FadeRegisterSetsTheTransition) {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, wb_options()};
   ASSERT_TRUE(dev.write_single(13, 50).ok());  // 50 x 10 ms = 500 ms
   ASSERT_TRUE(dev.write_single(1, 255).ok());  // R
@@ -69,7 +69,7 @@ TEST(SimdevModbusDimmer, FadeRegisterSetsTheTransition) {
 }
 
 TEST(SimdevModbusDimmer, ExceptionsForUnmappedAddressesAndBadValues) {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, wb_options()};
   Registers out;
   EXPECT_EQ(dev.write_registers(4, Regs{1}, false), ModbusException::illegal_data_address);   // nothing at 4
@@ -87,7 +87,7 @@ TEST(SimdevModbusDimmer, ExceptionsForUnmappedAddressesAndBadValues) {
 }
 
 TEST(SimdevModbusDimmer, WirenBoardSignatureInInputRegisters) {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock};
   auto sig = dev.read_input(200, 6);
   ASSERT_TRUE(sig.ok());
@@ -95,7 +95,7 @@ TEST(SimdevModbusDimmer, WirenBoardSignatureInInputRegisters) {
 }
 
 TEST(SimdevModbusDimmer, LedscLatchHoldsEverythingUntilLiveModeIsEnabled) {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{ledsc_rgbw_map(), clock};
   ASSERT_TRUE(dev.write_holding(0, Regs{1000, 0, 500, 0, 200}).ok());  // R, G, B, W, transition 200 ms
   clock.advance(1s);
@@ -113,7 +113,7 @@ TEST(SimdevModbusDimmer, LedscLatchHoldsEverythingUntilLiveModeIsEnabled) {
 }
 
 TEST(SimdevModbusDimmer, UnplugFailsAndReplugPowersOnDark) {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, wb_options()};
   ASSERT_TRUE(dev.write_holding(0, Regs{255, 255, 255}).ok());
   dev.unplug();
@@ -126,7 +126,7 @@ TEST(SimdevModbusDimmer, UnplugFailsAndReplugPowersOnDark) {
 }
 
 TEST(SimdevModbusLamp, CommitAppliesTheFrameAndReadsZero) {
-  VirtualClock clock;
+  FakeClock clock;
   EdutainerLampModbusEmulator dev{clock};
   // R, G, B, W, fade 1000 ms, mode 0 (external), commit 1
   ASSERT_TRUE(dev.write_holding(0, Regs{65535, 0, 0, 0, 1000, 0, 1}).ok());
@@ -144,7 +144,7 @@ TEST(SimdevModbusLamp, CommitAppliesTheFrameAndReadsZero) {
 }
 
 TEST(SimdevModbusLamp, WatchdogRegistersFallBackToSafe) {
-  VirtualClock clock;
+  FakeClock clock;
   EdutainerLampModbusEmulator dev{clock};
   ASSERT_TRUE(dev.write_holding(0, Regs{65535, 65535, 65535, 0, 0, 0, 1}).ok());
   ASSERT_TRUE(dev.write_holding(7, Regs{20, 0, 0, 0, 65535, 0}).ok());  // 2 s, safe = white channel only
@@ -190,7 +190,7 @@ TEST(SimdevModbusMaps, LampMapGetsTheLampEmulator) {
   m.name = "lamp";
   m.driver = "modbus_rgb";
   m.signature = fw::modbus::Signature{100, "AELAMP", 2};
-  VirtualClock clock;
+  FakeClock clock;
   auto dev = make_modbus_emulator(m, clock, {});
   EXPECT_NE(dynamic_cast<EdutainerLampModbusEmulator*>(dev.get()), nullptr);
   auto generic = make_modbus_emulator(wirenboard_mrgbw_map(), clock, {});

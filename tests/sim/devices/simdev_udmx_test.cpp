@@ -27,7 +27,7 @@ UdmxOptions two_fixtures(DmxFixture::OnLoss second_on_loss) {
 }
 
 TEST(SimdevUdmx, ChannelRangeDrivesAnRgbFixture) {
-  VirtualClock clock;
+  FakeClock clock;
   UdmxEmulator dev{clock, UdmxOptions{}};
   ASSERT_TRUE(dev.control_out(range(0, 3), Buf{0xFF, 0x80, 0x00}).ok());  // slots 1..3 = R G B
   EXPECT_EQ(dev.slot(2), 0x80);
@@ -38,7 +38,7 @@ TEST(SimdevUdmx, ChannelRangeDrivesAnRgbFixture) {
 }
 
 TEST(SimdevUdmx, SingleChannelAndMasterDimmer) {
-  VirtualClock clock;
+  FakeClock clock;
   UdmxEmulator dev{clock, two_fixtures(DmxFixture::OnLoss::hold)};
   // bRequest 1 = SetSingleChannel: wValue = value, wIndex = channel (0-based): slot 10 = dimmer
   ASSERT_TRUE(dev.control_out(ControlSetup{0x40, 1, 0x80, 9}, {}).ok());
@@ -50,7 +50,7 @@ TEST(SimdevUdmx, SingleChannelAndMasterDimmer) {
 }
 
 TEST(SimdevUdmx, DmxLostOneSecondAfterUnplug) {
-  VirtualClock clock;
+  FakeClock clock;
   UdmxEmulator dev{clock, two_fixtures(DmxFixture::OnLoss::hold)};
   ASSERT_TRUE(dev.control_out(range(0, 3), Buf{0xFF, 0xFF, 0xFF}).ok());
   ASSERT_TRUE(dev.control_out(range(9, 2), Buf{0xFF, 0xFF}).ok());  // dimmer full, R full
@@ -66,7 +66,7 @@ TEST(SimdevUdmx, DmxLostOneSecondAfterUnplug) {
 }
 
 TEST(SimdevUdmx, HostTimedInterfaceLosesDmxWithoutFrames) {
-  VirtualClock clock;
+  FakeClock clock;
   UdmxOptions o;
   o.retransmits = false;
   UdmxEmulator dev{clock, o};
@@ -84,7 +84,7 @@ TEST(SimdevUdmx, SixteenBitProfileFromTheFixtureFile) {
   p.channels = {{fw::dmx::Role::r, 0}, {fw::dmx::Role::g, 2}, {fw::dmx::Role::b, 4}, {fw::dmx::Role::w, 6}};
   const DmxFixture f = fixture_from_profile(p, 5);
   EXPECT_EQ(f.layout, "RrGgBbWw");
-  VirtualClock clock;
+  FakeClock clock;
   UdmxOptions o;
   o.fixtures = {f};
   UdmxEmulator dev{clock, o};
@@ -98,7 +98,7 @@ TEST(SimdevUdmx, SixteenBitProfileFromTheFixtureFile) {
 }
 
 TEST(SimdevUdmx, RejectsMalformedRequests) {
-  VirtualClock clock;
+  FakeClock clock;
   UdmxEmulator dev{clock, UdmxOptions{}};
   EXPECT_FALSE(dev.control_out(ControlSetup{0xC0, 2, 1, 0}, Buf{1}).ok());  // device-to-host type
   EXPECT_FALSE(dev.control_out(range(0, 3), Buf{1, 2}).ok());              // wValue 3, two bytes
