@@ -10,11 +10,12 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
-#include "controller/transport/libmodbus_link.h"
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/modbus_endpoint.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/core/result.h"
 
 namespace ae::controller {
@@ -32,10 +33,15 @@ struct DeviceAddress {
   std::string text;                    // the address as given, trimmed
 };
 
-/// The HID families an address may name (the catalogue holds their USB ids).
+/// The HID families an address may name (the catalogue holds their USB ids), in help order.
+[[nodiscard]] std::span<const std::string_view> hid_families();
 [[nodiscard]] bool is_hid_family(std::string_view family);
 
-/// Parse an address. Errors say what is wrong and show the expected form, e.g.
+/// Every accepted address form, for help texts and errors (the one list both use):
+/// "FAMILY[:SERIAL] (blink1, ...), hid:VID:PID[:SERIAL], udmx[:SERIAL]/CHANNEL, ...".
+[[nodiscard]] std::string address_forms();
+
+/// Parse an address. Errors (ErrorKind::invalid_input) say what is wrong and show the expected form, e.g.
 /// "failed to parse device address "udmx:1234": missing /CHANNEL (udmx[:SERIAL]/CHANNEL)".
 [[nodiscard]] Result<DeviceAddress> parse_address(std::string_view text);
 

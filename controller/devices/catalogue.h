@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/devices/config/catalogue.h"
 
 namespace ae::controller {

@@ -1,29 +1,26 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Where drivers get their links: the real transports (system_links.h), a recorder that sends
 // nothing (`edutainerctl encode`, tests), or emulators. A driver reopens through it after errors.
+// Whether a link still works travels in its errors (ae::ErrorKind::device_gone, timeout, io):
+// the Writer closes and reopens on those; there is no side channel.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "controller/transport/libmodbus_link.h"
-#include "controller/transport/usb_id.h"
 #include "firmware_iface/link/hid_link.h"
+#include "firmware_iface/link/modbus_endpoint.h"
 #include "firmware_iface/link/modbus_link.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/link/usb_link.h"
 
 namespace ae::controller {
 
-/// An open link plus how to ask whether it still works (false after "device gone" or a
-/// dropped connection: the Writer then reopens).
+/// An open link, owned by the driver that asked for it.
 template <typename Link>
-struct Opened {
-  std::unique_ptr<Link> link;
-  std::function<bool()> alive = [] { return true; };
-};
+using Opened = std::unique_ptr<Link>;
 
 struct HidTarget {
   std::vector<UsbId> ids;                // any of these (a family can have several)
@@ -48,12 +45,13 @@ class LinkProvider {
                                                                 const std::string& name) = 0;
 };
 
-/// The links of a driver: opens through the provider, remembers liveness, closes on request.
+/// The link of a driver: opens through the provider, closes on request (the Writer closes it
+/// after an error of kind device_gone, timeout or io).
 template <typename Link>
 class LinkSlot {
  public:
-  [[nodiscard]] bool is_open() const { return opened_.link != nullptr && opened_.alive(); }
-  void close() { opened_ = {}; }
+  [[nodiscard]] bool is_open() const { return opened_ != nullptr; }
+  void close() { opened_.reset(); }
   void set(Opened<Link> opened) { opened_ = std::move(opened); }
   /// Drop the current link and keep the newly opened one, or pass on why it could not be opened
   /// (every driver's open() is this, around its own LinkProvider call).
@@ -63,10 +61,10 @@ class LinkSlot {
     set(std::move(opened).value());
     return ok();
   }
-  [[nodiscard]] Link& link() { return *opened_.link; }
+  [[nodiscard]] Link& link() { return *opened_; }
 
  private:
-  Opened<Link> opened_{nullptr, [] { return false; }};
+  Opened<Link> opened_;
 };
 
 }  // namespace ae::controller

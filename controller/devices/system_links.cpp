@@ -2,6 +2,7 @@
 #include "controller/devices/system_links.h"
 
 #include "controller/transport/hidapi_link.h"
+#include "controller/transport/libmodbus_link.h"
 
 namespace ae::controller {
 
@@ -9,15 +10,13 @@ Result<Opened<HidLink>> SystemLinks::open_hid(const HidTarget& target, const std
   std::optional<Error> first_error;
   for (const UsbId id : target.ids) {
     auto link = HidapiLink::open({id, target.serial, target.usage_page, std::nullopt}, name);
-    if (link) {
-      HidapiLink* raw = link->get();
-      return Opened<HidLink>{std::move(*link), [raw] { return raw->alive(); }};
-    }
+    if (link) return Opened<HidLink>{std::move(*link)};
     // Keep the most useful error: a device that is there but refuses beats "not connected".
-    if (!first_error || first_error->message().find("is connected") != std::string::npos)
+    if (!first_error || first_error->kind() == ErrorKind::not_found)
       first_error = link.error();
   }
-  if (!first_error) return fail("failed to open " + name + ": the catalogue lists no usb ids for it");
+  if (!first_error)
+    return fail(ErrorKind::not_found, "failed to open " + name + ": the catalogue lists no usb ids for it");
   return *first_error;
 }
 
@@ -34,13 +33,11 @@ Result<Opened<UsbLink>> SystemLinks::open_usb(const UsbTarget& target, const std
     spec.serial = target.serial;
     spec.claim_interface = target.claim_interface;
     auto link = LibusbLink::open(usb_, spec, name);
-    if (link) {
-      LibusbLink* raw = link->get();
-      return Opened<UsbLink>{std::move(*link), [raw] { return raw->alive() && !raw->timed_out(); }};
-    }
+    if (link) return Opened<UsbLink>{std::move(*link)};
     if (!first_error) first_error = link.error();
   }
-  if (!first_error) return fail("failed to open " + name + ": the catalogue lists no usb ids for it");
+  if (!first_error)
+    return fail(ErrorKind::not_found, "failed to open " + name + ": the catalogue lists no usb ids for it");
   return *first_error;
 }
 
@@ -48,8 +45,7 @@ Result<Opened<ModbusLink>> SystemLinks::open_modbus(const ModbusEndpoint& endpoi
   auto link = LibmodbusLink::create(endpoint, name);
   if (!link) return link.error();
   AE_TRY((*link)->connect(), "failed to open " + name);
-  LibmodbusLink* raw = link->get();
-  return Opened<ModbusLink>{std::move(*link), [raw] { return raw->connected(); }};
+  return Opened<ModbusLink>{std::move(*link)};
 }
 
 }  // namespace ae::controller

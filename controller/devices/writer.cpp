@@ -9,6 +9,13 @@ namespace {
 
 constexpr auto kIdle = std::chrono::hours(1);
 
+/// Errors after which the link cannot be trusted: the device left, the answer did not come (the
+/// stream may be out of step) or the bytes on the wire were wrong. The rest (a refused
+/// request) is retried on the same link until `failures_before_reopen`.
+bool link_is_lost(ErrorKind kind) {
+  return kind == ErrorKind::device_gone || kind == ErrorKind::timeout || kind == ErrorKind::io;
+}
+
 std::uint16_t lerp(std::uint16_t a, std::uint16_t b, double t) {
   return static_cast<std::uint16_t>(std::lround(double(a) + (double(b) - double(a)) * t));
 }
@@ -62,7 +69,7 @@ void Writer::set_state(HealthState state, const std::string& error) {
   health_.retry_at = retry_at_;
 }
 
-fw::Rgbw16 Writer::colour_at(TimePoint now) const {
+fw::Rgbw16 Writer::colour_at(ClockTime now) const {
   if (!fade_) return shown_;
   const double total = double(fade_->duration.count());
   const double t = total <= 0 ? 1.0 : std::clamp(double((now - fade_->start) / Millis(1)) / total, 0.0, 1.0);
@@ -70,7 +77,7 @@ fw::Rgbw16 Writer::colour_at(TimePoint now) const {
           lerp(fade_->from.b, fade_->to.b, t), lerp(fade_->from.w, fade_->to.w, t)};
 }
 
-void Writer::on_error(TimePoint now, const Error& error) {
+void Writer::on_error(ClockTime now, const Error& error) {
   int failures = 0;
   {
     const std::lock_guard lock{mutex_};
@@ -80,7 +87,7 @@ void Writer::on_error(TimePoint now, const Error& error) {
   retry_at_ = now + backoff_.next();
   // A device that is gone, or one that keeps refusing, is closed and reopened; the state is
   // then replayed in full (devices.md §7).
-  if (!driver_.is_open() || failures >= config_.failures_before_reopen) {
+  if (link_is_lost(error.kind()) || !driver_.is_open() || failures >= config_.failures_before_reopen) {
     driver_.close();
     replay_ = true;
     set_state(HealthState::disconnected, error.message());
@@ -89,7 +96,7 @@ void Writer::on_error(TimePoint now, const Error& error) {
   }
 }
 
-TimePoint Writer::tick(TimePoint now) {
+ClockTime Writer::tick(ClockTime now) {
   if (!driver_.is_open()) {
     if (retry_at_ && now < *retry_at_) return *retry_at_;
     if (const Status opened = driver_.open(); !opened) {
@@ -118,7 +125,10 @@ TimePoint Writer::tick(TimePoint now) {
       const fw::Rgbw16 from = colour_at(now);
       target_ = incoming;
       dirty_ = true;
-      if (incoming.fade.count() > 0 && !driver_.capabilities().device_fade)
+      // Fades the device cannot run itself (none, or longer than its longest) are streamed.
+      const Capabilities& caps = driver_.capabilities();
+      const bool device_runs_it = caps.device_fade && incoming.fade <= caps.max_device_fade;
+      if (incoming.fade.count() > 0 && !device_runs_it)
         fade_ = HostFade{from, incoming.colour, now, incoming.fade};
       else
         fade_.reset();
@@ -172,10 +182,10 @@ TimePoint Writer::tick(TimePoint now) {
   return next_deadline(now);
 }
 
-TimePoint Writer::next_deadline(TimePoint now) const {
+ClockTime Writer::next_deadline(ClockTime now) const {
   // Waiting out a backoff: nothing else is done before it ends.
   if (retry_at_ && *retry_at_ > now) return *retry_at_;
-  TimePoint next = now + kIdle;
+  ClockTime next = now + kIdle;
   bool pending = false;
   {
     const std::lock_guard lock{mutex_};

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // One Writer per device (devices.md §7): the caller submits frames and never blocks; the
 // Writer's tick() does the device I/O on whoever drives it (a WriterThread, or the daemon's
-// event loop), with the time passed in, so tests run it on a fake clock.
+// event loop), with the time (`ae::ClockTime` of one `ae::Clock`) passed in, so tests run it on a fake clock.
 //
 // Rules: only the latest frame is sent (a newer submit replaces an unsent one); at least
 // `min_gap` between writes; the last state re-sent every `refresh`; Driver::keep_alive() every
-// `keepalive`; host-side fades streamed for devices without their own; on an error the device
+// `keepalive`; host-side fades streamed for devices without their own (and for fades longer
+// than the device's own can be); on an error the device
 // is closed and reopened with exponential backoff (never giving up) and the full state replayed.
+// Which error closes the device is decided by its ae::ErrorKind: device_gone, timeout and io at
+// once, others (a request the device refused) after `failures_before_reopen` in a row.
 #pragma once
 
 #include <chrono>
@@ -15,13 +18,11 @@
 #include <optional>
 #include <string>
 
+#include "common/clock/clock.h"
 #include "controller/devices/backoff.h"
 #include "controller/devices/driver.h"
 
 namespace ae::controller {
-
-using SteadyClock = std::chrono::steady_clock;
-using TimePoint = SteadyClock::time_point;
 
 enum class HealthState { ok, degraded, disconnected };
 [[nodiscard]] const char* to_string(HealthState state);
@@ -30,7 +31,7 @@ struct Health {
   HealthState state = HealthState::disconnected;  // until the first open succeeds
   std::string last_error;                         // empty until something failed
   int consecutive_failures = 0;
-  std::optional<TimePoint> retry_at;              // when the next reopen/retry is due
+  std::optional<ClockTime> retry_at;              // when the next reopen/retry is due
 };
 
 struct WriterConfig {
@@ -38,7 +39,7 @@ struct WriterConfig {
   Millis refresh{0};      // likewise
   Millis keepalive{0};    // likewise (0 = use the capability)
   Millis fade_step{20};   // host-side fade frame interval (50 Hz), never below min_gap
-  int failures_before_reopen = 3;  // degraded write failures in a row before closing the device
+  int failures_before_reopen = 3;  // refused (not lost-link) failures in a row before closing the device
   BackoffPolicy backoff{};
   std::uint64_t seed = 0x5eed;     // jitter seed
 };
@@ -61,7 +62,7 @@ class Writer {
   void submit(const Frame& frame);
   /// Do what is due at `now`: (re)open, write, refresh, keep-alive. Returns when tick() next
   /// has something to do (a later submit() may make it sooner).
-  [[nodiscard]] TimePoint tick(TimePoint now);
+  [[nodiscard]] ClockTime tick(ClockTime now);
 
   [[nodiscard]] Health health() const;          // thread-safe copy
   [[nodiscard]] WriterStats stats() const;      // thread-safe copy
@@ -78,13 +79,13 @@ class Writer {
   struct HostFade {
     fw::Rgbw16 from;
     fw::Rgbw16 to;
-    TimePoint start;
+    ClockTime start;
     Millis duration;
   };
-  [[nodiscard]] fw::Rgbw16 colour_at(TimePoint now) const;
-  void on_error(TimePoint now, const Error& error);
+  [[nodiscard]] fw::Rgbw16 colour_at(ClockTime now) const;
+  void on_error(ClockTime now, const Error& error);
   void set_state(HealthState state, const std::string& error);
-  [[nodiscard]] TimePoint next_deadline(TimePoint now) const;
+  [[nodiscard]] ClockTime next_deadline(ClockTime now) const;
 
   Driver& driver_;
   WriterConfig config_;
@@ -105,9 +106,9 @@ class Writer {
   bool keepalive_due_ = false; // reopened: re-arm the device watchdog at once
   std::optional<HostFade> fade_;
   fw::Rgbw16 shown_{};
-  std::optional<TimePoint> last_write_;
-  std::optional<TimePoint> last_keepalive_;
-  std::optional<TimePoint> retry_at_;
+  std::optional<ClockTime> last_write_;
+  std::optional<ClockTime> last_keepalive_;
+  std::optional<ClockTime> retry_at_;
 };
 
 }  // namespace ae::controller

@@ -7,5 +7,5 @@ ae_add_module(transport
     hidapi_link.cpp
     libusb_link.cpp
     libmodbus_link.cpp
-  DEPS ae::firmware_iface
+  DEPS ae::firmware_iface ae::common_clock
   PRIVATE_DEPS hidapi::hidraw libusb::libusb modbus::modbus)

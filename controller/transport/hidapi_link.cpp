@@ -104,7 +104,8 @@ Result<std::unique_ptr<HidapiLink>> HidapiLink::open(const HidOpenSpec& spec, st
     match = &d;
     break;
   }
-  if (match == nullptr) return fail(what + ": no hid device " + describe(spec) + " is connected");
+  if (match == nullptr)
+    return fail(ErrorKind::not_found, what + ": no hid device " + describe(spec) + " is connected");
   auto handle = std::make_unique<Handle>();
   errno = 0;
   handle->dev = hid_open_path(match->path.c_str());
@@ -121,7 +122,6 @@ HidapiLink::HidapiLink(std::unique_ptr<Handle> handle, HidDeviceInfo info, std::
 HidapiLink::~HidapiLink() = default;
 
 Error HidapiLink::io_error(const char* operation, int err) {
-  if (errno_means_gone(err)) alive_ = false;
   return hid_io_error(operation, name_, err, narrow(hid_error(handle_->dev)));
 }
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/link/hid_link.h"
 
 namespace ae::controller {
@@ -68,19 +68,17 @@ class HidapiLink final : public HidLink {
   [[nodiscard]] Status send_output(std::span<const std::uint8_t> report) override;
   [[nodiscard]] Result<Bytes> read_input(std::size_t size, std::chrono::milliseconds timeout) override;
 
-  /// False once a call failed with "device gone": the owner must reopen.
-  [[nodiscard]] bool alive() const { return alive_; }
   [[nodiscard]] const HidDeviceInfo& info() const { return info_; }
 
  private:
   struct Handle;
   HidapiLink(std::unique_ptr<Handle> handle, HidDeviceInfo info, std::string name);
+  /// The error of a failed call; ErrorKind::device_gone tells the owner to reopen.
   [[nodiscard]] Error io_error(const char* operation, int err);
 
   std::unique_ptr<Handle> handle_;
   HidDeviceInfo info_;
   std::string name_;
-  bool alive_ = true;
 };
 
 }  // namespace ae::controller

@@ -2,7 +2,9 @@
 #include "controller/transport/libmodbus_link.h"
 
 #include <modbus/modbus.h>
+#include <netdb.h>
 #include <sys/select.h>
+#include <sys/socket.h>
 
 #include <cerrno>
 
@@ -18,38 +20,53 @@ std::string registers_phrase(std::size_t count, std::uint16_t address, const cha
          std::to_string(address);
 }
 
+// libmodbus resolves the host inside modbus_connect() and reports a failed look-up as
+// "Connection refused"; resolve first so the error says what happened.
+Status resolve_host(const std::string& host, std::uint16_t port, const std::string& name) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  const std::string service = std::to_string(port);
+  const int rc = ::getaddrinfo(host.c_str(), service.c_str(), &hints, &found);
+  if (found != nullptr) ::freeaddrinfo(found);
+  if (rc == 0) return ok();
+  const ErrorKind kind = rc == EAI_AGAIN ? ErrorKind::timeout : rc == EAI_SYSTEM ? ErrorKind::io : ErrorKind::not_found;
+  return fail(kind, "failed to connect to " + name + ": cannot resolve host \"" + host + "\": " + ::gai_strerror(rc));
+}
+
 }  // namespace
 
-ModbusFailure classify_modbus_errno(int err) {
-  if (err >= EMBXILFUN && err <= EMBXGTAR) return ModbusFailure::exception;
-  if (err == ETIMEDOUT || err == EAGAIN) return ModbusFailure::timeout;
+ErrorKind modbus_error_kind(int err) {
+  if (err >= EMBXILFUN && err <= EMBXGTAR) return ErrorKind::invalid_input;
+  if (err == ETIMEDOUT || err == EAGAIN) return ErrorKind::timeout;
   if (err == EMBBADCRC || err == EMBBADDATA || err == EMBBADEXC || err == EMBUNKEXC || err == EMBMDATA ||
       err == EMBBADSLAVE)
-    return ModbusFailure::malformed;
-  return ModbusFailure::connection;
+    return ErrorKind::io;
+  return ErrorKind::device_gone;
 }
 
 std::string modbus_reason(int err) {
   std::string kind;
-  switch (classify_modbus_errno(err)) {
-    case ModbusFailure::exception: kind = "exception response"; break;
-    case ModbusFailure::timeout: kind = "timeout"; break;
-    case ModbusFailure::malformed: kind = "malformed reply"; break;
-    case ModbusFailure::connection: kind = "connection lost"; break;
+  switch (modbus_error_kind(err)) {
+    case ErrorKind::invalid_input: kind = "exception response"; break;
+    case ErrorKind::timeout: kind = "timeout"; break;
+    case ErrorKind::io: kind = "malformed reply"; break;
+    default: kind = "connection lost"; break;
   }
   return std::string(modbus_strerror(err)) + " (" + kind + ")";
 }
 
 Result<std::unique_ptr<LibmodbusLink>> LibmodbusLink::create(const ModbusEndpoint& e, std::string name) {
   const std::string what = "failed to set up " + name;
-  if (e.unit < 0 || e.unit > 255) return fail(what + ": unit " + std::to_string(e.unit) + " is not in 0-255");
+  if (e.unit < 0 || e.unit > 255) return fail(ErrorKind::invalid_input, what + ": unit " + std::to_string(e.unit) + " is not in 0-255");
   modbus_t* ctx = nullptr;
   if (e.kind == ModbusEndpoint::Kind::tcp) {
     const std::string port = std::to_string(e.port);
     ctx = modbus_new_tcp_pi(e.host.c_str(), port.c_str());
   } else {
     if (e.parity != 'N' && e.parity != 'E' && e.parity != 'O')
-      return fail(what + ": parity must be N, E or O");
+      return fail(ErrorKind::invalid_input, what + ": parity must be N, E or O");
     ctx = modbus_new_rtu(e.device.c_str(), e.baud, e.parity, e.data_bits, e.stop_bits);
   }
   if (ctx == nullptr) return fail(what + ": " + modbus_strerror(errno));
@@ -78,9 +95,11 @@ LibmodbusLink::~LibmodbusLink() {
 
 Status LibmodbusLink::connect() {
   close();
+  if (endpoint_.kind == ModbusEndpoint::Kind::tcp)
+    if (Status resolved = resolve_host(endpoint_.host, endpoint_.port, name_); !resolved) return resolved;
   if (modbus_connect(ctx_) != 0) {
     const int err = errno;
-    return fail("failed to connect to " + name_ + ": " + modbus_strerror(err));
+    return fail(modbus_error_kind(err), "failed to connect to " + name_ + ": " + modbus_strerror(err));
   }
   // libmodbus 3.1.6 waits with select(): an fd >= FD_SETSIZE would overflow its fd_set (fixed 3.1.12).
   const int fd = modbus_get_socket(ctx_);
@@ -100,15 +119,16 @@ void LibmodbusLink::close() {
 }
 
 Error LibmodbusLink::call_error(const std::string& what, int err) {
-  if (classify_modbus_errno(err) != ModbusFailure::exception) close();
-  return fail("failed to " + what + " " + name_ + ": " + modbus_reason(err));
+  const ErrorKind kind = modbus_error_kind(err);
+  if (kind != ErrorKind::invalid_input) close();
+  return fail(kind, "failed to " + what + " " + name_ + ": " + modbus_reason(err));
 }
 
 Result<Registers> LibmodbusLink::read(bool holding, std::uint16_t address, std::uint16_t count) {
   const std::string what = "read " + registers_phrase(count, address, holding ? "holding" : "input") + " from";
   if (count == 0 || count > kMaxReadRegisters)
-    return fail("failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxReadRegisters));
-  if (!connected_) return fail("failed to " + what + " " + name_ + ": not connected");
+    return fail(ErrorKind::invalid_input, "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxReadRegisters));
+  if (!connected_) return fail(ErrorKind::device_gone, "failed to " + what + " " + name_ + ": not connected");
   Registers out(count, 0);
   errno = 0;
   const int n = holding ? modbus_read_registers(ctx_, address, count, out.data())
@@ -116,7 +136,7 @@ Result<Registers> LibmodbusLink::read(bool holding, std::uint16_t address, std::
   if (n < 0) return call_error(what, errno);
   if (n != count) {
     close();
-    return fail("failed to " + what + " " + name_ + ": reply holds " + std::to_string(n) + " registers");
+    return fail(ErrorKind::io, "failed to " + what + " " + name_ + ": reply holds " + std::to_string(n) + " registers");
   }
   return out;
 }
@@ -132,21 +152,21 @@ Result<Registers> LibmodbusLink::read_input(std::uint16_t address, std::uint16_t
 Status LibmodbusLink::write_holding(std::uint16_t address, std::span<const std::uint16_t> values) {
   const std::string what = "write " + registers_phrase(values.size(), address, "holding") + " to";
   if (values.empty() || values.size() > kMaxWriteRegisters)
-    return fail("failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxWriteRegisters));
-  if (!connected_) return fail("failed to " + what + " " + name_ + ": not connected");
+    return fail(ErrorKind::invalid_input, "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxWriteRegisters));
+  if (!connected_) return fail(ErrorKind::device_gone, "failed to " + what + " " + name_ + ": not connected");
   errno = 0;
   const int n = modbus_write_registers(ctx_, address, int(values.size()), values.data());
   if (n < 0) return call_error(what, errno);
   if (n != int(values.size())) {
     close();
-    return fail("failed to " + what + " " + name_ + ": unit confirmed " + std::to_string(n) + " registers");
+    return fail(ErrorKind::io, "failed to " + what + " " + name_ + ": unit confirmed " + std::to_string(n) + " registers");
   }
   return ok();
 }
 
 Status LibmodbusLink::write_single(std::uint16_t address, std::uint16_t value) {
   const std::string what = "write holding register " + std::to_string(address) + " to";
-  if (!connected_) return fail("failed to " + what + " " + name_ + ": not connected");
+  if (!connected_) return fail(ErrorKind::device_gone, "failed to " + what + " " + name_ + ": not connected");
   errno = 0;
   if (modbus_write_register(ctx_, address, value) < 0) return call_error(what, errno);
   return ok();

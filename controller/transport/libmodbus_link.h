@@ -3,8 +3,9 @@
 //
 // Policy (devices.md §6.2): explicit response and byte timeouts; libmodbus error recovery NONE
 // (its LINK mode can block for seconds); on a connection loss, timeout or malformed frame the
-// link closes itself and reports `connected() == false`, and the owner (the Writer) reconnects
-// with backoff and re-sends the full state. Exception responses leave the link open.
+// link closes itself and its error says so by its kind (device_gone, timeout, io), and the
+// owner (the Writer) reconnects with backoff and re-sends the full state. Exception responses
+// (invalid_input) leave the link open.
 #pragma once
 
 #include <chrono>
@@ -13,40 +14,20 @@
 #include <span>
 #include <string>
 
+#include "firmware_iface/link/modbus_endpoint.h"
 #include "firmware_iface/link/modbus_link.h"
 
 struct _modbus;
 
 namespace ae::controller {
 
-struct ModbusEndpoint {
-  enum class Kind { tcp, rtu };
-  Kind kind = Kind::tcp;
-  // TCP
-  std::string host;
-  std::uint16_t port = 502;
-  // RTU
-  std::string device;        // "/dev/ttyUSB0"
-  int baud = 19200;
-  char parity = 'N';         // 'N', 'E' or 'O'
-  int data_bits = 8;
-  int stop_bits = 1;
-  // both
-  int unit = 1;              // slave id 1-247 (0 = broadcast, 255 = TCP "unused")
-  std::chrono::milliseconds response_timeout{300};
-  std::chrono::milliseconds byte_timeout{100};
-};
-
-/// Why a libmodbus call failed; decides whether the link stays usable.
-enum class ModbusFailure {
-  exception,   // the unit answered with an exception response: link fine, request refused
-  timeout,     // no (complete) answer in time: close, the stream may be out of step
-  malformed,   // bad CRC, wrong transaction/unit/function, bad length: close and resync
-  connection,  // reset, refused, broken pipe, not connected: close and reconnect
-};
-
-/// Pure classification of errno after a failed libmodbus call.
-[[nodiscard]] ModbusFailure classify_modbus_errno(int err);
+/// Pure classification of errno after a failed libmodbus call; decides whether the link stays
+/// usable:
+///   invalid_input  the unit answered with an exception response: link fine, request refused
+///   timeout        no (complete) answer in time: close, the stream may be out of step
+///   io             bad CRC, wrong transaction/unit/function, bad length: close and resync
+///   device_gone    reset, refused, broken pipe, not connected: close and reconnect
+[[nodiscard]] ErrorKind modbus_error_kind(int err);
 
 /// "Illegal data address (exception response)", "Connection timed out (timeout)" ...
 [[nodiscard]] std::string modbus_reason(int err);

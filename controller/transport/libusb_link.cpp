@@ -33,6 +33,16 @@ int LIBUSB_CALL on_hotplug(libusb_context* /*ctx*/, libusb_device* dev, libusb_h
 
 }  // namespace
 
+ErrorKind libusb_error_kind(int rc) {
+  switch (rc) {
+    case LIBUSB_ERROR_NO_DEVICE: return ErrorKind::device_gone;
+    case LIBUSB_ERROR_NOT_FOUND: return ErrorKind::not_found;
+    case LIBUSB_ERROR_TIMEOUT: return ErrorKind::timeout;
+    case LIBUSB_ERROR_IO: case LIBUSB_ERROR_OVERFLOW: return ErrorKind::io;
+    default: return ErrorKind::failed;
+  }
+}
+
 std::string libusb_reason(int rc) {
   std::string reason;
   switch (rc) {
@@ -149,7 +159,7 @@ Result<std::unique_ptr<LibusbLink>> LibusbLink::open(std::shared_ptr<UsbContext>
   libusb_free_device_list(list, 1);
   if (found == nullptr) {
     if (last_rc != 0) return fail(what + ": " + libusb_reason(last_rc));
-    return fail(what + ": no usb device " + to_string(spec.id) + (spec.serial ? " serial " + *spec.serial : "") +
+    return fail(ErrorKind::not_found, what + ": no usb device " + to_string(spec.id) + (spec.serial ? " serial " + *spec.serial : "") +
                 " is connected");
   }
   if (spec.claim_interface) {
@@ -175,9 +185,7 @@ LibusbLink::~LibusbLink() {
 }
 
 Error LibusbLink::transfer_error(const char* operation, int rc) {
-  if (rc == LIBUSB_ERROR_NO_DEVICE) alive_ = false;
-  if (rc == LIBUSB_ERROR_TIMEOUT) timed_out_ = true;
-  return fail(std::string("failed to ") + operation + " " + name_ + ": " + libusb_reason(rc));
+  return fail(libusb_error_kind(rc), std::string("failed to ") + operation + " " + name_ + ": " + libusb_reason(rc));
 }
 
 Status LibusbLink::control_out(const ControlSetup& setup, std::span<const std::uint8_t> data) {
@@ -187,7 +195,6 @@ Status LibusbLink::control_out(const ControlSetup& setup, std::span<const std::u
                                          buffer.data(), std::uint16_t(buffer.size()),
                                          static_cast<unsigned>(timeout_.count()));
   if (rc < 0) return transfer_error("send control transfer to", rc);
-  timed_out_ = false;
   return ok();
 }
 
@@ -196,7 +203,6 @@ Result<Bytes> LibusbLink::control_in(const ControlSetup& setup, std::uint16_t le
   const int rc = libusb_control_transfer(handle_, setup.request_type, setup.request, setup.value, setup.index,
                                          buffer.data(), length, static_cast<unsigned>(timeout_.count()));
   if (rc < 0) return transfer_error("read control transfer from", rc);
-  timed_out_ = false;
   buffer.resize(std::size_t(rc));
   return buffer;
 }

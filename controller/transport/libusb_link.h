@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/link/usb_link.h"
 
 struct libusb_context;
@@ -94,14 +94,13 @@ class LibusbLink final : public UsbLink {
   [[nodiscard]] Status control_out(const ControlSetup& setup, std::span<const std::uint8_t> data) override;
   [[nodiscard]] Result<Bytes> control_in(const ControlSetup& setup, std::uint16_t length) override;
 
-  /// False once a transfer failed with LIBUSB_ERROR_NO_DEVICE: the owner must reopen.
-  [[nodiscard]] bool alive() const { return alive_; }
-  /// True after a transfer timed out (OLA #1009: after host sleep a dongle times out until replugged).
-  [[nodiscard]] bool timed_out() const { return timed_out_; }
 
  private:
   LibusbLink(std::shared_ptr<UsbContext> context, libusb_device_handle* handle, std::optional<int> claimed,
              std::chrono::milliseconds timeout, std::string name);
+  /// The error of a failed transfer: ErrorKind::device_gone for LIBUSB_ERROR_NO_DEVICE,
+  /// ErrorKind::timeout for LIBUSB_ERROR_TIMEOUT (OLA #1009: after host sleep a dongle times out
+  /// until it is reopened), so the owner reopens on either.
   [[nodiscard]] Error transfer_error(const char* operation, int rc);
 
   std::shared_ptr<UsbContext> context_;
@@ -109,11 +108,11 @@ class LibusbLink final : public UsbLink {
   std::optional<int> claimed_;
   std::chrono::milliseconds timeout_;
   std::string name_;
-  bool alive_ = true;
-  bool timed_out_ = false;
 };
 
 /// "device gone (LIBUSB_ERROR_NO_DEVICE)" for a libusb error code.
 [[nodiscard]] std::string libusb_reason(int rc);
+/// The ErrorKind of a libusb error code (NO_DEVICE: device_gone, TIMEOUT: timeout, IO: io).
+[[nodiscard]] ErrorKind libusb_error_kind(int rc);
 
 }  // namespace ae::controller

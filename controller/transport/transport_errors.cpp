@@ -4,19 +4,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "controller/transport/usb_id.h"
-
 namespace ae::controller {
-
-std::string to_string(UsbId id) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string out(9, ':');
-  for (int i = 0; i < 4; ++i) {
-    out[std::size_t(3 - i)] = kDigits[(id.vid >> (4 * i)) & 0xF];
-    out[std::size_t(8 - i)] = kDigits[(id.pid >> (4 * i)) & 0xF];
-  }
-  return out;
-}
 
 namespace {
 
@@ -65,8 +53,14 @@ std::string errno_reason(int err) {
   return std::string(std::strerror(err)) + " (" + errno_name(err) + ")";
 }
 
-bool errno_means_gone(int err) {
-  return err == ENODEV || err == ENXIO || err == ENOENT || err == ESHUTDOWN || err == EBADF;
+ErrorKind errno_kind(int err) {
+  switch (err) {
+    case ENODEV: case ENXIO: case ENOENT: case ESHUTDOWN: case EBADF: case ECONNRESET:
+      return ErrorKind::device_gone;
+    case ETIMEDOUT: return ErrorKind::timeout;
+    case EIO: case EPROTO: case EOVERFLOW: return ErrorKind::io;
+    default: return ErrorKind::failed;
+  }
 }
 
 Error hid_io_error(std::string_view operation, std::string_view device, int err,
@@ -84,7 +78,7 @@ Error hid_io_error(std::string_view operation, std::string_view device, int err,
   } else {
     text += "unknown error";
   }
-  return fail(text);
+  return fail(errno_kind(err), text);
 }
 
 }  // namespace ae::controller

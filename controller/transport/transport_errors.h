@@ -16,7 +16,12 @@ namespace ae::controller {
 /// A short reason for an errno: "device gone (ENODEV)", "permission denied (EACCES)".
 [[nodiscard]] std::string errno_reason(int err);
 
-/// The error of a failed hidapi call.
+/// What an OS error number means for the link (ErrorKind): device_gone when the device has left
+/// (unplugged, reset, powered off: reopen rather than retry), timeout, io for EIO, and failed
+/// for the rest (permission, busy, a request the device rejected).
+[[nodiscard]] ErrorKind errno_kind(int err);
+
+/// The error of a failed hidapi call, of kind errno_kind(err).
 /// @param[in] operation  what we tried, e.g. "send feature report to"
 /// @param[in] device     the device's name, e.g. "blink1 2000ab12"
 /// @param[in] err        errno right after the call (0 if unknown)
@@ -25,9 +30,5 @@ namespace ae::controller {
 ///         text is appended only when it adds something beyond the errno.
 [[nodiscard]] Error hid_io_error(std::string_view operation, std::string_view device, int err,
                                  std::string_view library_message);
-
-/// True when the error number means the device has left (unplugged, reset, powered off), so
-/// the link must be reopened rather than retried.
-[[nodiscard]] bool errno_means_gone(int err);
 
 }  // namespace ae::controller

@@ -20,8 +20,9 @@ const fw::Rgbw16 kRed{65535, 0, 0, 0};
 const fw::Rgbw16 kGreen{0, 65535, 0, 0};
 const fw::Rgbw16 kBlue{0, 0, 65535, 0};
 
-struct FakeClock {
-  TimePoint now{std::chrono::seconds(1000)};
+// The Writer takes the time as an argument; the tests keep it in a plain value.
+struct TestClock {
+  ClockTime now{std::chrono::seconds(1000)};
   void advance(Millis d) { now += d; }
 };
 
@@ -34,7 +35,7 @@ WriterConfig no_jitter() {
 TEST(CtlWriter, OpensThenWritesTheFrame) {
   FakeDriver d;
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   EXPECT_EQ(w.health().state, HealthState::disconnected);
   w.submit({kRed, 0ms});
   (void)w.tick(clock.now);
@@ -49,7 +50,7 @@ TEST(CtlWriter, SendsOnlyTheLatestFrameWithinTheMinimumGap) {
   caps.min_gap = 50ms;
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kRed, 0ms});
   (void)w.tick(clock.now);
   // Three frames inside the gap: only the last may go out, and only after the gap.
@@ -71,7 +72,7 @@ TEST(CtlWriter, SendsOnlyTheLatestFrameWithinTheMinimumGap) {
 TEST(CtlWriter, IdleWriterSleepsLong) {
   FakeDriver d;
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kRed, 0ms});
   (void)w.tick(clock.now);
   EXPECT_GE(w.tick(clock.now) - clock.now, std::chrono::minutes(1));
@@ -84,7 +85,7 @@ TEST(CtlWriter, RefreshResendsTheLastStateWithoutTheFade) {
   caps.device_fade = true;
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kGreen, 500ms});
   EXPECT_EQ(w.tick(clock.now), clock.now + 1000ms);
   clock.advance(1000ms);
@@ -99,7 +100,7 @@ TEST(CtlWriter, KeepAliveRunsOnItsPeriod) {
   caps.keepalive = 10s;  // Kuando: 10 s refresh of a 15 s keep-alive
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kBlue, 0ms});
   EXPECT_EQ(w.tick(clock.now), clock.now + 10s);
   EXPECT_EQ(d.keepalives, 1);  // armed right after the open
@@ -114,7 +115,7 @@ TEST(CtlWriter, KeepAliveRunsOnItsPeriod) {
 TEST(CtlWriter, ReconnectsWithExponentialBackoffAndReplaysTheState) {
   FakeDriver d;
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kGreen, 0ms});
   (void)w.tick(clock.now);
   ASSERT_EQ(d.writes.size(), 1u);
@@ -122,7 +123,7 @@ TEST(CtlWriter, ReconnectsWithExponentialBackoffAndReplaysTheState) {
   d.unplug(/*failed_writes=*/1, /*failed_opens=*/3);
   clock.advance(100ms);
   w.submit({kBlue, 0ms});
-  TimePoint next = w.tick(clock.now);  // write fails: device gone
+  ClockTime next = w.tick(clock.now);  // write fails: device gone
   EXPECT_EQ(w.health().state, HealthState::disconnected);
   EXPECT_NE(w.health().last_error.find("device gone"), std::string::npos);
   EXPECT_EQ(next - clock.now, 500ms);
@@ -146,14 +147,44 @@ TEST(CtlWriter, ReconnectsWithExponentialBackoffAndReplaysTheState) {
   EXPECT_EQ(w.stats().opens, 2u);
 }
 
+// The kind of an error decides, not a side channel: the driver still claims to be open.
+TEST(CtlWriter, LostLinkKindsReopenAtOnceOthersDegrade) {
+  const std::pair<ErrorKind, HealthState> cases[] = {
+      {ErrorKind::device_gone, HealthState::disconnected},
+      {ErrorKind::timeout, HealthState::disconnected},
+      {ErrorKind::io, HealthState::disconnected},
+      {ErrorKind::failed, HealthState::degraded},
+      {ErrorKind::invalid_input, HealthState::degraded},
+  };
+  for (const auto& [kind, expected] : cases) {
+    FakeDriver d;
+    Writer w{d, no_jitter()};
+    TestClock clock;
+    w.submit({kRed, 0ms});
+    (void)w.tick(clock.now);
+    d.fail_writes = 1;
+    d.write_error_kind = kind;
+    clock.advance(100ms);
+    w.submit({kGreen, 0ms});
+    const ClockTime next = w.tick(clock.now);
+    ASSERT_TRUE(d.is_open() || expected == HealthState::disconnected);
+    EXPECT_EQ(w.health().state, expected) << to_string(kind);
+    EXPECT_EQ(d.is_open(), expected != HealthState::disconnected) << to_string(kind) << ": closed by the writer";
+    clock.now = next;
+    (void)w.tick(clock.now);
+    EXPECT_EQ(w.health().state, HealthState::ok) << to_string(kind);
+    EXPECT_EQ(d.writes.back().colour, kGreen) << to_string(kind) << ": state replayed after the error";
+  }
+}
+
 TEST(CtlWriter, BackoffIsCappedAndNeverGivesUp) {
   FakeDriver d;
   WriterConfig c = no_jitter();
   c.backoff.ceiling = 4000ms;
   Writer w{d, c};
-  FakeClock clock;
+  TestClock clock;
   d.fail_opens = 50;
-  TimePoint next = w.tick(clock.now);
+  ClockTime next = w.tick(clock.now);
   Millis last{0};
   for (int i = 0; i < 49; ++i) {
     clock.now = next;
@@ -174,14 +205,14 @@ TEST(CtlWriter, ReplayAfterReopenResendsStateAndRearmsKeepAlive) {
   caps.keepalive = 10s;
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kRed, 0ms});
   (void)w.tick(clock.now);
   // The link dies between frames: found by the keep-alive's peer, a failing write later.
   d.unplug(1, 0);
   clock.advance(1s);
   w.submit({kRed, 0ms});
-  const TimePoint retry = w.tick(clock.now);
+  const ClockTime retry = w.tick(clock.now);
   clock.now = retry;
   d.calls.clear();
   (void)w.tick(clock.now);
@@ -193,13 +224,13 @@ TEST(CtlWriter, ReplayAfterReopenResendsStateAndRearmsKeepAlive) {
 TEST(CtlWriter, RefusedWritesDegradeThenReopen) {
   FakeDriver d;
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kRed, 0ms});
   (void)w.tick(clock.now);
   d.fail_writes = 3;
   d.writes_kill_link = false;  // e.g. a Modbus exception: link up, request refused
   w.submit({kGreen, 0ms});
-  TimePoint next = w.tick(clock.now);
+  ClockTime next = w.tick(clock.now);
   EXPECT_EQ(w.health().state, HealthState::degraded);
   clock.now = next;
   next = w.tick(clock.now);
@@ -218,11 +249,11 @@ TEST(CtlWriter, HostFadeStreamsInterpolatedFrames) {
   caps.min_gap = 20ms;
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({fw::Rgbw16{0, 0, 0, 0}, 0ms});
   (void)w.tick(clock.now);
   w.submit({kRed, 100ms});
-  TimePoint next = w.tick(clock.now);
+  ClockTime next = w.tick(clock.now);
   while (next - clock.now < std::chrono::minutes(1)) {
     clock.now = next;
     next = w.tick(clock.now);
@@ -239,13 +270,39 @@ TEST(CtlWriter, HostFadeStreamsInterpolatedFrames) {
 TEST(CtlWriter, DeviceFadeIsPassedThrough) {
   Capabilities caps;
   caps.device_fade = true;
+  caps.max_device_fade = 5s;
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
-  FakeClock clock;
+  TestClock clock;
   w.submit({kRed, 700ms});
   (void)w.tick(clock.now);
   ASSERT_EQ(d.writes.size(), 1u);
   EXPECT_EQ(d.writes[0].fade, 700ms);
+}
+
+// Wiren Board: fades up to 5 s in the device. A 1 h fade was sent as 5 s; now it is streamed.
+TEST(CtlWriter, FadeLongerThanTheDeviceCanIsStreamedOnTheHost) {
+  Capabilities caps;
+  caps.device_fade = true;
+  caps.max_device_fade = 5s;
+  caps.min_gap = 20ms;
+  FakeDriver d{caps};
+  Writer w{d, no_jitter()};
+  TestClock clock;
+  w.submit({fw::Rgbw16{}, 0ms});
+  (void)w.tick(clock.now);
+  w.submit({kRed, 3600000ms});
+  ClockTime next = w.tick(clock.now);
+  ASSERT_EQ(d.writes.size(), 2u);
+  EXPECT_EQ(d.writes[1].fade, 0ms) << "no device fade is sent for a fade the device cannot run";
+  EXPECT_EQ(d.writes[1].colour.r, 0);
+  clock.now += 1800s;  // half way
+  next = w.tick(clock.now);
+  EXPECT_NEAR(double(d.writes.back().colour.r), 65535.0 / 2, 2.0);
+  clock.now += 1800s;
+  (void)w.tick(clock.now);
+  EXPECT_EQ(d.writes.back().colour, kRed);
+  (void)next;
 }
 
 TEST(CtlWriter, JitterStaysWithinBounds) {
@@ -265,7 +322,8 @@ TEST(CtlWriterThread, SubmitReturnsAtOnceAndTheThreadWrites) {
   FakeDriver d;
   Writer w{d, no_jitter()};
   {
-    WriterThread t{w};
+    const SteadyClock clock;
+    WriterThread t{w, clock};
     t.submit({kGreen, 0ms});
     for (int i = 0; i < 200 && w.stats().written == 0; ++i) std::this_thread::sleep_for(1ms);
   }
@@ -275,9 +333,10 @@ TEST(CtlWriterThread, SubmitReturnsAtOnceAndTheThreadWrites) {
 TEST(CtlLight, SetAndFadeGoThroughTheWriter) {
   auto driver = std::make_unique<FakeDriver>();
   FakeDriver* raw = driver.get();
-  Light light{std::move(driver)};
+  FakeClock clock;
+  Light light{std::move(driver), clock};
   light.set(kBlue);
-  (void)light.tick(TimePoint{});
+  (void)light.tick(clock.now());
   EXPECT_EQ(light.health().state, HealthState::ok);
   ASSERT_EQ(raw->writes.size(), 1u);
   EXPECT_EQ(raw->writes[0].colour, kBlue);

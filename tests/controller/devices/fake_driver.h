@@ -19,7 +19,7 @@ class FakeDriver final : public Driver {
     calls.push_back("open");
     if (fail_opens > 0) {
       --fail_opens;
-      return fail("failed to open fake: device gone (ENODEV)");
+      return fail(ErrorKind::device_gone, "failed to open fake: device gone (ENODEV)");
     }
     open_ = true;
     return ok();
@@ -33,8 +33,10 @@ class FakeDriver final : public Driver {
     calls.push_back("write");
     if (fail_writes > 0) {
       --fail_writes;
-      if (writes_kill_link) open_ = false;
-      return fail("failed to write fake: device gone (ENODEV)");
+      // Like the real drivers, the fake does not know the link is lost: only the error's kind
+      // says so (the driver stays "open" until the Writer closes it).
+      if (writes_kill_link) return fail(write_error_kind, "failed to write fake: " + std::string(to_string(write_error_kind)));
+      return fail(ErrorKind::invalid_input, "failed to write fake: illegal data address (exception response)");
     }
     writes.push_back(frame);
     return ok();
@@ -51,6 +53,7 @@ class FakeDriver final : public Driver {
     fail_writes = failed_writes;
     fail_opens = failed_opens;
     writes_kill_link = true;
+    write_error_kind = ErrorKind::device_gone;
   }
 
   std::vector<std::string> calls;
@@ -58,7 +61,8 @@ class FakeDriver final : public Driver {
   int keepalives = 0;
   int fail_opens = 0;
   int fail_writes = 0;
-  bool writes_kill_link = true;
+  bool writes_kill_link = true;             // false: a refused request (ErrorKind::invalid_input)
+  ErrorKind write_error_kind = ErrorKind::device_gone;  // the kind of a link-killing failure
 
  private:
   std::string name_ = "fake 0001";

@@ -68,11 +68,11 @@ class PymodbusServer {
 };
 
 TEST(CtlModbusErrors, ClassifiesLibmodbusErrnos) {
-  EXPECT_EQ(classify_modbus_errno(EMBXILADD), ModbusFailure::exception);
-  EXPECT_EQ(classify_modbus_errno(ETIMEDOUT), ModbusFailure::timeout);
-  EXPECT_EQ(classify_modbus_errno(ECONNRESET), ModbusFailure::connection);
-  EXPECT_EQ(classify_modbus_errno(EPIPE), ModbusFailure::connection);
-  EXPECT_EQ(classify_modbus_errno(EMBBADDATA), ModbusFailure::malformed);
+  EXPECT_EQ(modbus_error_kind(EMBXILADD), ErrorKind::invalid_input);
+  EXPECT_EQ(modbus_error_kind(ETIMEDOUT), ErrorKind::timeout);
+  EXPECT_EQ(modbus_error_kind(ECONNRESET), ErrorKind::device_gone);
+  EXPECT_EQ(modbus_error_kind(EPIPE), ErrorKind::device_gone);
+  EXPECT_EQ(modbus_error_kind(EMBBADDATA), ErrorKind::io);
   EXPECT_NE(modbus_reason(EMBXILADD).find("exception response"), std::string::npos);
 }
 
@@ -83,10 +83,29 @@ TEST(CtlModbusLink, NotConnectedAndRefusedNameTheDevice) {
   auto r = (*link)->read_holding(0, 1);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "failed to read 1 holding register at 0 from " + name_of(port) + ": not connected");
+  EXPECT_EQ(r.error().kind(), ErrorKind::device_gone);
   const Status c = (*link)->connect();
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.error().message(), "failed to connect to " + name_of(port) + ": Connection refused");
+  EXPECT_EQ(c.error().kind(), ErrorKind::device_gone);
   EXPECT_FALSE((*link)->write_holding(0, std::vector<std::uint16_t>(124, 0)).ok());
+}
+
+// "no-such-host.invalid" said "Connection refused": the look-up failed, not the connection.
+TEST(CtlModbusLink, UnresolvableHostSaysSo) {
+  ModbusEndpoint e;
+  e.host = "no-such-host.invalid";  // RFC 2606: never resolves
+  e.port = 1502;
+  auto link = LibmodbusLink::create(e, "modbus-tcp://no-such-host.invalid:1502/1");
+  ASSERT_TRUE(link.ok());
+  const Status c = (*link)->connect();
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error().message().find("failed to connect to modbus-tcp://no-such-host.invalid:1502/1: cannot resolve "
+                                     "host \"no-such-host.invalid\""),
+            std::string::npos)
+      << c.error().message();
+  EXPECT_EQ(c.error().message().find("refused"), std::string::npos) << c.error().message();
+  EXPECT_FALSE((*link)->connected());
 }
 
 TEST(CtlModbusLink, WritesAndReadsAgainstPymodbus) {
@@ -119,6 +138,7 @@ TEST(CtlModbusLink, ExceptionResponseIsAClearErrorAndKeepsTheLink) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "failed to read 2 holding registers at 150 from " + name_of(port) +
                                      ": Illegal data address (exception response)");
+  EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
   EXPECT_TRUE(link->connected());
   EXPECT_TRUE(link->read_holding(0, 1).ok());
 }
@@ -133,6 +153,7 @@ TEST(CtlModbusLink, SilentServerTimesOutWithoutHanging) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message().find(name_of(silent.port())), std::string::npos);
   EXPECT_NE(s.error().message().find("(timeout)"), std::string::npos) << s.error().message();
+  EXPECT_EQ(s.error().kind(), ErrorKind::timeout);
   EXPECT_LT(took, 2s);
   EXPECT_FALSE(link->connected()) << "a timed-out stream may be out of step: the link must close";
 }
@@ -214,30 +235,31 @@ TEST(CtlModbusLink, WriterReconnectsWithBackoffAndReplaysStateAfterServerRestart
   config.backoff.initial = 50ms;
   config.backoff.ceiling = 400ms;
   Writer writer{*driver, config};
+  const SteadyClock clock;
   const fw::Rgbw16 green{0, fw::kLevelMax, 0, 0};
   writer.submit({green, 0ms});
-  (void)writer.tick(SteadyClock::now());
+  (void)writer.tick(clock.now());
   ASSERT_EQ(writer.health().state, HealthState::ok) << writer.health().last_error;
   EXPECT_EQ(registers_at(port), (Registers{0, 255, 0}));
 
   server.kill();  // the state is lost with it: the restarted server starts at zero
   writer.submit({green, 0ms});
-  (void)writer.tick(SteadyClock::now());
+  (void)writer.tick(clock.now());
   EXPECT_EQ(writer.health().state, HealthState::disconnected);
   EXPECT_NE(writer.health().last_error.find(name_of(port)), std::string::npos) << writer.health().last_error;
 
   // A few reconnect attempts fail while the server is down, with growing delays.
   for (int i = 0; i < 3; ++i) {
-    const TimePoint next = writer.tick(SteadyClock::now());
-    std::this_thread::sleep_until(next);
+    const ClockTime next = writer.tick(clock.now());
+    std::this_thread::sleep_for(next - clock.now());
   }
   EXPECT_EQ(writer.health().state, HealthState::disconnected);
   server.restart();
   EXPECT_EQ(registers_at(port), (Registers{0, 0, 0}));
-  const auto give_up = SteadyClock::now() + 5s;
-  while (writer.health().state != HealthState::ok && SteadyClock::now() < give_up) {
-    const TimePoint next = writer.tick(SteadyClock::now());
-    std::this_thread::sleep_until(std::min(next, SteadyClock::now() + 100ms));
+  const auto give_up = clock.now() + 5s;
+  while (writer.health().state != HealthState::ok && clock.now() < give_up) {
+    const ClockTime next = writer.tick(clock.now());
+    std::this_thread::sleep_for(std::min(next - clock.now(), ClockTime{100ms}));
   }
   ASSERT_EQ(writer.health().state, HealthState::ok) << writer.health().last_error;
   EXPECT_EQ(registers_at(port), (Registers{0, 255, 0})) << "state not replayed after the reconnect";

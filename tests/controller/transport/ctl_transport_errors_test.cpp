@@ -6,7 +6,7 @@
 
 #include "controller/transport/presence_tracker.h"
 #include "controller/transport/transport_errors.h"
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/usb_id.h"
 
 namespace ae::controller {
 namespace {
@@ -14,8 +14,21 @@ namespace {
 TEST(CtlTransportErrors, WriteToAGoneDeviceNamesTheDevice) {
   const Error e = hid_io_error("send feature report to", "blink1 2000ab12", ENODEV, "No such device");
   EXPECT_EQ(e.message(), "failed to send feature report to blink1 2000ab12: device gone (ENODEV)");
-  EXPECT_TRUE(errno_means_gone(ENODEV));
-  EXPECT_FALSE(errno_means_gone(EPIPE));
+  EXPECT_EQ(e.kind(), ErrorKind::device_gone);
+  EXPECT_EQ(errno_kind(ENODEV), ErrorKind::device_gone);
+  EXPECT_EQ(errno_kind(EPIPE), ErrorKind::failed) << "a rejected request leaves the device there";
+}
+
+TEST(CtlTransportErrors, ErrnoKindsDecideReopenOrRetry) {
+  EXPECT_EQ(errno_kind(ENXIO), ErrorKind::device_gone);
+  EXPECT_EQ(errno_kind(ESHUTDOWN), ErrorKind::device_gone);
+  EXPECT_EQ(errno_kind(ETIMEDOUT), ErrorKind::timeout);
+  EXPECT_EQ(errno_kind(EIO), ErrorKind::io);
+  EXPECT_EQ(errno_kind(EACCES), ErrorKind::failed);
+  EXPECT_EQ(errno_kind(0), ErrorKind::failed);
+  EXPECT_EQ(hid_io_error("read input report from", "kuando", ETIMEDOUT, "").kind(), ErrorKind::timeout);
+  // The kind survives the context the driver and the writer add on the way up.
+  EXPECT_EQ(hid_io_error("open", "x", ENODEV, "").context("failed to write x").kind(), ErrorKind::device_gone);
 }
 
 TEST(CtlTransportErrors, PermissionDeniedAndLibraryText) {
@@ -31,7 +44,7 @@ TEST(CtlTransportErrors, UsbIdText) { EXPECT_EQ(to_string(UsbId{0x27B8, 0x01ED})
 TEST(CtlPresenceTracker, ReportsArrivalsAndRemovalsOnItsPeriod) {
   std::vector<std::string> present = {"27b8:01ed/2000ab12"};
   PresenceTracker t{[&]() -> Result<std::vector<std::string>> { return present; }, std::chrono::milliseconds(2000)};
-  const auto t0 = PresenceTracker::Clock::time_point{} + std::chrono::seconds(10);
+  const ClockTime t0 = std::chrono::seconds(10);
   auto c = t.tick(t0);
   ASSERT_TRUE(c.ok());
   ASSERT_EQ(c->size(), 1u);
