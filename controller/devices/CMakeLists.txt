@@ -5,8 +5,16 @@ ae_add_module(devices
     address.cpp
     backoff.cpp
     catalogue.cpp
-    drivers_hid.cpp
-    drivers_other.cpp
+    families/blink1_driver.cpp
+    families/blinkstick_driver.cpp
+    families/delcom_driver.cpp
+    families/edutainer_lamp_driver.cpp
+    families/embrava_driver.cpp
+    families/kuando_driver.cpp
+    families/luxafor_driver.cpp
+    families/modbus_map_driver.cpp
+    families/sim_driver.cpp
+    families/udmx_driver.cpp
     light.cpp
     recording_links.cpp
     registry.cpp
@@ -14,5 +22,5 @@ ae_add_module(devices
     udev_rules.cpp
     writer.cpp
     writer_thread.cpp
-  DEPS ae::transport ae::firmware_iface Threads::Threads)
+  DEPS ae::transport ae::firmware_iface ae::common_clock Threads::Threads)
 target_compile_definitions(ae_devices PRIVATE AE_SOURCE_DEVICES_DIR="${PROJECT_SOURCE_DIR}/configs/devices")

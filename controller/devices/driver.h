@@ -20,7 +20,7 @@ struct Capabilities {
   std::string colour_order = "rgb"; // wire order of the channels ("grb", "rbg" ...), informative
   bool has_white = false;           // a fourth (white) channel; else white is folded into R, G, B
   bool device_fade = false;         // the device runs fades itself (blink(1) 'c', Modbus fade register)
-  Millis max_device_fade{0};        // longest fade the device takes in one command
+  Millis max_device_fade{0};        // longest fade the device takes in one command (longer: refused)
   Millis keepalive{0};              // call Driver::keep_alive() this often (0 = never)
   Millis refresh{0};                // re-send the last frame this often (0 = never)
   Millis min_gap{0};                // at least this long between writes
@@ -36,6 +36,20 @@ struct Frame {
   friend bool operator==(const Frame&, const Frame&) = default;
 };
 
+/// A fade the device runs itself must be one it can run: refuses (ErrorKind::invalid_input,
+/// naming the device and both times) a negative fade and one longer than
+/// `caps.max_device_fade`, instead of clamping it. The Writer streams longer fades on the host.
+[[nodiscard]] inline Status check_device_fade(const std::string& name, const Capabilities& caps, Millis fade) {
+  if (fade.count() < 0)
+    return fail(ErrorKind::invalid_input, "failed to write " + name + ": fade " + std::to_string(fade.count()) +
+                                              " ms is negative");
+  if (caps.device_fade && fade > caps.max_device_fade)
+    return fail(ErrorKind::invalid_input, "failed to write " + name + ": fade " + std::to_string(fade.count()) +
+                                              " ms is longer than the " + std::to_string(caps.max_device_fade.count()) +
+                                              " ms the device can run");
+  return ok();
+}
+
 class Driver {
  public:
   virtual ~Driver() = default;
@@ -45,7 +59,8 @@ class Driver {
   /// (Re)open the link; closes a stale one first.
   [[nodiscard]] virtual Status open() = 0;
   virtual void close() = 0;
-  /// False when never opened, closed, or the link reported the device gone / the connection lost.
+  /// False when never opened or closed. A lost device shows in the kind of the error a call
+  /// returns (ErrorKind::device_gone, timeout, io); the Writer then closes and reopens.
   [[nodiscard]] virtual bool is_open() const = 0;
   /// Show `frame` (the full state: every channel). Fades are passed to the device only when
   /// capabilities().device_fade; the Writer streams host-side fades otherwise.

@@ -14,9 +14,46 @@ std::string hex4(std::uint16_t v) {
   return s;
 }
 
+// A value inside a udev "..." string or a comment line: printable ASCII without the quote and
+// the backslash (udev's escape), so it cannot end the string, add a key or start a new line.
+bool safe_rule_text(std::string_view text) {
+  for (const char c : text)
+    if (c < ' ' || c > '~' || c == '"' || c == '\\') return false;
+  return true;
+}
+
+Status check_entry(const fw::CatalogueEntry& e, const Catalogue& catalogue) {
+  const std::string where = catalogue.source.string() + ":" + std::to_string(e.line);
+  const auto check = [&](const char* what, const std::string& value) -> Status {
+    if (safe_rule_text(value)) return ok();
+    return fail(ErrorKind::invalid_input, "failed to generate udev rules: " + where + ": " + what + " \"" + value +
+                                              "\" holds a quote, a backslash or a control character");
+  };
+  if (Status s = check("name", e.name); !s) return s;
+  if (Status s = check("driver", e.driver); !s) return s;
+  if (e.manufacturer)
+    if (Status s = check("manufacturer", *e.manufacturer); !s) return s;
+  if (e.product)
+    if (Status s = check("product", *e.product); !s) return s;
+  return ok();
+}
+
 }  // namespace
 
-std::string generate_udev_rules(const Catalogue& catalogue, const std::string& group) {
+bool valid_group_name(std::string_view g) {
+  if (g.empty() || g.size() > 32) return false;
+  if (!((g[0] >= 'a' && g[0] <= 'z') || g[0] == '_')) return false;
+  for (const char c : g)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) return false;
+  return true;
+}
+
+Result<std::string> generate_udev_rules(const Catalogue& catalogue, const std::string& group) {
+  if (!valid_group_name(group))
+    return fail(ErrorKind::invalid_input, "failed to generate udev rules: group \"" + group +
+                                              "\" is not a group name (" + kGroupNameForm + ")");
+  for (const auto& e : catalogue.entries)
+    if (Status s = check_entry(e, catalogue); !s) return s.error();
   const std::string access = "GROUP=\"" + group + "\", MODE=\"0660\"";
   std::string out;
   out += "# " + std::string(kUdevRulesFile) + ": access to the Edutainer exhibition lights.\n";

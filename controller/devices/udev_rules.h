@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "controller/devices/catalogue.h"
 
@@ -14,8 +15,17 @@ namespace ae::controller {
 inline constexpr const char* kUdevRulesFile = "70-edutainer-lights.rules";
 inline constexpr const char* kDefaultLightsGroup = "edutainer-lights";
 
+/// A group name as useradd/groupadd accept it portably: a lowercase letter or '_', then up to
+/// 31 lowercase letters, digits, '_' or '-'. The text the help and the errors show.
+inline constexpr const char* kGroupNameForm = "a lowercase letter or _, then up to 31 of a-z, 0-9, _ and -";
+[[nodiscard]] bool valid_group_name(std::string_view group);
+
 /// The whole rules file; deterministic (catalogue order, no dates) so the committed copy can be
-/// checked for staleness. @param[in] group  the owning group of the device nodes
-[[nodiscard]] std::string generate_udev_rules(const Catalogue& catalogue, const std::string& group);
+/// checked for staleness. The file is installed as root and udev runs what it says, so every
+/// value that goes into it is checked first: the group (valid_group_name) and the catalogue's
+/// names and USB strings (printable, without '"', '\\' or line breaks). Anything else is an
+/// ErrorKind::invalid_input error naming the value, and no rules are made.
+/// @param[in] group  the owning group of the device nodes
+[[nodiscard]] Result<std::string> generate_udev_rules(const Catalogue& catalogue, const std::string& group);
 
 }  // namespace ae::controller

@@ -116,6 +116,51 @@ TEST(CtlDrivers, UdmxIsOneControlTransfer) {
   EXPECT_EQ(rig.driver->capabilities().refresh, 800ms);
 }
 
+// A fade the device cannot run was clamped silently (1 h sent as 655 s, 65.5 s, 5 s): refused now.
+TEST(CtlDrivers, FadesLongerThanTheDeviceCanAreRefusedNotClamped) {
+  const struct {
+    const char* address;
+    Millis longest;
+  } cases[] = {
+      {"blink1", 655350ms},
+      {"hid:1209:0001", 65535ms},
+      {"modbus-tcp://127.0.0.1:1502/1?map=edutainer-lamp", 65535ms},
+      {"modbus-tcp://127.0.0.1:1502/1?map=wirenboard-mrgb", 5000ms},
+  };
+  for (const auto& c : cases) {
+    Rig rig{c.address};
+    EXPECT_EQ(rig.driver->capabilities().max_device_fade, c.longest) << c.address;
+    EXPECT_TRUE(rig.driver->write({kOrange, c.longest}).ok()) << c.address;
+    rig.links.clear();
+    const Status s = rig.driver->write({kOrange, 3600000ms});
+    ASSERT_FALSE(s.ok()) << c.address;
+    EXPECT_EQ(s.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(s.error().message().find("fade 3600000 ms is longer than the " + std::to_string(c.longest.count()) +
+                                       " ms the device can run"),
+              std::string::npos)
+        << s.error().message();
+    EXPECT_TRUE(rig.links.calls().empty()) << c.address << ": nothing may be sent";
+    EXPECT_FALSE(rig.driver->write({kOrange, -5ms}).ok()) << c.address;
+  }
+}
+
+TEST(CtlDrivers, Blink1TickleOutsideTheWatchdogRangeIsRefused) {
+  for (const Millis bad : {-5ms, 5ms, 655360ms}) {
+    DriverOptions opt;
+    opt.blink1_tickle = bad;
+    Rig rig{"blink1", opt};
+    const Status s = rig.driver->keep_alive();
+    ASSERT_FALSE(s.ok()) << bad.count();
+    EXPECT_EQ(s.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(s.error().message().find("is not in 10-655350 ms"), std::string::npos) << s.error().message();
+    EXPECT_TRUE(rig.links.calls().empty());
+  }
+  DriverOptions opt;
+  opt.blink1_tickle = 2000ms;
+  Rig rig{"blink1", opt};
+  EXPECT_TRUE(rig.driver->keep_alive().ok());
+}
+
 TEST(CtlDrivers, UnknownMapIsAClearError) {
   RecordingLinks links;
   Catalogue cat;
@@ -165,19 +210,47 @@ TEST(CtlUdevRules, CommittedFileIsUpToDate) {
   ASSERT_TRUE(cat.ok());
   auto committed = read_text_file(std::filesystem::path(AE_REPO_DIR) / "configs" / "udev" / kUdevRulesFile);
   ASSERT_TRUE(committed.ok());
-  EXPECT_EQ(*committed, generate_udev_rules(*cat, kDefaultLightsGroup))
+  auto generated = generate_udev_rules(*cat, kDefaultLightsGroup);
+  ASSERT_TRUE(generated.ok()) << generated.error().message();
+  EXPECT_EQ(*committed, *generated)
       << "regenerate: edutainerctl udev-rules --output configs/udev/70-edutainer-lights.rules";
 }
 
 TEST(CtlUdevRules, CoversUsbAndHidrawWithAGroup) {
   auto cat = load_catalogue(devices_dir());
   ASSERT_TRUE(cat.ok());
-  const std::string rules = generate_udev_rules(*cat, "plugdev");
+  auto generated = generate_udev_rules(*cat, "plugdev");
+  ASSERT_TRUE(generated.ok()) << generated.error().message();
+  const std::string& rules = *generated;
   EXPECT_NE(rules.find(R"(SUBSYSTEM=="usb", ATTR{idVendor}=="27b8", ATTR{idProduct}=="01ed", GROUP="plugdev", MODE="0660")"),
             std::string::npos);
   EXPECT_NE(rules.find(R"(KERNEL=="hidraw*", SUBSYSTEM=="hidraw", ATTRS{idVendor}=="27b8", ATTRS{idProduct}=="01ed", GROUP="plugdev", MODE="0660")"),
             std::string::npos);
   EXPECT_EQ(rules.find("uaccess"), std::string::npos);
+}
+
+// The rules are installed as root: `--group 'x", RUN+="/bin/true'` wrote a RUN rule.
+TEST(CtlUdevRules, RefusesEveryValueThatCouldAddAKey) {
+  auto cat = load_catalogue(devices_dir());
+  ASSERT_TRUE(cat.ok());
+  for (const char* bad : {"x\", RUN+=\"/bin/true", "", "Plugdev", "9lives", "a b", "a\nb", "back\\slash",
+                          "abcdefghijklmnopqrstuvwxyzabcdefg"}) {
+    auto r = generate_udev_rules(*cat, bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(r.error().message().find("is not a group name"), std::string::npos) << r.error().message();
+  }
+  EXPECT_TRUE(generate_udev_rules(*cat, "_lights-2").ok());
+
+  Catalogue hostile = *cat;
+  hostile.entries.at(0).name = "lamp\nRUN+=\"/bin/true\"";
+  auto named = generate_udev_rules(hostile, "plugdev");
+  ASSERT_FALSE(named.ok());
+  EXPECT_NE(named.error().message().find("name"), std::string::npos) << named.error().message();
+  hostile = *cat;
+  for (auto& e : hostile.entries)
+    if (e.transport == fw::UsbTransport::usb_control) e.product = "uDMX\", RUN+=\"/bin/true";
+  EXPECT_FALSE(generate_udev_rules(hostile, "plugdev").ok());
 }
 
 }  // namespace
