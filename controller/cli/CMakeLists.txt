@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# edutainerctl: the bring-up CLI (thin main over commands.cpp).
+# edutainerctl: the bring-up CLI. The subcommands (commands.cpp) are a library so tests call
+# run_*() directly; the executable is only argument parsing over it.
+ae_add_module(ctl_commands SOURCES commands.cpp DEPS ae::devices ae::common)
 ae_add_executable(edutainerctl
-  SOURCES edutainerctl.cpp commands.cpp
-  DEPS ae::devices CLI11::CLI11)
+  SOURCES edutainerctl.cpp
+  DEPS ae::ctl_commands CLI11::CLI11)

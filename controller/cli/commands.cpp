@@ -7,6 +7,7 @@
 #include <ostream>
 #include <vector>
 
+#include "common/exit_codes.h"
 #include "controller/devices/recording_links.h"
 #include "controller/devices/registry.h"
 #include "controller/devices/system_links.h"
@@ -24,6 +25,12 @@ constexpr const char* kFixHint =
     "then sudo udevadm control --reload), add yourself to its group (sudo usermod -aG edutainer-lights $USER, "
     "log in again) and replug the light";
 
+/// Print the error and return its exit code (2 for what the user can fix, 1 for the rest).
+int report(std::ostream& err, const Error& error) {
+  err << "edutainerctl: " << error.message() << "\n";
+  return exit_code_for(error);
+}
+
 Result<fw::Rgbw16> parse_colour(const ColourArgs& a) {
   std::vector<int> v;
   std::string_view s = a.rgb;
@@ -33,18 +40,20 @@ Result<fw::Rgbw16> parse_colour(const ColourArgs& a) {
     int x = -1;
     const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), x);
     if (ec != std::errc{} || end != part.data() + part.size() || x < 0 || x > 255)
-      return fail("failed to parse --rgb \"" + a.rgb + "\": expected R,G,B with each 0-255");
+      return fail(ErrorKind::invalid_input, "failed to parse --rgb \"" + a.rgb + "\": expected R,G,B with each 0-255");
     v.push_back(x);
     if (comma == std::string_view::npos) break;
     s = s.substr(comma + 1);
   }
-  if (v.size() != 3) return fail("failed to parse --rgb \"" + a.rgb + "\": expected three values R,G,B");
+  if (v.size() != 3)
+    return fail(ErrorKind::invalid_input, "failed to parse --rgb \"" + a.rgb + "\": expected three values R,G,B");
   fw::Rgbw16 c = fw::to_rgbw16(fw::Rgb8{std::uint8_t(v[0]), std::uint8_t(v[1]), std::uint8_t(v[2])});
   if (a.white) {
-    if (*a.white < 0 || *a.white > 255) return fail("failed to parse --white: expected 0-255");
+    if (*a.white < 0 || *a.white > 255) return fail(ErrorKind::invalid_input, "failed to parse --white: expected 0-255");
     c.w = fw::level_from_u8(std::uint8_t(*a.white));
   }
-  if (a.fade_ms < 0 || a.fade_ms > 3600000) return fail("failed to parse --fade: expected 0-3600000 ms");
+  if (a.fade_ms < 0 || a.fade_ms > kMaxFadeMs)
+    return fail(ErrorKind::invalid_input, "failed to parse --fade: expected 0-" + std::to_string(kMaxFadeMs) + " ms");
   return c;
 }
 
@@ -82,18 +91,12 @@ std::string rgb_text(fw::Rgbw16 c) {
 
 int run_devices(const Common& common, std::ostream& out, std::ostream& err) {
   auto cat = load_catalogue(common.devices_dir);
-  if (!cat) {
-    err << "edutainerctl: " << cat.error().message() << "\n";
-    return 1;
-  }
+  if (!cat) return report(err, cat.error());
   const auto ids = cat->all_ids();
   int found = 0;
   int denied = 0;
   auto hid = hid_enumerate_devices(ids);
-  if (!hid) {
-    err << "edutainerctl: " << hid.error().message() << "\n";
-    return 1;
-  }
+  if (!hid) return report(err, hid.error());
   for (const auto& d : *hid) {
     const auto* entry = cat->match({d.id.vid, d.id.pid, d.usage_page, d.product, d.manufacturer});
     if (entry == nullptr || entry->transport == fw::UsbTransport::usb_control) continue;
@@ -123,70 +126,67 @@ int run_devices(const Common& common, std::ostream& out, std::ostream& err) {
   if (found == 0) {
     out << "no lights from " << cat->source.string() << " are connected.\n"
         << "If one is plugged in: " << kFixHint << ".\n";
-    return 0;
+    return kExitOk;
   }
   if (denied > 0) {
     err << "edutainerctl: " << denied << " light(s) found but not accessible (permission denied); to fix: " << kFixHint << "\n";
-    return 1;
+    return kExitFailure;
   }
-  return 0;
+  return kExitOk;
 }
 
 int run_set(const Common& common, const std::string& device, const ColourArgs& colour, std::ostream& out,
             std::ostream& err) {
   auto c = parse_colour(colour);
-  if (!c) {
-    err << "edutainerctl: " << c.error().message() << "\n";
-    return 2;
-  }
+  if (!c) return report(err, c.error());
   SystemLinks links;
   auto built = build(common, device, links);
-  if (!built) {
-    err << "edutainerctl: " << built.error().message() << "\n";
-    return 1;
-  }
+  if (!built) return report(err, built.error());
   Driver& d = *built->driver;
-  Status s = d.open();
-  if (s) s = d.write({*c, Millis(colour.fade_ms)});
-  if (!s) {
-    const std::string msg = s.error().message();
-    err << "edutainerctl: " << msg << "\n";
-    if (msg.find("permission denied") != std::string::npos) err << "edutainerctl: to fix: " << kFixHint << "\n";
-    return 1;
+  // Say what is sent, not what was asked: a light without fades of its own shows the colour at
+  // once (the daemon's Writer streams fades; this one-shot command does not), and a light
+  // without a white channel shows white added into R, G and B.
+  const Capabilities& caps = d.capabilities();
+  Frame frame{*c, Millis(colour.fade_ms)};
+  std::string notes;
+  if (frame.fade.count() > 0 && !caps.device_fade) {
+    frame.fade = Millis(0);
+    notes += "  (no fade: the light has no fades of its own; shown at once)";
   }
-  out << d.name() << ": " << rgb_text(*c) << (colour.fade_ms > 0 ? "  fade " + std::to_string(colour.fade_ms) + " ms" : "")
-      << "\n";
+  const fw::Rgbw16 shown = caps.has_white ? *c : fw::fold_white(*c);
+  if (c->w > 0 && !caps.has_white) notes += "  (white added into R, G, B: the light has no white channel)";
+  // Refuse a fade the device cannot run before anything is opened or sent.
+  if (Status fits = check_device_fade(d.name(), caps, frame.fade); !fits) return report(err, fits.error());
+  Status s = d.open();
+  if (s) s = d.write(frame);
+  if (!s) {
+    const int code = report(err, s.error());
+    if (s.error().message().find("permission denied") != std::string::npos) err << "edutainerctl: to fix: " << kFixHint << "\n";
+    return code;
+  }
+  out << d.name() << ": " << rgb_text(shown) << (frame.fade.count() > 0 ? "  fade " + std::to_string(frame.fade.count()) + " ms" : "")
+      << notes << "\n";
   d.close();
-  return 0;
+  return kExitOk;
 }
 
 int run_get(const Common& common, const std::string& device, std::ostream& out, std::ostream& err) {
   SystemLinks links;
   auto built = build(common, device, links);
-  if (!built) {
-    err << "edutainerctl: " << built.error().message() << "\n";
-    return 1;
-  }
+  if (!built) return report(err, built.error());
   Driver& d = *built->driver;
-  if (Status s = d.open(); !s) {
-    err << "edutainerctl: " << s.error().message() << "\n";
-    return 1;
-  }
+  if (Status s = d.open(); !s) return report(err, s.error());
   auto c = d.read();
-  if (!c) {
-    err << "edutainerctl: " << c.error().message() << "\n";
-    return 1;
-  }
+  if (!c) return report(err, c.error());
   out << d.name() << ": " << rgb_text(*c) << "\n";
-  return 0;
+  return kExitOk;
 }
 
 int run_encode(const Common& common, const EncodeArgs& args, std::ostream& out, std::ostream& err) {
   auto c = parse_colour(args.colour);
-  if (!c) {
-    err << "edutainerctl: " << c.error().message() << "\n";
-    return 2;
-  }
+  if (!c) return report(err, c.error());
+  if (args.tickle_ms != 0 && !args.keepalive)
+    return report(err, fail(ErrorKind::invalid_input, "failed to parse --tickle: it is sent only with --keepalive"));
   std::string kind = args.kind;
   // Shorthand for map encodings: no host is contacted, so any endpoint will do.
   if (kind.starts_with("modbus:")) kind = "modbus-tcp://localhost:502/1?map=" + kind.substr(7);
@@ -195,62 +195,45 @@ int run_encode(const Common& common, const EncodeArgs& args, std::ostream& out, 
   options.blink1_tickle = Millis(args.tickle_ms);
   options.modbus_check_signature = false;
   auto built = build(common, kind, links, options);
-  if (!built) {
-    err << "edutainerctl: " << built.error().message() << "\n";
-    return 1;
-  }
+  if (!built) return report(err, built.error());
+  if (args.version && driver_for(*parse_address(kind)) != "blink1")
+    return report(err, fail(ErrorKind::invalid_input, "failed to encode --version: it is a blink1 command"));
   Driver& d = *built->driver;
   Status s = d.open();
   if (s) s = d.write({*c, Millis(args.colour.fade_ms)});
   if (s && args.keepalive) s = d.keep_alive();
-  if (!s) {
-    err << "edutainerctl: " << s.error().message() << "\n";
-    return 1;
-  }
+  if (!s) return report(err, s.error());
   if (args.read) (void)d.read();  // the request is recorded; there is no reply to decode
   for (const auto& call : links.calls()) out << describe(call) << "\n";
-  if (args.version) {
-    if (driver_for(*parse_address(kind)) != "blink1") {
-      err << "edutainerctl: --version is a blink1 command\n";
-      return 2;
-    }
-    out << "feature " << to_hex(fw::blink1::encode(fw::blink1::GetVersion{})) << "\n";
-  }
-  return 0;
+  if (args.version) out << "feature " << to_hex(fw::blink1::encode(fw::blink1::GetVersion{})) << "\n";
+  return kExitOk;
 }
 
 int run_udev_rules(const Common& common, const UdevArgs& args, std::ostream& out, std::ostream& err) {
   auto cat = load_catalogue(common.devices_dir);
-  if (!cat) {
-    err << "edutainerctl: " << cat.error().message() << "\n";
-    return 1;
-  }
-  const std::string rules = generate_udev_rules(*cat, args.group);
+  if (!cat) return report(err, cat.error());
+  auto generated = generate_udev_rules(*cat, args.group);
+  if (!generated) return report(err, generated.error());
+  const std::string& rules = *generated;
   if (args.check) {
     auto text = read_text_file(*args.check);
-    if (!text) {
-      err << "edutainerctl: " << text.error().message() << "\n";
-      return 1;
-    }
+    if (!text) return report(err, text.error());
     if (*text != rules) {
       err << "edutainerctl: " << args.check->string() << " is out of date with " << cat->source.string()
           << "; regenerate it with edutainerctl udev-rules --output " << args.check->string() << "\n";
-      return 1;
+      return kExitCheckFailed;
     }
     out << args.check->string() << " is up to date\n";
-    return 0;
+    return kExitOk;
   }
   if (args.output) {
     std::ofstream file{*args.output, std::ios::binary | std::ios::trunc};
     file << rules;
-    if (!file) {
-      err << "edutainerctl: failed to write " << args.output->string() << "\n";
-      return 1;
-    }
-    return 0;
+    if (!file) return report(err, fail(ErrorKind::io, "failed to write " + args.output->string()));
+    return kExitOk;
   }
   out << rules;
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace ae::controller::cli

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The edutainerctl subcommands as plain functions (options in, text out, exit code back), so
-// main() only parses arguments. Output goes to `out`, errors (naming the device) to `err`.
+// main() only parses arguments and tests call them directly. Output goes to `out`, errors
+// (naming the device) to `err`. Exit codes are common/exit_codes.h's: 0 ok, 1 failure (a
+// device, the disk), 2 usage or input error (a flag, an address, a value a device cannot
+// take), 3 a check failed (udev-rules --check).
 #pragma once
 
 #include <filesystem>
@@ -16,10 +19,13 @@ struct Common {
   std::filesystem::path devices_dir;  // configs/devices
 };
 
+/// The longest --fade accepted at all (1 h); each light may take less (Capabilities::max_device_fade).
+inline constexpr int kMaxFadeMs = 3600000;
+
 struct ColourArgs {
   std::string rgb;           // "R,G,B", 0-255 each
-  std::optional<int> white;  // 0-255, lamps with a white channel
-  int fade_ms = 0;
+  std::optional<int> white;  // 0-255; lights without a white channel show it added into R, G, B
+  int fade_ms = 0;           // 0-kMaxFadeMs; refused when longer than the light's device fade
 };
 
 struct EncodeArgs {
@@ -34,7 +40,7 @@ struct EncodeArgs {
 struct UdevArgs {
   std::string group;
   std::optional<std::filesystem::path> output;  // write here instead of stdout
-  std::optional<std::filesystem::path> check;   // exit 1 if this file differs
+  std::optional<std::filesystem::path> check;   // exit 3 if this file differs
 };
 
 [[nodiscard]] int run_devices(const Common& common, std::ostream& out, std::ostream& err);

@@ -12,10 +12,12 @@ namespace {
 constexpr std::array<std::string_view, 6> kHidFamilies{"blink1", "blinkstick", "luxafor", "kuando", "blynclight",
                                                        "delcom"};
 
-constexpr std::string_view kForms =
-    "expected one of FAMILY[:SERIAL] (blink1, blinkstick, luxafor, kuando, blynclight, delcom), "
-    "hid:VID:PID[:SERIAL], udmx[:SERIAL]/CHANNEL, modbus-tcp://HOST:PORT/UNIT?map=NAME, "
-    "modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME, sim:NAME";
+// Every form but the first (the HID families, listed from kHidFamilies).
+constexpr std::array<std::string_view, 5> kOtherForms{
+    "hid:VID:PID[:SERIAL]", "udmx[:SERIAL]/CHANNEL", "modbus-tcp://HOST:PORT/UNIT?map=NAME",
+    "modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME", "sim:NAME"};
+
+std::string expected_forms() { return "expected one of " + address_forms(); }
 
 template <typename Int>
 std::optional<Int> parse_int(std::string_view s, int base = 10) {
@@ -223,7 +225,7 @@ Result<DeviceAddress> parse_inner(std::string_view text) {
   }
   const auto colon = text.find(':');
   const std::string_view family = text.substr(0, colon);
-  if (!is_hid_family(family)) return fail("unknown device kind \"" + std::string(family) + "\" (" + std::string(kForms) + ")");
+  if (!is_hid_family(family)) return fail("unknown device kind \"" + std::string(family) + "\" (" + expected_forms() + ")");
   a.kind = DeviceAddress::Kind::hid_family;
   a.family = std::string(family);
   if (colon != std::string_view::npos) {
@@ -236,19 +238,30 @@ Result<DeviceAddress> parse_inner(std::string_view text) {
 
 }  // namespace
 
+std::span<const std::string_view> hid_families() { return kHidFamilies; }
+
 bool is_hid_family(std::string_view family) {
   for (const auto f : kHidFamilies)
     if (f == family) return true;
   return false;
 }
 
+std::string address_forms() {
+  std::string out = "FAMILY[:SERIAL] (";
+  for (std::size_t i = 0; i < kHidFamilies.size(); ++i) out += (i ? ", " : "") + std::string(kHidFamilies[i]);
+  out += ")";
+  for (const auto form : kOtherForms) out += ", " + std::string(form);
+  return out;
+}
+
 Result<DeviceAddress> parse_address(std::string_view text) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
   while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\n')) text.remove_suffix(1);
   const std::string what = "failed to parse device address \"" + std::string(text) + "\"";
-  if (text.empty()) return fail(what + ": empty (" + std::string(kForms) + ")");
+  if (text.empty()) return fail(ErrorKind::invalid_input, what + ": empty (" + expected_forms() + ")");
   auto parsed = parse_inner(text);
-  if (!parsed) return parsed.error().context(what);
+  // Every failure here is the user's text: exit 2, whatever the inner step said.
+  if (!parsed) return Error{ErrorKind::invalid_input, parsed.error().message()}.context(what);
   return parsed;
 }
 

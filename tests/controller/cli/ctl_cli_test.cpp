@@ -71,7 +71,7 @@ TEST(CtlCli, EncodeUdmxAndLamp) {
 
 TEST(CtlCli, ErrorsExitNonZeroAndNameTheDevice) {
   const CliRun bad = run("encode blinky --rgb 1,2,3");
-  EXPECT_NE(bad.code, 0);
+  EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("failed to parse device address \"blinky\""), std::string::npos) << bad.out;
   const CliRun rgb = run("encode blink1 --rgb 1,2");
   EXPECT_NE(rgb.code, 0);
@@ -80,6 +80,27 @@ TEST(CtlCli, ErrorsExitNonZeroAndNameTheDevice) {
   EXPECT_EQ(refused.code, 1);
   EXPECT_NE(refused.out.find("failed to connect to modbus-tcp://127.0.0.1:1/1"), std::string::npos) << refused.out;
   EXPECT_EQ(run("set sim:desk --rgb 1,2,3").code, 0);
+}
+
+// CLI11's own codes (104-106) leaked out for argument errors: they are usage errors, exit 2.
+TEST(CtlCli, ArgumentErrorsExitTwo) {
+  EXPECT_EQ(run("set").code, 2);
+  EXPECT_EQ(run("set sim:x --rgb 1,2,3 --fade abc").code, 2);
+  EXPECT_EQ(run("set sim:x --rgb 1,2,3 --bogus").code, 2);
+  EXPECT_EQ(run("no-such-command").code, 2);
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("--help").code, 0);
+}
+
+TEST(CtlCli, HelpListsTheAcceptedValuesOnce) {
+  const CliRun r = run("set --help");
+  // The address forms come from address_forms(), the same list the parse errors show.
+  EXPECT_NE(r.out.find("FAMILY[:SERIAL] (blink1, blinkstick, luxafor, kuando, blynclight, delcom)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("added into R, G and B"), std::string::npos) << r.out;
+  const CliRun bad = run("encode blinky --rgb 1,2,3");
+  EXPECT_NE(bad.out.find("FAMILY[:SERIAL] (blink1, blinkstick, luxafor, kuando, blynclight, delcom)"), std::string::npos)
+      << bad.out;
 }
 
 TEST(CtlCli, HelpOnEachCommand) {
