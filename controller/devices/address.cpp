@@ -9,8 +9,13 @@ namespace ae::controller {
 
 namespace {
 
-constexpr std::array<std::string_view, 6> kHidFamilies{"blink1", "blinkstick", "luxafor", "kuando", "blynclight",
-                                                       "delcom"};
+// The one table of HID families: the name an address uses and the catalogue driver it means.
+constexpr std::array<HidFamily, 6> kHidFamilies{{{"blink1", "blink1"},
+                                                 {"blinkstick", "blinkstick"},
+                                                 {"luxafor", "luxafor"},
+                                                 {"kuando", "kuando"},
+                                                 {"blynclight", "embrava"},
+                                                 {"delcom", "delcom"}}};
 
 // Every form but the first (the HID families, listed from kHidFamilies).
 constexpr std::array<std::string_view, 5> kOtherForms{
@@ -238,17 +243,29 @@ Result<DeviceAddress> parse_inner(std::string_view text) {
 
 }  // namespace
 
-std::span<const std::string_view> hid_families() { return kHidFamilies; }
+std::span<const HidFamily> hid_families() { return kHidFamilies; }
 
 bool is_hid_family(std::string_view family) {
-  for (const auto f : kHidFamilies)
-    if (f == family) return true;
+  for (const auto& f : kHidFamilies)
+    if (f.family == family) return true;
   return false;
+}
+
+std::string_view family_of_driver(std::string_view driver) {
+  for (const auto& f : kHidFamilies)
+    if (f.driver == driver) return f.family;
+  return driver;
+}
+
+std::string_view driver_of_family(std::string_view family) {
+  for (const auto& f : kHidFamilies)
+    if (f.family == family) return f.driver;
+  return family;
 }
 
 std::string address_forms() {
   std::string out = "FAMILY[:SERIAL] (";
-  for (std::size_t i = 0; i < kHidFamilies.size(); ++i) out += (i ? ", " : "") + std::string(kHidFamilies[i]);
+  for (std::size_t i = 0; i < kHidFamilies.size(); ++i) out += (i ? ", " : "") + std::string(kHidFamilies[i].family);
   out += ")";
   for (const auto form : kOtherForms) out += ", " + std::string(form);
   return out;

@@ -33,9 +33,21 @@ struct DeviceAddress {
   std::string text;                    // the address as given, trimmed
 };
 
-/// The HID families an address may name (the catalogue holds their USB ids), in help order.
-[[nodiscard]] std::span<const std::string_view> hid_families();
+/// A HID family as an address names it ("blynclight") and the catalogue driver that serves it
+/// ("embrava"); the catalogue holds their USB ids.
+struct HidFamily {
+  std::string_view family;
+  std::string_view driver;
+};
+
+/// The HID families an address may name, in help order: the one list help, errors and the
+/// driver look-up use.
+[[nodiscard]] std::span<const HidFamily> hid_families();
 [[nodiscard]] bool is_hid_family(std::string_view family);
+/// The address family of a catalogue driver ("embrava" -> "blynclight"; others unchanged).
+[[nodiscard]] std::string_view family_of_driver(std::string_view driver);
+/// The catalogue driver of an address family ("blynclight" -> "embrava"; others unchanged).
+[[nodiscard]] std::string_view driver_of_family(std::string_view family);
 
 /// Every accepted address form, for help texts and errors (the one list both use):
 /// "FAMILY[:SERIAL] (blink1, ...), hid:VID:PID[:SERIAL], udmx[:SERIAL]/CHANNEL, ...".

@@ -64,14 +64,4 @@ Result<Catalogue> load_catalogue(const std::filesystem::path& dir) {
   return Catalogue{std::move(*entries), file};
 }
 
-std::string_view family_of_driver(std::string_view driver) {
-  if (driver == "embrava") return "blynclight";
-  return driver;
-}
-
-std::string_view driver_of_family(std::string_view family) {
-  if (family == "blynclight") return "embrava";
-  return family;
-}
-
 }  // namespace ae::controller

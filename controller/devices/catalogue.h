@@ -38,9 +38,4 @@ struct Catalogue {
 /// Read a whole text file; "failed to read PATH: REASON".
 [[nodiscard]] Result<std::string> read_text_file(const std::filesystem::path& path);
 
-/// The address family a catalogue driver is written as ("embrava" -> "blynclight").
-[[nodiscard]] std::string_view family_of_driver(std::string_view driver);
-/// The catalogue driver of an address family ("blynclight" -> "embrava").
-[[nodiscard]] std::string_view driver_of_family(std::string_view family);
-
 }  // namespace ae::controller

@@ -114,5 +114,21 @@ TEST(CtlAddress, ErrorsNameTheAddressAndTheForms) {
   EXPECT_EQ(must("  kuando:ABC \n").serial, "ABC");
 }
 
+// One table names the families: address parsing, help, errors and the driver look-up agree.
+TEST(CtlAddress, FamiliesAreOneTable) {
+  for (const HidFamily& f : hid_families()) {
+    EXPECT_TRUE(is_hid_family(f.family));
+    EXPECT_EQ(driver_of_family(f.family), f.driver);
+    EXPECT_EQ(family_of_driver(f.driver), f.family);
+    EXPECT_TRUE(parse_address(f.family).ok()) << f.family;
+    EXPECT_NE(address_forms().find(std::string(f.family)), std::string::npos) << f.family;
+  }
+  EXPECT_EQ(driver_of_family("blynclight"), "embrava");
+  auto bad = parse_address("blinky");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().kind(), ErrorKind::invalid_input);
+  EXPECT_NE(bad.error().message().find(address_forms()), std::string::npos) << bad.error().message();
+}
+
 }  // namespace
 }  // namespace ae::controller

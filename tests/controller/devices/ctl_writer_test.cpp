@@ -83,6 +83,7 @@ TEST(CtlWriter, RefreshResendsTheLastStateWithoutTheFade) {
   Capabilities caps;
   caps.refresh = 1000ms;  // DMX: at least once per second
   caps.device_fade = true;
+  caps.max_device_fade = 5s;
   FakeDriver d{caps};
   Writer w{d, no_jitter()};
   TestClock clock;
@@ -291,6 +292,7 @@ TEST(CtlWriter, FadeLongerThanTheDeviceCanIsStreamedOnTheHost) {
   TestClock clock;
   w.submit({fw::Rgbw16{}, 0ms});
   (void)w.tick(clock.now);
+  clock.advance(20ms);
   w.submit({kRed, 3600000ms});
   ClockTime next = w.tick(clock.now);
   ASSERT_EQ(d.writes.size(), 2u);
