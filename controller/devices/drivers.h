@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// One driver per family: a thin composition of that family's pure encoder (firmware_iface)
-// and one link. Each factory takes where to find the device and a LinkProvider; nothing opens
-// until Driver::open().
+// One driver per family, each in controller/devices/families/<family>_driver.cpp: a thin
+// composition of that family's pure encoder (firmware_iface) and one link. Each factory takes
+// where to find the device and a LinkProvider; nothing opens until Driver::open().
 #pragma once
 
 #include <memory>
