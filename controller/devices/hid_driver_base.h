@@ -31,6 +31,14 @@ class HidDriverBase : public Driver {
   [[nodiscard]] Error not_open() const { return fail("failed to write " + spec_.name + ": not open"); }
   /// RGB-only lamps show white as R+G+B.
   static fw::Rgbw16 rgb_only(fw::Rgbw16 c) { return fw::fold_white(c); }
+  /// Get feature report `id` of `size` bytes and decode it with the family's `decode`
+  /// (a Result-returning decoder); either error gains "failed to read NAME".
+  template <typename Decode>
+  [[nodiscard]] auto read_feature(std::uint8_t id, std::size_t size, Decode decode) -> decltype(decode(Bytes{})) {
+    auto reply = link().get_feature(id, size);
+    if (!reply) return reply.error().context("failed to read " + name());
+    return decode(*reply).context("failed to read " + name());
+  }
 
  private:
   LinkProvider& links_;

@@ -54,10 +54,8 @@ class Blink1Driver final : public HidDriverBase {
   Result<fw::Rgbw16> read() override {
     if (!is_open()) return not_open();
     AE_TRY(link().send_feature(fw::blink1::encode(fw::blink1::ReadColour{0})), "failed to read " + name());
-    auto reply = link().get_feature(fw::blink1::kReportId, fw::blink1::kReportSize);
-    if (!reply) return reply.error().context("failed to read " + name());
-    auto decoded = fw::blink1::decode_colour_reply(*reply);
-    if (!decoded) return decoded.error().context("failed to read " + name());
+    auto decoded = read_feature(fw::blink1::kReportId, fw::blink1::kReportSize, fw::blink1::decode_colour_reply);
+    if (!decoded) return decoded.error();
     return fw::to_rgbw16(decoded->colour);
   }
 

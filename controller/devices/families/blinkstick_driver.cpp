@@ -35,10 +35,9 @@ class BlinkStickDriver final : public HidDriverBase {
   }
   Result<fw::Rgbw16> read() override {
     if (!is_open()) return not_open();
-    auto reply = link().get_feature(fw::blinkstick::kReportColour, fw::blinkstick::kColourReportSize);
-    if (!reply) return reply.error().context("failed to read " + name());
-    auto decoded = fw::blinkstick::decode_colour_reply(*reply);
-    if (!decoded) return decoded.error().context("failed to read " + name());
+    auto decoded = read_feature(fw::blinkstick::kReportColour, fw::blinkstick::kColourReportSize,
+                                fw::blinkstick::decode_colour_reply);
+    if (!decoded) return decoded.error();
     return fw::to_rgbw16(*decoded);
   }
 

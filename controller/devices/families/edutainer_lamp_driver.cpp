@@ -36,10 +36,9 @@ class LampHidDriver final : public HidDriverBase {
   }
   Result<fw::Rgbw16> read() override {
     if (!is_open()) return not_open();
-    auto reply = link().get_feature(fw::edutainer_lamp::kReportStatus, fw::edutainer_lamp::kStatusSize);
-    if (!reply) return reply.error().context("failed to read " + name());
-    auto status = fw::edutainer_lamp::decode_status(*reply);
-    if (!status) return status.error().context("failed to read " + name());
+    auto status = read_feature(fw::edutainer_lamp::kReportStatus, fw::edutainer_lamp::kStatusSize,
+                               fw::edutainer_lamp::decode_status);
+    if (!status) return status.error();
     return status->levels;
   }
 };

@@ -57,6 +57,22 @@ TEST(CtlDrivers, Blink1SetAndFadeAreTheEncoderBytes) {
   EXPECT_EQ(rig.driver->name(), "blink1 2000ab12");
 }
 
+TEST(CtlDrivers, Blink1ReadDecodesTheReplyAndNamesTheDeviceOnError) {
+  Rig rig{"blink1:2000ab12"};
+  // reply `01 72 R G B Th Tl n` (devices.md §3.1)
+  rig.links.queue_reply({0x01, 0x72, 0x10, 0x20, 0x30, 0x00, 0x32, 0x01, 0x00});
+  auto c = rig.driver->read();
+  ASSERT_TRUE(c.ok()) << c.error().message();
+  EXPECT_EQ(*c, fw::to_rgbw16(fw::Rgb8{0x10, 0x20, 0x30}));
+  rig.links.queue_reply({0x01, 0x72, 0x00, 0x00});  // truncated
+  auto bad = rig.driver->read();
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message().rfind("failed to read blink1 2000ab12: ", 0), 0u) << bad.error().message();
+  auto none = rig.driver->read();  // no reply at all
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().message().rfind("failed to read blink1 2000ab12: ", 0), 0u) << none.error().message();
+}
+
 TEST(CtlDrivers, KuandoColourAndKeepAliveAreOutputReports) {
   Rig rig{"kuando"};
   ASSERT_TRUE(rig.driver->write({kOrange, 0ms}).ok());
