@@ -10,11 +10,12 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
-#include "controller/transport/libmodbus_link.h"
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/modbus_endpoint.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/core/result.h"
 
 namespace ae::controller {
@@ -32,10 +33,27 @@ struct DeviceAddress {
   std::string text;                    // the address as given, trimmed
 };
 
-/// The HID families an address may name (the catalogue holds their USB ids).
-[[nodiscard]] bool is_hid_family(std::string_view family);
+/// A HID family as an address names it ("blynclight") and the catalogue driver that serves it
+/// ("embrava"); the catalogue holds their USB ids.
+struct HidFamily {
+  std::string_view family;
+  std::string_view driver;
+};
 
-/// Parse an address. Errors say what is wrong and show the expected form, e.g.
+/// The HID families an address may name, in help order: the one list help, errors and the
+/// driver look-up use.
+[[nodiscard]] std::span<const HidFamily> hid_families();
+[[nodiscard]] bool is_hid_family(std::string_view family);
+/// The address family of a catalogue driver ("embrava" -> "blynclight"; others unchanged).
+[[nodiscard]] std::string_view family_of_driver(std::string_view driver);
+/// The catalogue driver of an address family ("blynclight" -> "embrava"; others unchanged).
+[[nodiscard]] std::string_view driver_of_family(std::string_view family);
+
+/// Every accepted address form, for help texts and errors (the one list both use):
+/// "FAMILY[:SERIAL] (blink1, ...), hid:VID:PID[:SERIAL], udmx[:SERIAL]/CHANNEL, ...".
+[[nodiscard]] std::string address_forms();
+
+/// Parse an address. Errors (ErrorKind::invalid_input) say what is wrong and show the expected form, e.g.
 /// "failed to parse device address "udmx:1234": missing /CHANNEL (udmx[:SERIAL]/CHANNEL)".
 [[nodiscard]] Result<DeviceAddress> parse_address(std::string_view text);
 

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "controller/transport/usb_id.h"
+#include "firmware_iface/link/usb_id.h"
 #include "firmware_iface/devices/config/catalogue.h"
 
 namespace ae::controller {
@@ -37,10 +37,5 @@ struct Catalogue {
 
 /// Read a whole text file; "failed to read PATH: REASON".
 [[nodiscard]] Result<std::string> read_text_file(const std::filesystem::path& path);
-
-/// The address family a catalogue driver is written as ("embrava" -> "blynclight").
-[[nodiscard]] std::string_view family_of_driver(std::string_view driver);
-/// The catalogue driver of an address family ("blynclight" -> "embrava").
-[[nodiscard]] std::string_view driver_of_family(std::string_view family);
 
 }  // namespace ae::controller

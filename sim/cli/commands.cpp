@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "common/exit_codes.h"
-#include "sim/devices/clock.h"
+#include "common/clock/clock.h"
 #include "sim/devices/map_library.h"
 #include "sim/server/modbus_sim.h"
 
@@ -147,7 +147,7 @@ int run_modbus(const ModbusArgs& args, const volatile std::sig_atomic_t& stop, s
   options.log_name = log.name();
   options.log_interval = std::chrono::milliseconds{args.log_interval_ms};
   if (args.duration_s > 0)
-    options.duration = std::chrono::duration_cast<SimTime>(std::chrono::duration<double>(args.duration_s));
+    options.duration = std::chrono::duration_cast<ClockTime>(std::chrono::duration<double>(args.duration_s));
   options.status = args.quiet ? nullptr : &err;
 
   const Status served = run_modbus_sim(*device, clock, options, stop);

@@ -15,7 +15,7 @@ ae_add_module(sim_devices
     map_library.cpp
     modbus_device.cpp
     modbus_dimmer_emulator.cpp
-  DEPS ae::firmware_iface)
+  DEPS ae::firmware_iface ae::common_clock)
 # The source tree's maps, the last fallback of resolve_maps_dir().
 set_source_files_properties(map_library.cpp PROPERTIES
   COMPILE_DEFINITIONS "AE_SOURCE_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs/devices\"")

@@ -12,26 +12,21 @@ using controller::Opened;
 using Presence = EmulatorLinks::Presence;
 
 /// ok() while the device this link was opened on is still the one plugged in. Like an OS handle,
-/// the link learns that the device is gone from the first call that fails: alive() turns false
-/// then (the driver closes it and the Writer reopens), not at the moment of the unplug.
+/// the link learns that the device is gone from the first call that fails with device_gone
+/// (the Writer then reopens), not at the moment of the unplug.
 class Handle {
  public:
   Handle(std::shared_ptr<const Presence> presence, std::string name)
       : presence_{std::move(presence)}, generation_{presence_->generation}, name_{std::move(name)} {}
   [[nodiscard]] Status check(const char* what) const {
     if (presence_->present && presence_->generation == generation_) return ok();
-    *failed_ = true;
     return fail(ErrorKind::device_gone, std::string("failed to ") + what + " on " + name_ + ": device gone (unplugged)");
-  }
-  [[nodiscard]] std::function<bool()> alive_fn() const {
-    return [failed = failed_] { return !*failed; };
   }
 
  private:
   std::shared_ptr<const Presence> presence_;
   std::uint64_t generation_;
   std::string name_;
-  std::shared_ptr<bool> failed_ = std::make_shared<bool>(false);
 };
 
 /// `call()` on the emulator, or device_gone when the link's device is gone.
@@ -98,7 +93,7 @@ class EmulatedModbus final : public ModbusLink {
   Handle handle_;
 };
 
-std::string describe_ids(const std::vector<controller::UsbId>& ids, const std::optional<std::string>& serial) {
+std::string describe_ids(const std::vector<UsbId>& ids, const std::optional<std::string>& serial) {
   std::string text;
   for (const auto& id : ids) text += (text.empty() ? "" : ", ") + controller::to_string(id);
   if (text.empty()) text = "no usb ids";
@@ -106,24 +101,22 @@ std::string describe_ids(const std::vector<controller::UsbId>& ids, const std::o
   return text;
 }
 
-std::string describe(const controller::ModbusEndpoint& e) {
-  const std::string where = e.kind == controller::ModbusEndpoint::Kind::tcp
+std::string describe(const ModbusEndpoint& e) {
+  const std::string where = e.kind == ModbusEndpoint::Kind::tcp
                                 ? "tcp " + e.host + ":" + std::to_string(e.port)
                                 : "rtu " + e.device;
   return where + " unit " + std::to_string(e.unit);
 }
 
-bool same_place(const controller::ModbusEndpoint& a, const controller::ModbusEndpoint& b) {
+bool same_place(const ModbusEndpoint& a, const ModbusEndpoint& b) {
   if (a.kind != b.kind || a.unit != b.unit) return false;
-  return a.kind == controller::ModbusEndpoint::Kind::tcp ? (a.host == b.host && a.port == b.port) : a.device == b.device;
+  return a.kind == ModbusEndpoint::Kind::tcp ? (a.host == b.host && a.port == b.port) : a.device == b.device;
 }
 
 /// A new link on `target`, alive while the device stays plugged in.
 template <typename Wrapper, typename Link>
 Opened<Link> open_link(Link& target, const std::shared_ptr<Presence>& presence, const std::string& name) {
-  Handle handle{presence, name};
-  auto alive = handle.alive_fn();
-  return Opened<Link>{std::make_unique<Wrapper>(target, std::move(handle)), std::move(alive)};
+  return std::make_unique<Wrapper>(target, Handle{presence, name});
 }
 
 Error not_plugged(const std::string& name, const std::string& what) {
@@ -132,7 +125,7 @@ Error not_plugged(const std::string& name, const std::string& what) {
 
 }  // namespace
 
-void EmulatorLinks::add_hid(controller::UsbId id, std::optional<std::string> serial, HidLink& link,
+void EmulatorLinks::add_hid(UsbId id, std::optional<std::string> serial, HidLink& link,
                             EmulatedDevice& device) {
   Entry e;
   e.kind = Entry::Kind::hid;
@@ -143,7 +136,7 @@ void EmulatorLinks::add_hid(controller::UsbId id, std::optional<std::string> ser
   entries_.push_back(std::move(e));
 }
 
-void EmulatorLinks::add_usb(controller::UsbId id, std::optional<std::string> serial, UsbLink& link,
+void EmulatorLinks::add_usb(UsbId id, std::optional<std::string> serial, UsbLink& link,
                             EmulatedDevice& device) {
   Entry e;
   e.kind = Entry::Kind::usb;
@@ -154,7 +147,7 @@ void EmulatorLinks::add_usb(controller::UsbId id, std::optional<std::string> ser
   entries_.push_back(std::move(e));
 }
 
-void EmulatorLinks::add_modbus(const controller::ModbusEndpoint& endpoint, ModbusDevice& device) {
+void EmulatorLinks::add_modbus(const ModbusEndpoint& endpoint, ModbusDevice& device) {
   Entry e;
   e.kind = Entry::Kind::modbus;
   e.endpoint = endpoint;
@@ -181,7 +174,7 @@ void EmulatorLinks::replug(EmulatedDevice& device) {
   if (Entry* e = entry_of(device)) e->presence->present = true;
 }
 
-EmulatorLinks::Entry* EmulatorLinks::find_usb(Entry::Kind kind, const std::vector<controller::UsbId>& ids,
+EmulatorLinks::Entry* EmulatorLinks::find_usb(Entry::Kind kind, const std::vector<UsbId>& ids,
                                               const std::optional<std::string>& serial) {
   for (Entry& e : entries_) {
     if (e.kind != kind || !e.presence->present) continue;
@@ -208,7 +201,7 @@ Result<controller::Opened<UsbLink>> EmulatorLinks::open_usb(const controller::Us
   return open_link<EmulatedUsb>(*e->usb, e->presence, name);
 }
 
-Result<controller::Opened<ModbusLink>> EmulatorLinks::open_modbus(const controller::ModbusEndpoint& endpoint,
+Result<controller::Opened<ModbusLink>> EmulatorLinks::open_modbus(const ModbusEndpoint& endpoint,
                                                                   const std::string& name) {
   const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) {
     return e.kind == Entry::Kind::modbus && e.presence->present && same_place(e.endpoint, endpoint);

@@ -21,20 +21,20 @@ namespace ae::sim {
 class EmulatorLinks final : public controller::LinkProvider {
  public:
   /// Plug in a HID emulator with USB id `id` (and `serial`, matched when a target asks for one).
-  void add_hid(controller::UsbId id, std::optional<std::string> serial, HidLink& link, EmulatedDevice& device);
+  void add_hid(UsbId id, std::optional<std::string> serial, HidLink& link, EmulatedDevice& device);
   template <typename Emulator>
-  void add_hid(controller::UsbId id, std::optional<std::string> serial, Emulator& emulator) {
+  void add_hid(UsbId id, std::optional<std::string> serial, Emulator& emulator) {
     add_hid(id, std::move(serial), static_cast<HidLink&>(emulator), static_cast<EmulatedDevice&>(emulator));
   }
   /// Plug in a raw USB emulator (uDMX).
-  void add_usb(controller::UsbId id, std::optional<std::string> serial, UsbLink& link, EmulatedDevice& device);
+  void add_usb(UsbId id, std::optional<std::string> serial, UsbLink& link, EmulatedDevice& device);
   template <typename Emulator>
-  void add_usb(controller::UsbId id, std::optional<std::string> serial, Emulator& emulator) {
+  void add_usb(UsbId id, std::optional<std::string> serial, Emulator& emulator) {
     add_usb(id, std::move(serial), static_cast<UsbLink&>(emulator), static_cast<EmulatedDevice&>(emulator));
   }
   /// An emulated Modbus unit reached at `endpoint`: TCP host + port, or the RTU device, and the
   /// unit id. Nothing listens anywhere: the link calls the emulator directly.
-  void add_modbus(const controller::ModbusEndpoint& endpoint, ModbusDevice& device);
+  void add_modbus(const ModbusEndpoint& endpoint, ModbusDevice& device);
 
   /// Make `device` vanish: the emulator is unplugged (dark), every call on a link opened on it
   /// fails with ErrorKind::device_gone from now on (also after a replug, like a stale OS handle;
@@ -51,7 +51,7 @@ class EmulatorLinks final : public controller::LinkProvider {
                                                              const std::string& name) override;
   [[nodiscard]] Result<controller::Opened<UsbLink>> open_usb(const controller::UsbTarget& target,
                                                              const std::string& name) override;
-  [[nodiscard]] Result<controller::Opened<ModbusLink>> open_modbus(const controller::ModbusEndpoint& endpoint,
+  [[nodiscard]] Result<controller::Opened<ModbusLink>> open_modbus(const ModbusEndpoint& endpoint,
                                                                    const std::string& name) override;
 
   /// Whether a device is plugged in and when it was last unplugged, shared with its links.
@@ -63,16 +63,16 @@ class EmulatorLinks final : public controller::LinkProvider {
  private:
   struct Entry {
     enum class Kind { hid, usb, modbus } kind = Kind::hid;
-    controller::UsbId id{};
+    UsbId id{};
     std::optional<std::string> serial;
-    controller::ModbusEndpoint endpoint{};
+    ModbusEndpoint endpoint{};
     HidLink* hid = nullptr;
     UsbLink* usb = nullptr;
     ModbusLink* modbus = nullptr;
     EmulatedDevice* device = nullptr;
     std::shared_ptr<Presence> presence = std::make_shared<Presence>();
   };
-  [[nodiscard]] Entry* find_usb(Entry::Kind kind, const std::vector<controller::UsbId>& ids,
+  [[nodiscard]] Entry* find_usb(Entry::Kind kind, const std::vector<UsbId>& ids,
                                 const std::optional<std::string>& serial);
   [[nodiscard]] Entry* entry_of(const EmulatedDevice& device);
 

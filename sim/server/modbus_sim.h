@@ -35,8 +35,8 @@ struct ModbusSimOptions {
   std::uint8_t unit = 1;
   std::FILE* log = nullptr;           ///< JSON lines; nullptr = no log
   std::string log_name = "the light log";  ///< what write errors call it ("light.jsonl", "stdout")
-  SimTime log_interval = std::chrono::milliseconds{50};
-  std::optional<SimTime> duration;    ///< stop by itself after this long
+  ClockTime log_interval = std::chrono::milliseconds{50};
+  std::optional<ClockTime> duration;    ///< stop by itself after this long
   std::ostream* status = nullptr;     ///< one "listening" line for people and scripts
   TcpLimits limits{};
 };

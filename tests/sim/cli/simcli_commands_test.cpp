@@ -47,7 +47,7 @@ int run(const cli::ModbusArgs& a, std::string& err) {
 TEST(SimcliSet, SettingsAreWritesTheUnitAccepts) {
   auto map = load_map(maps_dir(), "wirenboard-mrgb");
   ASSERT_TRUE(map.ok()) << map.error().message();
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{*map, clock, {}};
   const std::vector<RegisterSetting> settings{{13, 100}, {1, 200}};  // fade given first: applied last
   ASSERT_TRUE(apply_register_settings(dev, *map, settings).ok());
@@ -60,7 +60,7 @@ TEST(SimcliSet, SettingsAreWritesTheUnitAccepts) {
 TEST(SimcliSet, WhatTheUnitRefusesIsAnError) {
   auto map = load_map(maps_dir(), "wirenboard-mrgb");
   ASSERT_TRUE(map.ok());
-  VirtualClock clock;
+  FakeClock clock;
   for (const RegisterSetting s : {RegisterSetting{13, 9999}, RegisterSetting{999, 5}, RegisterSetting{1, 256}}) {
     ModbusDimmerEmulator dev{*map, clock, {}};
     const std::vector<RegisterSetting> one{s};
@@ -160,7 +160,7 @@ TEST(SimcliLog, AFullDiskIsReportedAndExitsNonZero) {
   std::FILE* full = std::fopen("/dev/full", "w");
   ASSERT_NE(full, nullptr);
   LightLogger log{full, 50ms, "stdout"};
-  const Status st = log.sample(SimTime{0}, LightState{1, 0, 0, 0}, true);
+  const Status st = log.sample(ClockTime{0}, LightState{1, 0, 0, 0}, true);
   std::fclose(full);
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(st.error().kind(), ErrorKind::io);

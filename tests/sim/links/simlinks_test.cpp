@@ -34,7 +34,7 @@ const fw::Rgbw16 kBlue{0, 0, 65535, 0};
 
 /// The catalogue, the provider and a way to build drivers from addresses.
 struct Rig {
-  VirtualClock clock;
+  FakeClock clock;
   EmulatorLinks links;
   controller::Catalogue catalogue;
   Rig() {
@@ -42,10 +42,10 @@ struct Rig {
     EXPECT_TRUE(cat.ok()) << (cat.ok() ? "" : cat.error().message());
     if (cat) catalogue = *cat;
   }
-  controller::UsbId first_id(std::string_view driver) const {
+  UsbId first_id(std::string_view driver) const {
     const auto ids = catalogue.ids_for(driver);
     EXPECT_FALSE(ids.empty()) << driver;
-    return ids.empty() ? controller::UsbId{} : ids.front();
+    return ids.empty() ? UsbId{} : ids.front();
   }
   std::unique_ptr<controller::Driver> driver(const std::string& address) {
     auto a = controller::parse_address(address);
@@ -60,7 +60,7 @@ struct Rig {
 
 /// Tick `light` on a fake steady time (and the emulators' virtual clock alongside) until `done`
 /// holds or `limit` has passed; true when it held.
-bool tick_until(controller::Light& light, VirtualClock& clock, TimePoint& now, const std::function<bool()>& done,
+bool tick_until(controller::Light& light, FakeClock& clock, TimePoint& now, const std::function<bool()>& done,
                 std::chrono::milliseconds limit = 30s) {
   const TimePoint end = now + limit;
   while (now < end) {
@@ -143,7 +143,7 @@ TEST(SimLinks, WirenBoardModbusMap) {
   auto map = load_map(devices_dir(), "wirenboard-mrgb");
   ASSERT_TRUE(map.ok()) << map.error().message();
   ModbusDimmerEmulator dimmer{*map, rig.clock, {}};
-  controller::ModbusEndpoint at;
+  ModbusEndpoint at;
   at.host = "10.0.0.7";
   at.port = 502;
   at.unit = 1;

@@ -16,7 +16,7 @@ namespace ae::sim {
 namespace {
 
 struct Rig {
-  VirtualClock clock;
+  FakeClock clock;
   ModbusDimmerEmulator dev{wirenboard_mrgbw_map(), clock, {}};
 };
 
@@ -88,7 +88,7 @@ TEST(SimsrvSim, LampMapGetsTheLampEmulator) {
   m.name = "lamp";
   m.driver = "modbus_rgb";
   m.signature = fw::modbus::Signature{100, "AELAMP", 2};
-  VirtualClock clock;
+  FakeClock clock;
   auto dev = make_modbus_emulator(m, clock, {});
   EXPECT_NE(dynamic_cast<EdutainerLampModbusEmulator*>(dev.get()), nullptr);
   auto generic = make_modbus_emulator(wirenboard_mrgbw_map(), clock, {});
