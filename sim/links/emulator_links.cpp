@@ -95,7 +95,7 @@ class EmulatedModbus final : public ModbusLink {
 
 std::string describe_ids(const std::vector<UsbId>& ids, const std::optional<std::string>& serial) {
   std::string text;
-  for (const auto& id : ids) text += (text.empty() ? "" : ", ") + controller::to_string(id);
+  for (const auto& id : ids) text += (text.empty() ? "" : ", ") + ae::to_string(id);
   if (text.empty()) text = "no usb ids";
   if (serial) text += ", serial " + *serial;
   return text;

@@ -25,7 +25,6 @@ namespace ae::sim {
 namespace {
 
 using namespace std::chrono_literals;
-using controller::TimePoint;
 
 std::filesystem::path devices_dir() { return std::filesystem::path(AE_TEST_SOURCE_DIR) / "configs" / "devices"; }
 
@@ -60,9 +59,9 @@ struct Rig {
 
 /// Tick `light` on a fake steady time (and the emulators' virtual clock alongside) until `done`
 /// holds or `limit` has passed; true when it held.
-bool tick_until(controller::Light& light, FakeClock& clock, TimePoint& now, const std::function<bool()>& done,
+bool tick_until(controller::Light& light, FakeClock& clock, ClockTime& now, const std::function<bool()>& done,
                 std::chrono::milliseconds limit = 30s) {
-  const TimePoint end = now + limit;
+  const ClockTime end = now + limit;
   while (now < end) {
     (void)light.tick(now);
     if (done()) return true;
@@ -78,7 +77,8 @@ bool shows(const LightState& s, double r, double g, double b) {
 
 /// The whole story for one device: set shows, unplug is device_gone, replug replays.
 void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& address) {
-  // The driver directly: an unplugged device's write is device_gone, and it reports itself closed.
+  // The driver directly: an unplugged device's write is device_gone (the Writer closes and
+  // reopens on that kind), and a reopen finds nothing until the replug.
   {
     auto d = rig.driver(address);
     ASSERT_TRUE(d);
@@ -90,7 +90,6 @@ void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& ad
     const Status st = d->write({kRed, 0ms});
     ASSERT_FALSE(st.ok()) << address;
     EXPECT_EQ(st.error().kind(), ErrorKind::device_gone) << st.error().message();
-    EXPECT_FALSE(d->is_open()) << address;
     const Status reopened = d->open();
     ASSERT_FALSE(reopened.ok());
     EXPECT_EQ(reopened.error().kind(), ErrorKind::not_found) << reopened.error().message();
@@ -100,8 +99,8 @@ void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& ad
   // A Light: the Writer keeps the state through the unplug and replays it on the new link.
   auto d = rig.driver(address);
   ASSERT_TRUE(d);
-  controller::Light light{std::move(d)};
-  TimePoint now{std::chrono::seconds{1000}};
+  controller::Light light{std::move(d), rig.clock};
+  ClockTime now{std::chrono::seconds{1000}};
   light.set(kRed);
   ASSERT_TRUE(tick_until(light, rig.clock, now, [&] { return shows(emulator.light_at(rig.clock.now()), 1, 0, 0); }))
       << address << ": " << light.health().last_error;
