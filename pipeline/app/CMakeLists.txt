@@ -6,6 +6,5 @@ ae_add_module(app
     print2d.cpp
     progress.cpp
     report.cpp
-    run_in_parallel.cpp
     verify_dir.cpp
-  DEPS ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics ae::common_parallel nlohmann_json::nlohmann_json fmt::fmt)

@@ -8,8 +8,8 @@
 #include <functional>
 #include <opencv2/core.hpp>
 
+#include "common/parallel/parallel_for.h"
 #include "pipeline/app/layer_loader.h"
-#include "pipeline/app/run_in_parallel.h"
 #include "pipeline/app/report.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/write_cmyk_pdf.h"
@@ -169,7 +169,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
       return print::write_png_gray(path, masks[i]).context("failed to write " + name);
     });
   }
-  if (Status s = run_in_parallel(tasks, 2); !s) return s.error();
+  if (Status s = parallel::run_tasks(tasks, 2); !s) return s.error();
   Print2dResult result;
   result.out_dir = out_dir;
   result.verdict = verdicts.judged(recipe.verify.model);

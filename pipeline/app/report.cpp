@@ -6,7 +6,7 @@
 #include <fstream>
 #include <functional>
 
-#include "pipeline/app/run_in_parallel.h"
+#include "common/parallel/parallel_for.h"
 #include "optics/light.h"
 
 namespace ae::app {
@@ -59,7 +59,7 @@ Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerS
   Verdicts out;
   // Two sets at a time: a set's reveals use every core, but its mask figures and SSIM run on
   // one, which leaves the other core to the next set.
-  if (Status s = run_in_parallel(verification_jobs(*prepared, thresholds, out), 2); !s) return s.error();
+  if (Status s = parallel::run_tasks(verification_jobs(*prepared, thresholds, out), 2); !s) return s.error();
   return out;
 }
 

@@ -14,4 +14,4 @@ ae_add_module(mesh
     decimate.cpp
     layer_files.cpp
     load_meshes.cpp
-  DEPS openmesh::openmesh ZLIB::ZLIB Threads::Threads fmt::fmt ae::firmware_iface)
+  DEPS openmesh::openmesh ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel)

@@ -11,8 +11,8 @@
 #include <limits>
 #include <numeric>
 
+#include "common/parallel/parallel_for.h"
 #include "pipeline/mesh/check.h"
-#include "pipeline/mesh/parallel_for.h"
 
 namespace ae::mesh {
 namespace {
@@ -251,13 +251,13 @@ Result<std::vector<TriMesh>> decimate_all(const std::vector<TriMesh>& meshes, co
     return meshes[a].triangles.size() > meshes[b].triangles.size();
   });
   std::vector<TriMesh> out(meshes.size());
-  Status st = detail::parallel_for(meshes.size(), threads, [&](std::size_t k) -> Status {
+  Status st = parallel::parallel_for_status(meshes.size(), [&](std::size_t k) -> Status {
     const std::size_t i = order[k];
     auto r = decimate(meshes[i], target);
     if (!r) return r.error();
     out[i] = std::move(r).value();
     return ok();
-  });
+  }, threads);
   if (!st) return st.error();
   return out;
 }

@@ -31,7 +31,7 @@ struct DecimateTarget {
 /// Decimate many meshes in parallel (largest first), each to the same target (a ratio is per mesh).
 /// @param[in] meshes   inputs
 /// @param[in] target   as for decimate
-/// @param[in] threads  worker threads, 0 = hardware concurrency
+/// @param[in] threads  most worker threads, 0 = parallel::worker_limit()
 /// @return results in input order, or the error of a failing mesh (the largest one that failed)
 [[nodiscard]] Result<std::vector<TriMesh>> decimate_all(const std::vector<TriMesh>& meshes,
                                                         const DecimateTarget& target, unsigned threads = 0);

@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "pipeline/mesh/parallel_for.h"
+#include "common/parallel/parallel_for.h"
 #include "pipeline/mesh/read_mesh.h"
 #include "pipeline/mesh/remove_degenerate.h"
 #include "pipeline/mesh/weld.h"
@@ -12,7 +12,7 @@ namespace ae::mesh {
 
 Result<std::vector<TriMesh>> load_meshes(const std::vector<std::filesystem::path>& files, const LoadOptions& options) {
   std::vector<TriMesh> out(files.size());
-  Status st = detail::parallel_for(files.size(), options.threads, [&](std::size_t i) -> Status {
+  Status st = parallel::parallel_for_status(files.size(), [&](std::size_t i) -> Status {
     auto mesh = read_mesh(files[i]);
     if (!mesh) return mesh.error();
     TriMesh m = std::move(mesh).value();
@@ -25,7 +25,7 @@ Result<std::vector<TriMesh>> load_meshes(const std::vector<std::filesystem::path
     }
     out[i] = std::move(m);
     return ok();
-  });
+  }, options.threads);
   if (!st) return st.error();
   return out;
 }

@@ -14,11 +14,11 @@ struct LoadOptions {
   bool weld = true;                  // merge coincident vertices (weld.h)
   float weld_tolerance_mm = 1e-5f;   // merge distance, mm
   bool remove_degenerate = true;     // drop zero-area triangles (remove_degenerate.h)
-  unsigned threads = 0;              // worker threads, 0 = hardware concurrency
+  unsigned threads = 0;              // most worker threads, 0 = parallel::worker_limit()
 };
 
-/// Read each file with read_mesh, then weld and clean it as the options say, on a small
-/// std::thread pool.
+/// Read each file with read_mesh, then weld and clean it as the options say, in parallel
+/// (common/parallel).
 /// @param[in] files    mesh files (any format read_mesh accepts)
 /// @param[in] options  post-processing and thread count
 /// @return meshes in input order, or the error of the first failing file in input order

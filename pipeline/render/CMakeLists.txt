@@ -13,5 +13,5 @@ if(TARGET osmesa::osmesa)
 endif()
 ae_add_module(render
   SOURCES ${_ae_render_sources}
-  DEPS ae::camera ae::optics opencv::opencv
+  DEPS ae::camera ae::optics ae::common_parallel opencv::opencv
   PRIVATE_DEPS ${_ae_render_private_deps})

@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <thread>
+#include <vector>
+
+#include "common/parallel/parallel_for.h"
 
 namespace ae::render::detail {
 namespace {
@@ -230,22 +231,18 @@ LayerImage render_layer_cpu(const LayerGeometry& geometry, const camera::Camera&
   const Shader shader{&options.shading, camera.projection == camera::Projection::perspective, camera.eye,
                       {-f[0], -f[1], -f[2]}};
 
-  std::atomic<int> next{0};
-  auto work = [&] {
-    std::vector<float> band(2 * static_cast<std::size_t>(ws) * static_cast<std::size_t>(band_samples));
-    for (int b = next++; b < bands; b = next++) {
-      const int row0 = b * band_samples, row1 = std::min(hs, row0 + band_samples);
-      std::fill(band.begin(), band.end(), 1.0f);
-      for (std::uint32_t i : binned[static_cast<std::size_t>(b)]) raster(setups[i], shader, ws, row0, row1, band.data());
-      const PixelRect rect{0, row0 / s, options.width, (row1 - row0) / s};
-      resolve_samples(band.data(), ws, s, rect, image.density, image.mask);
-    }
-  };
-  const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 64u);
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  // One band buffer per worker, reused over the bands it draws.
+  const std::size_t band_count = static_cast<std::size_t>(std::max(0, bands));
+  std::vector<std::vector<float>> buffers(parallel::workers_for(band_count, 64));
+  parallel::parallel_for(band_count, [&](std::size_t band_index, unsigned worker) {
+    std::vector<float>& band = buffers[worker];
+    band.assign(2 * static_cast<std::size_t>(ws) * static_cast<std::size_t>(band_samples), 1.0f);
+    const int b = static_cast<int>(band_index);
+    const int row0 = b * band_samples, row1 = std::min(hs, row0 + band_samples);
+    for (std::uint32_t i : binned[band_index]) raster(setups[i], shader, ws, row0, row1, band.data());
+    const PixelRect rect{0, row0 / s, options.width, (row1 - row0) / s};
+    resolve_samples(band.data(), ws, s, rect, image.density, image.mask);
+  }, static_cast<unsigned>(buffers.size()));
   return image;
 }
 

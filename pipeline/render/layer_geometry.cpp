@@ -5,7 +5,8 @@
 #include <array>
 #include <cmath>
 #include <string>
-#include <thread>
+
+#include "common/parallel/parallel_for.h"
 
 namespace ae::render::detail {
 namespace {
@@ -63,14 +64,13 @@ Result<LayerGeometry> build_layer_geometry(const std::vector<const mesh::TriMesh
 }
 
 void parallel_chunks(int count, const std::function<void(int, int)>& fn) {
-  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 16);
+  if (count <= 0) return;
+  const int threads = static_cast<int>(std::min(16u, parallel::worker_limit()));
   const int chunks = std::clamp(count / 64, 1, threads);  // small jobs stay on the calling thread
-  std::vector<std::thread> pool;
-  for (int i = 1; i < chunks; ++i)
-    pool.emplace_back(fn, static_cast<int>(static_cast<long long>(count) * i / chunks),
-                      static_cast<int>(static_cast<long long>(count) * (i + 1) / chunks));
-  fn(0, count / chunks);
-  for (std::thread& t : pool) t.join();
+  parallel::parallel_for(static_cast<std::size_t>(chunks), [&](std::size_t i) {
+    const auto c = static_cast<long long>(i);
+    fn(static_cast<int>(count * c / chunks), static_cast<int>(count * (c + 1) / chunks));
+  });
 }
 
 void resolve_samples(const float* top_left, std::ptrdiff_t row_stride, int s, const PixelRect& rect, cv::Mat& density,

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <algorithm>
 #include <string>
-#include <thread>
 
+#include "common/parallel/parallel_for.h"
 #include "pipeline/render/cpu_renderer.h"
 #include "pipeline/render/layer_geometry.h"
 #ifdef AE_HAVE_OSMESA
@@ -73,14 +73,7 @@ Result<std::vector<LayerImage>> render_layers(const std::vector<std::vector<cons
   if (Status s = check(camera, options); !s) return s.error().context("failed to render layers");
   // Merge and compute normals for the layers in parallel (a few layers, ~100 k triangles each).
   std::vector<Result<detail::LayerGeometry>> built(layers.size(), detail::LayerGeometry{});
-  const std::size_t workers = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, layers.size() + 1);
-  auto build = [&](std::size_t first) {
-    for (std::size_t i = first; i < layers.size(); i += workers) built[i] = detail::build_layer_geometry(layers[i]);
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(build, w);
-  build(0);
-  for (std::thread& t : pool) t.join();
+  parallel::parallel_for(layers.size(), [&](std::size_t i) { built[i] = detail::build_layer_geometry(layers[i]); });
   std::vector<detail::LayerGeometry> geometry;
   geometry.reserve(layers.size());
   for (std::size_t i = 0; i < layers.size(); ++i) {

@@ -13,4 +13,4 @@ ae_add_module(volume
     patient_frame.cpp
     make_manifold.cpp
     head_example.cpp
-  DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface Threads::Threads)
+  DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel)

@@ -7,9 +7,9 @@
 #include <functional>
 #include <numeric>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "common/parallel/parallel_for.h"
 #include "pipeline/volume/isosurface.h"
 #include "pipeline/volume/smooth_taubin.h"
 
@@ -20,14 +20,8 @@ namespace {
 using Bits = std::vector<std::uint8_t>;
 
 void parallel_slices(int slices, int threads, const std::function<void(int)>& body) {
-  int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  n = std::clamp(n, 1, std::max(1, slices));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < n; ++t)
-    pool.emplace_back([&body, t, n, slices] {
-      for (int k = slices * t / n; k < slices * (t + 1) / n; ++k) body(k);
-    });
-  for (auto& th : pool) th.join();
+  parallel::parallel_for(static_cast<std::size_t>(std::max(0, slices)), [&body](std::size_t k) { body(static_cast<int>(k)); },
+                         static_cast<unsigned>(std::max(0, threads)));
 }
 
 // 6-connected components of `in`; returns labels (0 = background, 1.. = component) and sizes

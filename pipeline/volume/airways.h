@@ -36,7 +36,7 @@ struct AirwayOptions {
   int max_components = 0;              // keep only the largest N components; 0 = all that pass
   int mask_smoothing_passes = 1;       // binomial passes before the isosurface (isosurface.h)
   int taubin_iterations = 10;          // smooth_taubin.h; 0 = off
-  int threads = 0;                     // 0 = hardware concurrency
+  int threads = 0;                     // most worker threads; 0 = parallel::worker_limit()
 };
 
 struct AirwayReport {

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <thread>
 #include <vector>
+
+#include "common/parallel/parallel_for.h"
 
 namespace ae::volume {
 
@@ -251,10 +252,10 @@ Grid pad_field(const std::array<int, 3>& dims, const std::array<double, 3>& spac
   return g;
 }
 
+// Slabs of at least 4 cell layers, one per worker; nested inside another parallel call, one.
 int worker_count(int requested, int layers) {
-  int n = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
-  n = std::max(1, n);
-  return std::min(n, std::max(1, layers / 4));
+  const auto slabs = static_cast<std::size_t>(std::max(1, layers / 4));
+  return static_cast<int>(std::max(1u, parallel::workers_for(slabs, static_cast<unsigned>(std::max(0, requested)))));
 }
 
 // The surface of one slab of cell layers [k0, k1), with local vertex numbering. The vertices of
@@ -427,14 +428,12 @@ mesh::TriMesh extract(const Grid& g, int threads) {
   if (layers < 1) return mesh;
   const int workers = worker_count(threads, layers);
   std::vector<Slab> slabs(static_cast<std::size_t>(workers));
-  std::vector<std::thread> pool;
   (void)case_table();  // build the table before the workers race for it
-  for (int w = 0; w < workers; ++w) {
-    const int k0 = layers * w / workers;
-    const int k1 = layers * (w + 1) / workers;
-    pool.emplace_back([&g, &slabs, w, k0, k1] { SlabWorker(g, slabs[static_cast<std::size_t>(w)]).run(k0, k1); });
-  }
-  for (auto& t : pool) t.join();
+  parallel::parallel_for(slabs.size(), [&](std::size_t w) {
+    const int k0 = layers * static_cast<int>(w) / workers;
+    const int k1 = layers * (static_cast<int>(w) + 1) / workers;
+    SlabWorker(g, slabs[w]).run(k0, k1);
+  }, static_cast<unsigned>(workers));
 
   // Stitch: slab w's first plane is slab w-1's last plane, vertex for vertex.
   std::vector<std::uint32_t> base(slabs.size(), 0);  // global index of slab w's first own vertex
@@ -480,7 +479,6 @@ mesh::TriMesh isosurface(const Volume& volume, float iso, const IsosurfaceOption
 void smooth_binomial(ScalarField& field, int passes, int threads) {
   const auto& d = field.dims;
   if (field.values.size() != field.count() || field.count() == 0) return;
-  const int workers = std::max(1, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<float> tmp(field.values.size());
   const std::array<std::size_t, 3> stride = {1, static_cast<std::size_t>(d[0]),
                                              static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1])};
@@ -503,10 +501,8 @@ void smooth_binomial(ScalarField& field, int passes, int threads) {
               tmp[at] = 0.25f * lo + 0.5f * mid + 0.25f * hi;
             }
       };
-      const int w = std::min(workers, d[2]);
-      std::vector<std::thread> pool;
-      for (int t = 0; t < w; ++t) pool.emplace_back(run, d[2] * t / w, d[2] * (t + 1) / w);
-      for (auto& th : pool) th.join();
+      parallel::parallel_for(static_cast<std::size_t>(d[2]), [&run](std::size_t k) { run(static_cast<int>(k), static_cast<int>(k) + 1); },
+                             static_cast<unsigned>(std::max(0, threads)));
       field.values.swap(tmp);
     }
 }

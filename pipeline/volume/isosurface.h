@@ -21,7 +21,7 @@ enum class Solid {
 
 struct IsosurfaceOptions {
   Solid solid = Solid::above;
-  int threads = 0;  // worker threads over z-slabs; 0 = std::thread::hardware_concurrency()
+  int threads = 0;  // most worker threads over z-slabs; 0 = parallel::worker_limit()
 };
 
 /// Extract the iso-surface of a scalar field.
