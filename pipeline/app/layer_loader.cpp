@@ -8,8 +8,8 @@
 #include "pipeline/mesh/decimate.h"
 #include "pipeline/mesh/layer_files.h"
 #include "pipeline/mesh/load_meshes.h"
-#include "pipeline/volume/head_example.h"
 #include "pipeline/volume/inv3.h"
+#include "pipeline/volume/volume_source.h"
 
 namespace ae::app {
 
@@ -37,20 +37,39 @@ class Inv3Cache {
   std::map<std::string, volume::Inv3Project> projects_;
 };
 
+// The recipe's source as pipeline/volume's: the recipe stays free of the volume module's types.
+volume::VolumeSource volume_source(const recipe::Inv3Source& source) {
+  volume::VolumeSource v;
+  if (source.surface) {
+    v.kind = volume::SourceKind::stored_surface;
+    v.surface = std::size_t(*source.surface);
+  } else if (source.threshold_hu) {
+    v.kind = volume::SourceKind::isosurface;
+    v.threshold_hu = float(*source.threshold_hu);
+  } else {
+    v.kind = volume::SourceKind::airways;
+  }
+  if (source.body_hu) v.pieces.body_hu = float(*source.body_hu);
+  v.pieces.drop_border = source.drop_border;
+  v.pieces.min_volume_mm3 = source.min_volume_mm3;
+  v.pieces.keep_largest = source.keep_largest;
+  return v;
+}
+
+// "Cranium.inv3#surface_0", "Cranium.inv3#226HU", "Cranium.inv3#airways"
+std::string source_name(const recipe::Inv3Source& source) {
+  const std::string file = source.file.filename().string();
+  if (source.surface) return fmt::format("{}#surface_{}", file, *source.surface);
+  if (source.threshold_hu) return fmt::format("{}#{:g}HU", file, *source.threshold_hu);
+  return file + "#" + source.extract.value_or("");
+}
+
+// Full resolution: the renderer is fast enough, and a print deserves every triangle; the
+// recipe's decimate keys reduce them when asked.
 Result<mesh::TriMesh> load_inv3_mesh(const recipe::Inv3Source& source, Inv3Cache& cache) {
   auto project = cache.get(source.file);
   if (!project) return project.error();
-  // Full resolution: the renderer is fast enough, and a print deserves every triangle; the
-  // recipe's decimate keys reduce them when asked.
-  volume::HeadExampleOptions options;
-  options.airway_triangles = 0;
-  if (source.surface) {
-    if (*source.surface < 0) return fail(fmt::format("\"{}\": surface {} does not exist", source.file.string(), *source.surface));
-    return volume::inv3_surface(**project, std::size_t(*source.surface), source.file.string(), options);
-  }
-  auto airways = volume::inv3_airways(**project, options);
-  if (!airways) return airways.error().context(fmt::format("failed to extract the airways from \"{}\"", source.file.string()));
-  return airways;
+  return volume::load_volume_source(**project, volume_source(source), source.file.string());
 }
 
 }  // namespace
@@ -67,9 +86,7 @@ Result<std::vector<LoadedLayer>> load_layers(const recipe::Recipe& recipe, Progr
       auto m = load_inv3_mesh(*layer_recipe.inv3, inv3);
       if (!m) return m.error().context(context);
       layer.meshes.push_back(std::move(m).value());
-      layer.sources.push_back(layer_recipe.inv3->file.filename().string() +
-                              (layer_recipe.inv3->surface ? fmt::format("#surface_{}", *layer_recipe.inv3->surface)
-                                                          : "#" + layer_recipe.inv3->extract.value_or("")));
+      layer.sources.push_back(source_name(*layer_recipe.inv3));
     } else {
       auto files = mesh::expand_layer_files(layer_recipe.files, recipe.base_dir);
       if (!files) return files.error().context(context);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Turns a recipe's layers into meshes: mesh files and globs through pipeline/mesh, InVesalius
-// projects through pipeline/volume (a stored surface, or a structure extracted from the CT).
+// projects through pipeline/volume (a stored surface, an isosurface of the CT at a threshold, or
+// the airways, optionally filtered by connected pieces: volume_source.h).
 // Every mesh is welded, cleaned, checked and, if the recipe asks, decimated.
 #pragma once
 
@@ -19,7 +20,7 @@ struct LoadedLayer {
   const recipe::LayerRecipe* recipe = nullptr;
   std::vector<mesh::TriMesh> meshes;
   std::vector<mesh::MeshReport> reports;   // one per mesh, after cleaning and decimation
-  std::vector<std::string> sources;        // file names (or "Cranium.inv3#airways")
+  std::vector<std::string> sources;        // file names (or "Cranium.inv3#surface_0", "#226HU", "#airways")
   [[nodiscard]] std::size_t triangle_count() const;
 };
 

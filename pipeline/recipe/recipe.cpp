@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -69,15 +70,43 @@ Status read_inv3(const toml::table& table, const std::string& source, const std:
   inv3.file = base_dir / *expanded;
   auto surface = t.integer("surface");
   if (!surface) return surface.error();
-  if (surface->has_value()) inv3.surface = int(**surface);
+  if (surface->has_value()) {
+    if (**surface < 0 || **surface > 1000000) return t.error_at("surface", "must be a stored surface's index (0, 1, ...)");
+    inv3.surface = int(**surface);
+  }
+  // Numbers of the volume source: finite and within [lo, hi], refused here, not at load time.
+  const auto number = [&t](const std::string& key, std::optional<double>& out, double lo, double hi) -> Status {
+    auto value = t.number(key);
+    if (!value) return value.error();
+    if (!value->has_value()) return ok();
+    if (!std::isfinite(**value) || **value < lo || **value > hi)
+      return t.error_at(key, fmt::format("must be a finite number from {:g} to {:g}", lo, hi));
+    out = **value;
+    return ok();
+  };
+  // int16 CT values span -32768 .. 32767 HU.
+  if (Status s = number("threshold_hu", inv3.threshold_hu, -32768.0, 32767.0); !s) return s;
+  if (Status s = number("body_hu", inv3.body_hu, -32768.0, 32767.0); !s) return s;
+  std::optional<double> min_volume;
+  if (Status s = number("min_volume_mm3", min_volume, 0.0, 1e12); !s) return s;
+  inv3.min_volume_mm3 = min_volume.value_or(0.0);
   auto extract = t.string("extract");
   if (!extract) return extract.error();
   if (extract->has_value()) {
     if (**extract != "airways") return t.error_at("extract", "unknown structure \"" + **extract + "\" (known: airways)");
     inv3.extract = **extract;
   }
-  if (inv3.surface.has_value() == inv3.extract.has_value())
-    return t.error_at("inv3", "give exactly one of surface = N or extract = \"airways\"");
+  if (int(inv3.surface.has_value()) + int(inv3.threshold_hu.has_value()) + int(inv3.extract.has_value()) != 1)
+    return t.error_at("inv3", "give exactly one of surface = N, threshold_hu = HU or extract = \"airways\"");
+  auto keep = t.string("keep");
+  if (!keep) return keep.error();
+  if (keep->has_value()) {
+    if (**keep != "largest" && **keep != "all") return t.error_at("keep", "unknown choice \"" + **keep + "\" (known: all, largest)");
+    inv3.keep_largest = **keep == "largest";
+  }
+  auto border = t.boolean("drop_border");
+  if (!border) return border.error();
+  inv3.drop_border = border->value_or(false);
   AE_TRY(t.reject_unknown_keys(), "invalid layer source");
   out = inv3;
   return ok();

@@ -30,13 +30,19 @@
 
 namespace ae::recipe {
 
-/// Where a layer's meshes come from when they are not plain mesh files: an InVesalius project
-/// (a CT volume with surfaces), either one of its stored surfaces or a structure the pipeline
-/// extracts from the volume itself.
+/// Where a layer's mesh comes from when it is not a set of mesh files: an InVesalius project
+/// (a CT volume with surfaces): one of its stored surfaces, an isosurface of the CT at a
+/// threshold, or a structure extracted from the CT; then optionally filtered by connected
+/// pieces (docs/recipes.md, "Layers from a CT volume"; pipeline/volume/volume_source.h).
 struct Inv3Source {
   std::filesystem::path file;
-  std::optional<int> surface;        // index of a stored surface (surface_N.vtp)
-  std::optional<std::string> extract;  // "airways": isosurface of the air inside the head
+  std::optional<int> surface;          // index of a stored surface (surface_N.vtp), >= 0
+  std::optional<double> threshold_hu;  // isosurface of the CT at this HU (finite)
+  std::optional<std::string> extract;  // "airways": the air inside the head (pipeline/volume/airways.h)
+  bool keep_largest = false;           // keep = "largest": only the piece with the largest area
+  bool drop_border = false;            // drop pieces cut by the CT box's border
+  double min_volume_mm3 = 0.0;         // drop pieces enclosing less (finite, >= 0)
+  std::optional<double> body_hu;       // drop pieces lying outside the body (voxels >= body_hu)
 };
 
 struct LayerRecipe {

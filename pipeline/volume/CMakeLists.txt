@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # CT volumes and isosurfaces: the InVesalius .inv3 reader (gzip, tar, plist), crack-free
-# marching cubes, airway extraction, the patient frame and the built-in head example.
+# marching cubes, airway extraction, the patient frame and layers taken from a CT project.
 ae_add_module(volume
   SOURCES
     gunzip.cpp
@@ -12,5 +12,5 @@ ae_add_module(volume
     airways.cpp
     patient_frame.cpp
     make_manifold.cpp
-    head_example.cpp
+    volume_source.cpp
   DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel)

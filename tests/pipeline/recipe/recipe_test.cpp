@@ -187,5 +187,42 @@ TEST(LayerFlag, ParsesNameInkAndFiles) {
   EXPECT_FALSE(parse_layer_flag("bones:cyan:").ok());
 }
 
+// The volume source (docs/recipes.md, "Layers from a CT volume").
+Result<Recipe> with_source(const std::string& source) {
+  return parse("[[layers]]\nname = \"bone\"\nink = \"cyan\"\nsource = { inv3 = \"head.inv3\", " + source + " }\n");
+}
+
+TEST(RecipeVolumeSource, ReadsThresholdAndPieceFilters) {
+  auto r = with_source("threshold_hu = 226, keep = \"largest\", drop_border = true, min_volume_mm3 = 500, body_hu = -400");
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Inv3Source& s = *r->layers[0].inv3;
+  EXPECT_EQ(s.file, std::filesystem::path("/base/head.inv3"));
+  EXPECT_EQ(s.threshold_hu, 226.0);
+  EXPECT_FALSE(s.surface.has_value());
+  EXPECT_TRUE(s.keep_largest);
+  EXPECT_TRUE(s.drop_border);
+  EXPECT_EQ(s.min_volume_mm3, 500.0);
+  EXPECT_EQ(s.body_hu, -400.0);
+  auto plain = with_source("surface = 1");
+  ASSERT_TRUE(plain.ok()) << plain.error().message();
+  EXPECT_FALSE(plain->layers[0].inv3->keep_largest);
+  EXPECT_FALSE(plain->layers[0].inv3->drop_border);
+  EXPECT_EQ(plain->layers[0].inv3->min_volume_mm3, 0.0);
+  EXPECT_FALSE(plain->layers[0].inv3->body_hu.has_value());
+}
+
+TEST(RecipeVolumeSource, HostileValuesAreRefusedWithTheLine) {
+  for (const char* bad : {"threshold_hu = nan", "threshold_hu = inf", "threshold_hu = -inf", "threshold_hu = 1e300",
+                          "surface = 0, body_hu = nan", "surface = 0, min_volume_mm3 = -1", "surface = 0, min_volume_mm3 = inf",
+                          "surface = -1", "surface = 0, keep = \"biggest\"", "surface = 0, drop_border = 1",
+                          "threshold_hu = \"bone\"", "surface = 0, threshold_hu = 226", "surface = 0, extract = \"airways\"",
+                          "body_hu = -400", "extract = \"lungs\""}) {
+    SCOPED_TRACE(bad);
+    auto r = with_source(bad);
+    ASSERT_FALSE(r.ok());
+    EXPECT_THAT(r.error().message(), HasSubstr("r.toml:4:"));
+  }
+}
+
 }  // namespace
 }  // namespace ae::recipe

@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <memory>
 
-#include "pipeline/volume/head_example.h"
 #include "pipeline/volume/inv3.h"
 
 namespace ae::volume::test {
+
+/// Where Debian installs the example project.
+inline constexpr const char* kCraniumInv3 = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
 
 inline const std::filesystem::path& cranium_path() {
   static const std::filesystem::path path = kCraniumInv3;

@@ -6,12 +6,14 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "pipeline/mesh/check.h"
 #include "pipeline/volume/airways.h"
-#include "pipeline/volume/head_example.h"
 #include "pipeline/volume/inv3.h"
 #include "pipeline/volume/isosurface.h"
+#include "pipeline/volume/volume_source.h"
+#include "tests/pipeline/volume/cranium.h"
 
 namespace {
 
@@ -31,7 +33,7 @@ struct Clock {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::filesystem::path file = argc > 1 ? argv[1] : ae::volume::kCraniumInv3;
+  const std::filesystem::path file = argc > 1 ? argv[1] : ae::volume::test::kCraniumInv3;
   Clock clock;
   auto project = ae::volume::read_inv3(file);
   if (!project.ok()) {
@@ -54,13 +56,20 @@ int main(int argc, char** argv) {
   std::printf("  airway voxels %zu = %.1f cm³ in %zu components (%zu found, %zu far ones dropped)\n",
               report.airway_voxels, report.airway_mm3 / 1000.0, report.component_mm3.size(), report.components_found,
               report.components_dropped_far);
-  auto ex = ae::volume::load_head_example(file, {});
-  clock.report("load_head_example (defaults)");
-  if (ex.ok()) {
-    std::printf("  bone    %s\n  skin    %s\n  airways %s\n", ae::mesh::describe(ex->bone_check).c_str(),
-                ae::mesh::describe(ex->skin_check).c_str(), ae::mesh::describe(ex->airways_check).c_str());
-  } else {
-    std::fprintf(stderr, "%s\n", ex.error().message().c_str());
+  // The layers of configs/examples/head.toml (full resolution, as print2d loads them).
+  ae::volume::VolumeSource bone;
+  bone.surface = 0;
+  bone.pieces.body_hu = -400.0f;
+  ae::volume::VolumeSource skin = bone;
+  skin.surface = 1;
+  ae::volume::VolumeSource airways;
+  airways.kind = ae::volume::SourceKind::airways;
+  for (const auto& [name, source] : {std::pair{"bone", bone}, std::pair{"skin", skin}, std::pair{"airways", airways}}) {
+    auto m = ae::volume::load_volume_source(*project, source, file.filename().string());
+    const std::string what = std::string("load_volume_source ") + name;
+    clock.report(what.c_str());
+    if (m.ok()) std::printf("  %s\n", ae::mesh::describe(ae::mesh::check(*m)).c_str());
+    else std::fprintf(stderr, "%s\n", m.error().message().c_str());
   }
   return 0;
 }
