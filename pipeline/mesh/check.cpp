@@ -26,6 +26,18 @@ std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t v) {
 
 }  // namespace
 
+std::vector<std::uint32_t> piece_labels(const TriMesh& mesh) {
+  std::vector<std::uint32_t> parent(mesh.positions.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const Triangle& t : mesh.triangles)
+    for (std::size_t i = 1; i < 3; ++i) {
+      const std::uint32_t ra = find_root(parent, t[0]), rb = find_root(parent, t[i]);
+      if (ra != rb) parent[rb] = ra;
+    }
+  for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = find_root(parent, v);
+  return parent;
+}
+
 MeshReport check(const TriMesh& mesh) {
   MeshReport r;
   r.triangles = mesh.triangles.size();
@@ -37,8 +49,6 @@ MeshReport check(const TriMesh& mesh) {
   };
   std::vector<HalfEdge> edges;
   edges.reserve(mesh.triangles.size() * 3);
-  std::vector<std::uint32_t> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0u);
   std::vector<bool> used(mesh.positions.size(), false);
 
   for (const Triangle& t : mesh.triangles) {
@@ -50,8 +60,6 @@ MeshReport check(const TriMesh& mesh) {
       if (a == b) continue;
       const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
       edges.push_back({(std::uint64_t{lo} << 32) | hi, a < b});
-      const std::uint32_t ra = find_root(parent, a), rb = find_root(parent, b);
-      if (ra != rb) parent[ra] = rb;
     }
     // Area and signed volume (tetrahedra to the origin), in double.
     const Vec3f& p0 = mesh.positions[t[0]];
@@ -81,10 +89,11 @@ MeshReport check(const TriMesh& mesh) {
     i = j;
   }
 
+  const std::vector<std::uint32_t> piece = piece_labels(mesh);
   for (std::uint32_t v = 0; v < used.size(); ++v) {
     if (!used[v]) continue;
     ++r.vertices;
-    if (find_root(parent, v) == v) ++r.components;
+    if (piece[v] == v) ++r.components;
   }
   r.closed = r.triangles > 0 && r.boundary_edges == 0;
   r.manifold = r.nonmanifold_edges == 0;

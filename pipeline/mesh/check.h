@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "pipeline/mesh/tri_mesh.h"
 
@@ -28,6 +30,12 @@ struct MeshReport {
 /// @param[in] mesh  #V positions in mm, #F triangles (CCW seen from outside)
 /// @return the report; edges are counted once per unordered vertex pair
 [[nodiscard]] MeshReport check(const TriMesh& mesh);
+
+/// The connected pieces of a mesh (triangles joined through shared vertices).
+/// @param[in] mesh  #V positions, #F triangles (indices in range)
+/// @return #V labels: two vertices have the same label when a chain of triangles joins them; the
+///         label is the index of one vertex of the piece (a vertex no triangle uses is its own)
+[[nodiscard]] std::vector<std::uint32_t> piece_labels(const TriMesh& mesh);
 
 /// One line for logs, e.g. "1200 vertices, 2396 triangles, closed, manifold, oriented,
 /// 1 component, area 5432.1 mm², volume 12345.6 mm³".

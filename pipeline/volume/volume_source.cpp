@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "pipeline/mesh/check.h"
 #include "pipeline/mesh/read_vtp.h"
 #include "pipeline/mesh/remove_degenerate.h"
 #include "pipeline/mesh/weld.h"
@@ -19,14 +20,6 @@
 namespace ae::volume {
 
 namespace {
-
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 struct Piece {
   std::size_t vertices = 0, near_body = 0;
@@ -76,27 +69,21 @@ mesh::TriMesh finish(mesh::TriMesh m, const std::string& name) {
 
 mesh::TriMesh filter_pieces(const mesh::TriMesh& m, const PieceFilter& filter, const Volume& ct,
                             const std::array<double, 3>& scale, const std::array<double, 3>& offset, PieceReport* report) {
-  std::vector<std::uint32_t> parent(m.positions.size());
-  for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
-  for (const mesh::Triangle& t : m.triangles) {
-    const std::uint32_t a = find_root(parent, t[0]);
-    parent[find_root(parent, t[1])] = a;
-    parent[find_root(parent, t[2])] = a;
-  }
+  const std::vector<std::uint32_t> piece_of = mesh::piece_labels(m);
   std::vector<std::uint8_t> used(m.positions.size(), 0);
   for (const mesh::Triangle& t : m.triangles) used[t[0]] = used[t[1]] = used[t[2]] = 1;
   const Mask body = filter.body_hu ? head_mask(ct, *filter.body_hu) : Mask{};
   std::vector<Piece> pieces(m.positions.size());
   for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
     if (used[v] == 0) continue;
-    Piece& p = pieces[find_root(parent, v)];
+    Piece& p = pieces[piece_of[v]];
     ++p.vertices;
     const std::array<double, 3> g = to_index(m.positions[v], scale, offset);
     if (filter.body_hu && near_mask(body, g)) ++p.near_body;
     if (filter.drop_border && at_border(ct, g)) p.touches_border = true;
   }
   for (const mesh::Triangle& t : m.triangles) {
-    Piece& p = pieces[find_root(parent, t[0])];
+    Piece& p = pieces[piece_of[t[0]]];
     const mesh::Vec3f &a = m.positions[t[0]], &b = m.positions[t[1]], &c = m.positions[t[2]];
     const double ux = double{b[0]} - a[0], uy = double{b[1]} - a[1], uz = double{b[2]} - a[2];
     const double vx = double{c[0]} - a[0], vy = double{c[1]} - a[1], vz = double{c[2]} - a[2];
@@ -123,7 +110,7 @@ mesh::TriMesh filter_pieces(const mesh::TriMesh& m, const PieceFilter& filter, c
   out.source = m.source;
   out.positions = m.positions;
   for (const mesh::Triangle& t : m.triangles)
-    if (pieces[find_root(parent, t[0])].keep) out.triangles.push_back(t);
+    if (pieces[piece_of[t[0]]].keep) out.triangles.push_back(t);
   if (report != nullptr) {
     report->found = found;
     report->dropped = 0;

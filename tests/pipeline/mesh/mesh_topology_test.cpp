@@ -148,5 +148,22 @@ TEST(MeshDegenerate, ThinButValidTriangleIsKept) {
   EXPECT_EQ(removed, 0u);
 }
 
+TEST(MeshCheck, PieceLabelsJoinTrianglesThroughSharedVertices) {
+  TriMesh m;
+  // Two triangles sharing vertex 2, a separate triangle, and an unused vertex 7.
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {9, 9, 9}};
+  m.triangles = {{0, 1, 2}, {2, 3, 1}, {4, 5, 6}};
+  const std::vector<std::uint32_t> label = piece_labels(m);
+  ASSERT_EQ(label.size(), 8u);
+  EXPECT_EQ(label[0], label[1]);
+  EXPECT_EQ(label[0], label[3]);
+  EXPECT_EQ(label[4], label[6]);
+  EXPECT_NE(label[0], label[4]);
+  EXPECT_EQ(label[7], 7u);
+  EXPECT_EQ(label[label[0]], label[0]) << "a label is a vertex of its piece";
+  EXPECT_EQ(check(m).components, 2u);
+  EXPECT_TRUE(piece_labels(TriMesh{}).empty());
+}
+
 }  // namespace
 }  // namespace ae::mesh
