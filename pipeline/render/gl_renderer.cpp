@@ -15,7 +15,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
+
+#include "common/parallel/parallel_for.h"
 
 namespace ae::render::detail {
 namespace {
@@ -179,8 +180,9 @@ Result<Context*> context() {
     if (!make_current(*g_context)) return fail("failed to make the osmesa context current");
     return g_context;
   }
-  // llvmpipe reads these when its screen is created: use every core unless the user chose.
-  const std::string cores = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  // llvmpipe reads these when its screen is created: as many threads as our own pools may use
+  // (parallel::worker_limit(): AE_THREADS or every core) unless the user chose.
+  const std::string cores = std::to_string(parallel::worker_limit());
   setenv("LP_NUM_THREADS", cores.c_str(), 0);
   setenv("GALLIUM_DRIVER", "llvmpipe", 0);
 
