@@ -12,7 +12,7 @@
 
 #include "pipeline/app/layer_loader.h"
 #include "pipeline/app/print_outputs.h"
-#include "pipeline/app/run_in_parallel.h"
+#include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
 #include "pipeline/app/verification.h"
 #include "pipeline/print/output_set.h"
@@ -212,7 +212,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
     tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
   const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
   for (auto& task : outputs->tasks_for(writers, page)) tasks.push_back(std::move(task));
-  if (Status s = run_in_parallel(tasks, 2); !s) return s.error();
+  if (Status s = parallel::run_tasks(tasks, 2); !s) return s.error();
   const std::vector<std::string> files = outputs->names();
   Print2dResult result;
   result.out_dir = out_dir;
