@@ -4,7 +4,6 @@
 ae_add_module(firmware_iface
   SOURCES
     modbus_map.cpp
-    devices/config/toml_subset.cpp
     devices/config/catalogue.cpp
     devices/blink1/blink1_protocol.cpp
     devices/blinkstick/blinkstick_protocol.cpp

@@ -6,13 +6,9 @@
 #include <map>
 #include <set>
 
-#include "firmware_iface/devices/config/toml_subset.h"
 
 namespace ae::fw::modbus {
 namespace {
-
-constexpr std::array<std::pair<char, Channel>, 4> kChannelNames{
-    {{'r', Channel::r}, {'g', Channel::g}, {'b', Channel::b}, {'w', Channel::w}}};
 
 const char* channel_name(Channel c) {
   switch (c) {
@@ -30,165 +26,6 @@ std::uint16_t level_of(const Rgbw16& c, Channel ch) {
     case Channel::b: return c.b;
     default: return c.w;
   }
-}
-
-// ---- parsing helpers ----
-
-Result<std::uint16_t> address(toml::Reader& t, std::string_view key, std::int64_t base) {
-  auto v = t.integer(key, base, 65535 + base);
-  if (!v) return v.error();
-  return static_cast<std::uint16_t>(*v - base);
-}
-
-Result<FadeRegister> parse_fade(toml::Reader t, std::int64_t base) {
-  FadeRegister f;
-  auto a = address(t, "register", base);
-  if (!a) return a.error();
-  f.address = *a;
-  auto unit = t.integer("unit_ms", 1, 60000);
-  if (!unit) return unit.error();
-  f.unit_ms = static_cast<std::uint32_t>(*unit);
-  auto mn = t.optional_integer("min", 0, 65535);
-  if (!mn) return mn.error();
-  auto mx = t.optional_integer("max", 0, 65535);
-  if (!mx) return mx.error();
-  f.min = static_cast<std::uint16_t>(mn->value_or(0));
-  f.max = static_cast<std::uint16_t>(mx->value_or(65535));
-  if (f.min > f.max) return t.error_at(t.line(), "fade min is above fade max");
-  AE_TRY(t.finish(), "in fade");
-  return f;
-}
-
-Result<LatchRegister> parse_latch(toml::Reader t, std::int64_t base) {
-  LatchRegister l;
-  auto a = address(t, "register", base);
-  if (!a) return a.error();
-  l.address = *a;
-  auto v = t.integer("value", 0, 65535);
-  if (!v) return v.error();
-  l.value = static_cast<std::uint16_t>(*v);
-  auto arm = t.optional_integer("arm", 0, 65535);
-  if (!arm) return arm.error();
-  if (arm->has_value()) l.arm = static_cast<std::uint16_t>(**arm);
-  auto in_frame = t.boolean("in_frame", false);
-  if (!in_frame) return in_frame.error();
-  l.in_frame = *in_frame;
-  AE_TRY(t.finish(), "in latch");
-  return l;
-}
-
-Result<Signature> parse_signature(toml::Reader t, std::int64_t base) {
-  Signature s;
-  auto a = address(t, "input_register", base);
-  if (!a) return a.error();
-  s.address = *a;
-  auto text = t.string("text");
-  if (!text) return text.error();
-  s.text = *text;
-  auto cpr = t.optional_integer("chars_per_register", 1, 2);
-  if (!cpr) return cpr.error();
-  s.chars_per_register = static_cast<std::uint8_t>(cpr->value_or(1));
-  AE_TRY(t.finish(), "in signature");
-  return s;
-}
-
-Result<SerialDefaults> parse_serial(toml::Reader t) {
-  SerialDefaults s;
-  auto baud = t.integer("baud", 1200, 1000000);
-  if (!baud) return baud.error();
-  s.baud = static_cast<std::uint32_t>(*baud);
-  auto parity = t.string("parity");
-  if (!parity) return parity.error();
-  if (*parity != "N" && *parity != "E" && *parity != "O")
-    return t.error_at(t.line(), "serial parity \"" + *parity + "\" must be \"N\", \"E\" or \"O\"");
-  s.parity = (*parity)[0];
-  auto stop = t.integer("stop_bits", 1, 2);
-  if (!stop) return stop.error();
-  s.stop_bits = static_cast<std::uint8_t>(*stop);
-  AE_TRY(t.finish(), "in serial");
-  return s;
-}
-
-Result<ModbusMap> parse_root(toml::Reader& t) {
-  ModbusMap m;
-  auto name = t.string("name");
-  if (!name) return name.error();
-  m.name = *name;
-  auto driver = t.string("driver");
-  if (!driver) return driver.error();
-  m.driver = *driver;
-  auto base = t.optional_integer("address_base", 0, 1);
-  if (!base) return base.error();
-  const std::int64_t b = base->value_or(0);
-  auto unit = t.optional_integer("unit", 0, 247);
-  if (!unit) return unit.error();
-  m.unit = static_cast<std::uint8_t>(unit->value_or(1));
-  auto scale = t.integer("scale", 1, 65535);
-  if (!scale) return scale.error();
-  m.scale = static_cast<std::uint32_t>(*scale);
-  auto write = t.optional_string("write");
-  if (!write) return write.error();
-  const std::string w = write->value_or("fc16");
-  if (w == "fc16") {
-    m.write = WriteFunction::fc16;
-  } else if (w == "fc06") {
-    m.write = WriteFunction::fc06;
-  } else {
-    return t.error_at(t.find("write")->line, "write = \"" + w + "\" must be \"fc06\" or \"fc16\"");
-  }
-
-  auto channels = t.table("channels");
-  if (!channels) return channels.error();
-  for (const toml::Entry& e : channels->entries()) {
-    const auto it = std::find_if(kChannelNames.begin(), kChannelNames.end(),
-                                 [&](const auto& p) { return e.key.size() == 1 && e.key[0] == p.first; });
-    if (it == kChannelNames.end())
-      return channels->error_at(e.value.line, "unknown channel \"" + e.key + "\" (use r, g, b, w)");
-    auto a = address(*channels, e.key, b);
-    if (!a) return a.error();
-    m.channels.push_back({it->second, *a});
-  }
-
-  if (auto f = t.optional_table("fade"); !f) {
-    return f.error();
-  } else if (f->has_value()) {
-    auto fade = parse_fade(std::move(**f), b);
-    if (!fade) return fade.error();
-    m.fade = *fade;
-  }
-  if (auto l = t.optional_table("latch"); !l) {
-    return l.error();
-  } else if (l->has_value()) {
-    auto latch = parse_latch(std::move(**l), b);
-    if (!latch) return latch.error();
-    m.latch = *latch;
-  }
-  auto constants = t.tables("constants");
-  if (!constants) return constants.error();
-  for (toml::Reader& c : *constants) {
-    auto a = address(c, "register", b);
-    if (!a) return a.error();
-    auto v = c.integer("value", 0, 65535);
-    if (!v) return v.error();
-    AE_TRY(c.finish(), "in constants");
-    m.constants.push_back({*a, static_cast<std::uint16_t>(*v)});
-  }
-  if (auto s = t.optional_table("signature"); !s) {
-    return s.error();
-  } else if (s->has_value()) {
-    auto sig = parse_signature(std::move(**s), b);
-    if (!sig) return sig.error();
-    m.signature = *sig;
-  }
-  if (auto s = t.optional_table("serial"); !s) {
-    return s.error();
-  } else if (s->has_value()) {
-    auto serial = parse_serial(std::move(**s));
-    if (!serial) return serial.error();
-    m.serial = *serial;
-  }
-  if (auto st = t.finish(); !st) return st.error();
-  return m;
 }
 
 // FC16 frames: runs of consecutive addresses.
@@ -244,17 +81,6 @@ Status validate(const ModbusMap& m) {
       if (ch < 0x20 || ch > 0x7E) return fail(who + ": signature text must be printable ASCII");
   }
   return ok();
-}
-
-Result<ModbusMap> parse_modbus_map(std::string_view toml_text, const std::string& source_name) {
-  const std::string what = "failed to load modbus map " + source_name;
-  auto doc = toml::parse(toml_text, source_name);
-  if (!doc) return doc.error().context(what);
-  toml::Reader root{*doc, source_name, 1};
-  auto map = parse_root(root);
-  if (!map) return map.error().context(what);
-  if (auto st = validate(*map); !st) return st.error().context(what);
-  return map;
 }
 
 std::uint16_t fade_value(const FadeRegister& reg, std::chrono::milliseconds fade) {

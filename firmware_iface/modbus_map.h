@@ -101,13 +101,7 @@ struct RegisterWrite {
   friend bool operator==(const RegisterWrite&, const RegisterWrite&) = default;
 };
 
-/// Parse one map file (the TOML subset of firmware_iface/devices/toml_subset.h). Unknown keys,
-/// duplicate addresses and out-of-range values are errors naming `source_name` and the line.
-/// @param[in] toml_text    file contents
-/// @param[in] source_name  used in messages, e.g. "configs/devices/wirenboard-mrgb.toml"
-[[nodiscard]] Result<ModbusMap> parse_modbus_map(std::string_view toml_text, const std::string& source_name);
-
-/// Consistency checks parse_modbus_map also applies (for maps built in code).
+/// Consistency checks of a map (the file reader, common/config/devices, applies them too).
 [[nodiscard]] Status validate(const ModbusMap& map);
 
 /// The writes that show `colour` with a device fade of `fade`, in the order to send them:

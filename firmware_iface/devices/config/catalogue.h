@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The USB device catalogue as data (configs/devices/catalogue.toml, house rule R5): which driver
 // claims which VID:PID (+ usage page, product/manufacturer string). The controller's probe and
-// the udev-rule generator read it; nothing here opens a device.
+// the udev-rule generator read it (parsed by common/config/devices); nothing here opens a device
+// or reads a file.
 #pragma once
 
 #include <cstdint>
@@ -41,12 +42,6 @@ struct UsbIdentity {
   std::string product;
   std::string manufacturer;
 };
-
-/// Parse `[[device]]` tables: driver, name, vendor_id, product_id, transport ("hid_feature",
-/// "hid_output", "usb_control"), optional usage_page, product, manufacturer, test_id.
-/// Duplicate (VID, PID, usage page, product, manufacturer) keys are errors.
-[[nodiscard]] Result<std::vector<CatalogueEntry>> parse_catalogue(std::string_view toml_text,
-                                                                  const std::string& source_name);
 
 /// The first entry that claims `id`, most specific first (entries with a product/manufacturer
 /// string or usage page beat bare VID:PID entries); nullptr if none.

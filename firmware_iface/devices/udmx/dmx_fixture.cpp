@@ -5,13 +5,9 @@
 #include <array>
 #include <set>
 
-#include "firmware_iface/devices/config/toml_subset.h"
 
 namespace ae::fw::dmx {
 namespace {
-
-constexpr std::array<std::pair<std::string_view, Role>, 5> kRoles{
-    {{"r", Role::r}, {"g", Role::g}, {"b", Role::b}, {"w", Role::w}, {"dimmer", Role::dimmer}}};
 
 std::uint16_t level_of(const Rgbw16& c, std::uint16_t dimmer, Role role) {
   switch (role) {
@@ -102,56 +98,6 @@ Status place(std::span<std::uint8_t> universe, std::uint16_t address, std::span<
                 std::to_string(slots.size()) + " slots do not fit in " + std::to_string(universe.size()));
   std::copy(slots.begin(), slots.end(), universe.begin() + (address - 1));
   return ok();
-}
-
-Result<std::vector<FixtureProfile>> parse_fixture_profiles(std::string_view toml_text, const std::string& source_name) {
-  const std::string what = "failed to load dmx fixtures " + source_name;
-  auto doc = toml::parse(toml_text, source_name);
-  if (!doc) return doc.error().context(what);
-  toml::Reader root{*doc, source_name, 1};
-  auto fixtures = root.tables("fixture");
-  if (!fixtures) return fixtures.error().context(what);
-  if (auto st = root.finish(); !st) return st.error().context(what);
-  if (fixtures->empty()) return fail(what + ": no [[fixture]] tables");
-  std::vector<FixtureProfile> out;
-  for (toml::Reader& t : *fixtures) {
-    FixtureProfile p;
-    auto name = t.string("name");
-    if (!name) return name.error().context(what);
-    p.name = *name;
-    auto footprint = t.integer("footprint", 1, 512);
-    if (!footprint) return footprint.error().context(what);
-    p.footprint = static_cast<std::uint16_t>(*footprint);
-    auto resolution = t.optional_integer("resolution", 8, 16);
-    if (!resolution) return resolution.error().context(what);
-    p.resolution = static_cast<std::uint8_t>(resolution->value_or(8));
-    auto channels = t.table("channels");
-    if (!channels) return channels.error().context(what);
-    for (const toml::Entry& e : channels->entries()) {
-      const auto it = std::find_if(kRoles.begin(), kRoles.end(), [&](const auto& r) { return r.first == e.key; });
-      if (it == kRoles.end())
-        return channels->error_at(e.value.line, "unknown channel role \"" + e.key + "\" (use r, g, b, w, dimmer)").context(what);
-      auto offset = channels->integer(e.key, 0, 511);
-      if (!offset) return offset.error().context(what);
-      p.channels.push_back({it->second, static_cast<std::uint16_t>(*offset)});
-    }
-    auto fixed = t.tables("fixed");
-    if (!fixed) return fixed.error().context(what);
-    for (toml::Reader& f : *fixed) {
-      auto offset = f.integer("offset", 0, 511);
-      if (!offset) return offset.error().context(what);
-      auto value = f.integer("value", 0, 255);
-      if (!value) return value.error().context(what);
-      if (auto st = f.finish(); !st) return st.error().context(what);
-      p.fixed.push_back({static_cast<std::uint16_t>(*offset), static_cast<std::uint8_t>(*value)});
-    }
-    if (auto st = t.finish(); !st) return st.error().context(what);
-    if (auto st = validate(p); !st) return st.error().context(what);
-    if (std::any_of(out.begin(), out.end(), [&](const FixtureProfile& o) { return o.name == p.name; }))
-      return t.error_at(t.line(), "fixture \"" + p.name + "\" is defined twice").context(what);
-    out.push_back(std::move(p));
-  }
-  return out;
 }
 
 }  // namespace ae::fw::dmx

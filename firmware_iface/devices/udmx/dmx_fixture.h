@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // DMX fixture profiles as data: which slots of a fixture carry R, G, B, W and a master dimmer,
 // 8 or 16 bits per channel (16-bit = coarse slot then fine slot). Profiles live in
-// configs/devices/dmx-fixtures.toml; render() turns a colour into the fixture's slots, which the
+// configs/devices/dmx-fixtures.toml (read by common/config/devices); render() turns a colour into the fixture's slots, which the
 // uDMX encoder (udmx_protocol.h) or any other DMX output then sends.
 #pragma once
 
@@ -63,10 +63,5 @@ struct FixtureState {
 
 /// Copy a fixture's slots into a 512-slot universe at DMX address `address` (1-based).
 [[nodiscard]] Status place(std::span<std::uint8_t> universe, std::uint16_t address, std::span<const std::uint8_t> slots);
-
-/// Parse `[[fixture]]` tables: name, footprint, resolution (8/16), channels = { r = 0, ... ,
-/// dimmer = n }, optional fixed = [ { offset = n, value = v } ]. Errors name source:line.
-[[nodiscard]] Result<std::vector<FixtureProfile>> parse_fixture_profiles(std::string_view toml_text,
-                                                                         const std::string& source_name);
 
 }  // namespace ae::fw::dmx

@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # Protocol tests: byte vectors written by hand from docs/reference/devices.md and
 # docs/protocols/edutainer-lamp.md (house rule R3). They link ae_firmware_iface only (R14).
-foreach(family blink1 blinkstick luxafor kuando embrava delcom udmx edutainer_lamp modbus_map config)
+foreach(family blink1 blinkstick luxafor kuando embrava delcom udmx edutainer_lamp modbus_map)
   ae_add_test(fw_${family}_protocol_test
     SOURCES ${family}_protocol_test.cpp
     DEPS ae::firmware_iface
     LABELS firmware_iface
     TIMEOUT 60)
 endforeach()
-# The config-file test reads configs/devices from $AE_SOURCE_DIR, else from this source tree.
-target_compile_definitions(fw_config_protocol_test PRIVATE AE_CONFIGURED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The map and fixture tests also parse inline files through the one config reader (common/config).
+target_link_libraries(fw_modbus_map_protocol_test PRIVATE ae::device_configs)
+target_link_libraries(fw_udmx_protocol_test PRIVATE ae::device_configs)

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/config/devices/device_configs.h"
+
 namespace ae::fw::modbus {
 namespace {
 
@@ -43,7 +45,7 @@ signature = { input_register = 100, text = "AELAMP", chars_per_register = 2 }
 )";
 
 ModbusMap load(const char* text) {
-  auto m = parse_modbus_map(text, "test.toml");
+  auto m = config::parse_modbus_map(text, "test.toml");
   EXPECT_TRUE(m.ok()) << m.error().message();
   return m.ok() ? *m : ModbusMap{};
 }
@@ -141,33 +143,44 @@ TEST(ModbusMap, Signatures) {
 }
 
 TEST(ModbusMap, OneBasedAddressesAreConverted) {
-  auto m = parse_modbus_map(
+  auto m = config::parse_modbus_map(
       "name = \"x\"\ndriver = \"d\"\naddress_base = 1\nscale = 255\nchannels = { r = 1, g = 2, b = 3 }\n", "t.toml");
   ASSERT_TRUE(m.ok()) << m.error().message();
   EXPECT_EQ(m->channels[0].address, 0);
   EXPECT_EQ(m->channels[2].address, 2);
-  auto zero = parse_modbus_map("name = \"x\"\ndriver = \"d\"\naddress_base = 1\nscale = 255\nchannels = { r = 0 }\n",
+  auto zero = config::parse_modbus_map("name = \"x\"\ndriver = \"d\"\naddress_base = 1\nscale = 255\nchannels = { r = 0 }\n",
                                "t.toml");
   ASSERT_FALSE(zero.ok());
-  EXPECT_THAT(zero.error().message(), HasSubstr("t.toml:5: \"channels.r\" = 0 is out of range 1..65536"));
+  EXPECT_THAT(zero.error().message(), HasSubstr("t.toml:5:18: channels.r: 0 is out of range: must be between 1 and 65536"));
 }
 
-TEST(ModbusMap, ErrorsNameFileAndLine) {
+TEST(ModbusMap, ErrorsNameFileLineAndColumn) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\ncolour = 1\n",
-       "bad.toml:5: unknown key \"colour\""},
-      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0, x = 1 }\n", "bad.toml:4: unknown channel \"x\""},
-      {"name = \"x\"\ndriver = \"d\"\nscale = 0\nchannels = { r = 0 }\n", "bad.toml:3: \"scale\" = 0 is out of range"},
+       "bad.toml:5:1: unknown key \"colour\""},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0, x = 1 }\n",
+       "bad.toml:4:25: channels.x: unknown channel \"x\""},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 0\nchannels = { r = 0 }\n",
+       "bad.toml:3:9: scale: 0 is out of range: must be between 1 and 65535"},
       {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0, g = 0 }\n", "register 0 is both channel r and channel g"},
-      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\nwrite = \"fc05\"\n", "bad.toml:5: write = \"fc05\""},
-      {"name = \"x\"\ndriver = \"d\"\nscale = 255\n", "missing table \"channels\""},
-      {"name = \"x\"\ndriver = \"d\"\nscale = 2.5\nchannels = { r = 0 }\n", "bad.toml:3: floats are not supported"},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\nwrite = \"fc05\"\n",
+       "bad.toml:5:9: write: write = \"fc05\""},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 255\n", "channels: missing (a table)"},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 2.5\nchannels = { r = 0 }\n",
+       "bad.toml:3:9: scale: expected a whole number between 1 and 65535"},
       {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\nfade = { register = 0, unit_ms = 1 }\n",
        "register 0 is both channel r and the fade register"},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\nfade = { register = 1, unit_ms = 1, min = 9, max = 2 }\n",
+       "bad.toml:5:"},
+      {"name = \"x\"\ndriver = \"d\"\nscale = inf\nchannels = { r = 0 }\n", "bad.toml:3:9: scale: expected a whole number"},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\nunit = 248\n", "bad.toml:5:8: unit: 248 is out of range"},
+      {"name = \"x\"\ndriver = \"d\"\nscale = 255\nchannels = { r = 0 }\nname = \"y\"\n", "bad.toml:5:"},
+      {"name = \"x\"\n[[[\n", "bad.toml:2:"},
   };
   for (const auto& [text, want] : cases) {
-    auto m = parse_modbus_map(text, "bad.toml");
+    auto m = config::parse_modbus_map(text, "bad.toml");
     ASSERT_FALSE(m.ok()) << text;
+    EXPECT_EQ(m.error().kind(), ErrorKind::invalid_input) << text;
     EXPECT_THAT(m.error().message(), HasSubstr("failed to load modbus map bad.toml"));
     EXPECT_THAT(m.error().message(), HasSubstr(want)) << text;
   }

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/config/devices/device_configs.h"
+
 #include "firmware_iface/devices/udmx/dmx_fixture.h"
 #include "firmware_iface/devices/udmx/udmx_protocol.h"
 #include "tests/support/bytes_matcher.h"
@@ -122,15 +124,15 @@ TEST(DmxFixture, ParsesProfilesAndNamesTheLine) {
       "footprint = 6\n"
       "channels = { dimmer = 0, r = 2, g = 3, b = 4 }\n"
       "fixed = [ { offset = 5, value = 10 } ]\n";
-  auto profiles = dmx::parse_fixture_profiles(text, "mem.toml");
+  auto profiles = config::parse_fixture_profiles(text, "mem.toml");
   ASSERT_TRUE(profiles.ok()) << profiles.error().message();
   ASSERT_EQ(profiles->size(), 1U);
   EXPECT_EQ((*profiles)[0].channels.size(), 4U);
   EXPECT_EQ((*profiles)[0].fixed[0].value, 10);
 
-  auto bad = dmx::parse_fixture_profiles("[[fixture]]\nname = \"a\"\nfootprint = 3\nchannels = { red = 0 }\n", "mem.toml");
+  auto bad = config::parse_fixture_profiles("[[fixture]]\nname = \"a\"\nfootprint = 3\nchannels = { red = 0 }\n", "mem.toml");
   ASSERT_FALSE(bad.ok());
-  EXPECT_THAT(bad.error().message(), HasSubstr("mem.toml:4: unknown channel role \"red\""));
+  EXPECT_THAT(bad.error().message(), HasSubstr("mem.toml:4:20: fixture[1].channels.red: unknown channel role \"red\""));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Device data files (house rule R5): the TOML subset parser, the USB catalogue, and every file in
-// configs/devices/ (read from $AE_SOURCE_DIR) parsing with the loader its content calls for.
+// Device data files (house rule R5) through the one config reader: the USB catalogue, and every
+// file in configs/devices/ (read from $AE_SOURCE_DIR) parsing with the loader its kind calls for.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,13 +9,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/config/devices/device_configs.h"
 #include "firmware_iface/devices/config/catalogue.h"
-#include "firmware_iface/devices/config/toml_subset.h"
 #include "firmware_iface/devices/udmx/dmx_fixture.h"
 #include "firmware_iface/modbus_map.h"
 
-namespace ae::fw {
+namespace ae::config {
 namespace {
+
+using fw::CatalogueEntry;
+using fw::UsbIdentity;
+using fw::UsbTransport;
+using fw::match;
+namespace dmx = fw::dmx;
+namespace modbus = fw::modbus;
 
 using ::testing::HasSubstr;
 
@@ -32,73 +39,6 @@ std::string read(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-TEST(TomlSubset, ParsesTheSubset) {
-  const char* text =
-      "# comment\n"
-      "a = 1_000   # trailing comment\n"
-      "b = -0x10\n"
-      "c = \"x \\\"y\\\"\"\n"
-      "d = [1, 2,\n  3,  # multi-line\n]\n"
-      "e = { k = true, l = \"v\" }\n"
-      "[t]\n"
-      "x = 0xFF00\n"
-      "[[arr]]\n"
-      "n = 1\n"
-      "[[arr]]\n"
-      "n = 2\n";
-  auto doc = toml::parse(text, "s.toml");
-  // -0x10 is refused: hex integers cannot be negative in TOML.
-  ASSERT_FALSE(doc.ok());
-  EXPECT_THAT(doc.error().message(), HasSubstr("s.toml:3: hex integers cannot be negative"));
-
-  std::string fixed = text;
-  fixed.replace(fixed.find("-0x10"), 5, "-16");
-  auto ok_doc = toml::parse(fixed, "s.toml");
-  ASSERT_TRUE(ok_doc.ok()) << ok_doc.error().message();
-  toml::Reader r{*ok_doc, "s.toml", 1};
-  EXPECT_EQ(*r.integer("a", 0, 10000), 1000);
-  EXPECT_EQ(*r.integer("b", -100, 100), -16);
-  EXPECT_EQ(*r.string("c"), "x \"y\"");
-  const toml::Value* d = r.find("d");
-  ASSERT_NE(d, nullptr);
-  EXPECT_EQ(std::get<toml::Array>(d->data).size(), 3U);
-  auto e = r.table("e");
-  ASSERT_TRUE(e.ok());
-  EXPECT_TRUE(*e->boolean("k", false));
-  EXPECT_EQ(*e->string("l"), "v");
-  auto t = r.table("t");
-  ASSERT_TRUE(t.ok());
-  EXPECT_EQ(*t->integer("x", 0, 0xFFFF), 0xFF00);
-  auto arr = r.tables("arr");
-  ASSERT_TRUE(arr.ok());
-  ASSERT_EQ(arr->size(), 2U);
-  EXPECT_EQ(*(*arr)[1].integer("n", 0, 9), 2);
-  EXPECT_TRUE(r.finish().ok());
-}
-
-TEST(TomlSubset, RejectsWithLineNumbers) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"a = 1\na = 2\n", "x.toml:2: duplicate key \"a\""},
-      {"a.b = 1\n", "x.toml:1: dotted keys are not supported"},
-      {"a = 'lit'\n", "x.toml:1: literal strings"},
-      {"a = \"open\n", "x.toml:1: unterminated string"},
-      {"\n\na = [1, 2\n", "x.toml:4: unterminated array"},
-      {"a = { b = 1\n", "x.toml:1: expected ',' or '}' in inline table"},
-      {"a = 1 2\n", "x.toml:1: unexpected '2' after the value"},
-      {"[t]\n[t]\n", "x.toml:2: table [t] is defined twice"},
-      {"a = 99999999999999999999\n", "x.toml:1: integer out of range"},
-      {"a = 1.5\n", "x.toml:1: floats are not supported"},
-      {"a = 01\n", "x.toml:1: leading zeros"},
-      {"= 1\n", "x.toml:1: expected a key"},
-      {"a =\n", "x.toml:1: expected a value"},
-  };
-  for (const auto& [text, want] : cases) {
-    auto doc = toml::parse(text, "x.toml");
-    ASSERT_FALSE(doc.ok()) << text;
-    EXPECT_THAT(doc.error().message(), HasSubstr(want)) << text;
-  }
 }
 
 constexpr const char* kCatalogue = R"toml(
@@ -154,10 +94,18 @@ TEST(Catalogue, RejectsDuplicatesAndBadFields) {
   auto t = parse_catalogue("[[device]]\ndriver = \"x\"\nname = \"y\"\nvendor_id = 1\nproduct_id = 2\ntransport = \"serial\"\n",
                            "cat.toml");
   ASSERT_FALSE(t.ok());
-  EXPECT_THAT(t.error().message(), HasSubstr("transport \"serial\""));
+  EXPECT_THAT(t.error().message(), HasSubstr("cat.toml:6:13: device[1].transport: transport \"serial\""));
+  auto empty = parse_catalogue("# nothing\n", "cat.toml");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_THAT(empty.error().message(), HasSubstr("no [[device]] tables"));
+  auto typo = parse_catalogue("[[device]]\ndriver = \"x\"\nname = \"y\"\nvendor_id = 1\nproduct_id = 2\ntransport = \"hid_output\"\n"
+                              "prodcut = \"z\"\n", "cat.toml");
+  ASSERT_FALSE(typo.ok());
+  EXPECT_THAT(typo.error().message(), HasSubstr("cat.toml:7:1: unknown key \"device[1].prodcut\" (did you mean \"product\"?)"));
+  EXPECT_EQ(typo.error().kind(), ErrorKind::invalid_input);
   auto vid = parse_catalogue("[[device]]\ndriver = \"x\"\nname = \"y\"\nvendor_id = 0x10000\nproduct_id = 2\n", "cat.toml");
   ASSERT_FALSE(vid.ok());
-  EXPECT_THAT(vid.error().message(), HasSubstr("cat.toml:4: \"device[0].vendor_id\" = 65536 is out of range"));
+  EXPECT_THAT(vid.error().message(), HasSubstr("cat.toml:4:13: device[1].vendor_id: 65536 is out of range: must be between 0 and 65535"));
 }
 
 // Every file in configs/devices parses with the loader for its kind: the catalogue, the DMX
@@ -171,19 +119,24 @@ TEST(DeviceConfigFiles, EveryFileParses) {
     ++files;
     const std::string name = entry.path().filename().string();
     SCOPED_TRACE(name);
-    const std::string text = read(entry.path());
+    auto doc = read_file(entry.path());
+    ASSERT_TRUE(doc.ok()) << doc.error().message();
+    const DeviceFileKind kind = kind_of(*doc);
     if (name == "catalogue.toml") {
-      auto cat = parse_catalogue(text, name);
+      EXPECT_EQ(kind, DeviceFileKind::catalogue);
+      auto cat = parse_catalogue(*doc);
       ASSERT_TRUE(cat.ok()) << cat.error().message();
       for (const char* driver : {"blink1", "blinkstick", "luxafor", "kuando", "embrava", "delcom", "udmx", "edutainer_lamp"})
         EXPECT_TRUE(std::any_of(cat->begin(), cat->end(), [&](const CatalogueEntry& e) { return e.driver == driver; }))
             << "no catalogue entry for " << driver;
     } else if (name == "dmx-fixtures.toml") {
-      auto fixtures = dmx::parse_fixture_profiles(text, name);
+      EXPECT_EQ(kind, DeviceFileKind::dmx_fixtures);
+      auto fixtures = parse_fixture_profiles(*doc);
       ASSERT_TRUE(fixtures.ok()) << fixtures.error().message();
       EXPECT_GE(fixtures->size(), 1U);
     } else {
-      auto map = modbus::parse_modbus_map(text, name);
+      EXPECT_EQ(kind, DeviceFileKind::modbus_map);
+      auto map = parse_modbus_map(*doc);
       ASSERT_TRUE(map.ok()) << map.error().message();
     }
   }
@@ -218,5 +171,30 @@ TEST(DeviceConfigFiles, CatalogueMatchesTheReferenceIds) {
   EXPECT_EQ(match(*cat, {0x1209, 0x0001, 0xFF00, "Someone else", ""}), nullptr);
 }
 
+TEST(DeviceConfigFiles, KindComesFromTheParsedTopLevel) {
+  // A comment or a string that mentions "driver =" does not make a file a map (the old sniffer
+  // looked at lines); a [table] with driver inside does not either.
+  auto doc = parse("# driver = \"x\"\nnote = \"scale = 1\"\n[t]\ndriver = \"y\"\n", "k.toml");
+  ASSERT_TRUE(doc.ok()) << doc.error().message();
+  EXPECT_EQ(kind_of(*doc), DeviceFileKind::unknown);
+  auto map = parse("driver = \"modbus_rgb\"\n", "k.toml");
+  ASSERT_TRUE(map.ok());
+  EXPECT_EQ(kind_of(*map), DeviceFileKind::modbus_map);
+}
+
+TEST(DmxFixtures, DuplicatesAndBadProfilesNameTheLine) {
+  auto twice = parse_fixture_profiles(
+      "[[fixture]]\nname = \"a\"\nfootprint = 3\nchannels = { r = 0 }\n"
+      "[[fixture]]\nname = \"a\"\nfootprint = 3\nchannels = { r = 0 }\n", "f.toml");
+  ASSERT_FALSE(twice.ok());
+  EXPECT_THAT(twice.error().message(), HasSubstr("f.toml:6:8: fixture[2].name: fixture \"a\" is defined twice"));
+  auto outside = parse_fixture_profiles("[[fixture]]\nname = \"a\"\nfootprint = 2\nchannels = { r = 5 }\n", "f.toml");
+  ASSERT_FALSE(outside.ok());
+  EXPECT_THAT(outside.error().message(), HasSubstr("f.toml:1:1: fixture[1]: dmx fixture \"a\": slot 5 is outside the footprint"));
+  auto big = parse_fixture_profiles("[[fixture]]\nname = \"a\"\nfootprint = 1e9\nchannels = { r = 0 }\n", "f.toml");
+  ASSERT_FALSE(big.ok());
+  EXPECT_THAT(big.error().message(), HasSubstr("f.toml:3:13: fixture[1].footprint: expected a whole number"));
+}
+
 }  // namespace
-}  // namespace ae::fw
+}  // namespace ae::config
