@@ -14,5 +14,4 @@ ae_add_module(devices
     udev_rules.cpp
     writer.cpp
     writer_thread.cpp
-  DEPS ae::transport ae::firmware_iface Threads::Threads)
-target_compile_definitions(ae_devices PRIVATE AE_SOURCE_DEVICES_DIR="${PROJECT_SOURCE_DIR}/configs/devices")
+  DEPS ae::transport ae::firmware_iface ae::device_configs Threads::Threads)

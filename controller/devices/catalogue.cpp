@@ -3,14 +3,14 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
-#ifndef AE_SOURCE_DEVICES_DIR
-#define AE_SOURCE_DEVICES_DIR ""
-#endif
+#include "common/config/config.h"
+#include "common/config/config_dir.h"
+#include "common/config/devices/device_configs.h"
+
 
 namespace ae::controller {
 
@@ -39,11 +39,10 @@ const fw::CatalogueEntry* Catalogue::first_of(std::string_view driver) const {
 }
 
 std::filesystem::path default_devices_dir() {
-  if (const char* env = std::getenv("EDUTAINER_DEVICES_DIR"); env != nullptr && *env != '\0') return env;
-  const std::filesystem::path source{AE_SOURCE_DEVICES_DIR};
-  std::error_code ec;
-  if (!source.empty() && std::filesystem::exists(source / "catalogue.toml", ec)) return source;
-  return "/etc/edutainer/devices";
+  auto dir = config::find_devices_dir();
+  if (dir) return *dir;
+  // Nothing found: name the system folder, so loading from it says which file is missing.
+  return std::filesystem::path{config::kSystemConfigDir} / "devices";
 }
 
 Result<std::string> read_text_file(const std::filesystem::path& path) {
@@ -57,9 +56,9 @@ Result<std::string> read_text_file(const std::filesystem::path& path) {
 
 Result<Catalogue> load_catalogue(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "catalogue.toml";
-  auto text = read_text_file(file);
-  if (!text) return text.error().context("failed to load the device catalogue");
-  auto entries = fw::parse_catalogue(*text, file.string());
+  auto doc = config::read_file(file);
+  if (!doc) return doc.error().context("failed to load the device catalogue");
+  auto entries = config::parse_catalogue(*doc);
   if (!entries) return entries.error().context("failed to load the device catalogue");
   return Catalogue{std::move(*entries), file};
 }

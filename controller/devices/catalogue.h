@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The device catalogue loaded from configs/devices/catalogue.toml (parsed by firmware_iface's
-// strict parser, so the file has one schema and one set of line-numbered errors), with the
+// The device catalogue loaded from configs/devices/catalogue.toml (parsed by the one config
+// reader, common/config/devices, so the file has one schema and one error form), with the
 // look-ups the drivers, `edutainerctl devices` and the udev generator need.
 #pragma once
 
@@ -28,8 +28,9 @@ struct Catalogue {
   [[nodiscard]] const fw::CatalogueEntry* first_of(std::string_view driver) const;
 };
 
-/// The folder of device configs: $EDUTAINER_DEVICES_DIR, else the build's source tree
-/// (configs/devices), else /etc/edutainer/devices.
+/// The folder of device configs, found as every executable finds it (common/config/config_dir.h:
+/// $EDUTAINER_CONFIG_DIR/devices, else /etc/edutainer/devices, else the source tree's
+/// configs/devices); /etc/edutainer/devices when none exists, so loading names what is missing.
 [[nodiscard]] std::filesystem::path default_devices_dir();
 
 /// Read and parse `dir`/catalogue.toml. Errors name the file (and line, from the parser).

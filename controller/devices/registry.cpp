@@ -3,6 +3,7 @@
 
 #include <array>
 
+#include "common/config/devices/device_configs.h"
 #include "firmware_iface/devices/edutainer_lamp/edutainer_lamp_protocol.h"
 
 namespace ae::controller {
@@ -58,9 +59,9 @@ Result<std::unique_ptr<Driver>> udmx(const DeviceAddress& a, const DriverContext
 Result<std::unique_ptr<Driver>> modbus_map(const DeviceAddress& a, const DriverContext& ctx) {
   const auto path = ctx.devices_dir / (a.map + ".toml");
   const std::string what = "failed to set up " + display_name(a);
-  auto text = read_text_file(path);
-  if (!text) return text.error().context(what + ": unknown map \"" + a.map + "\"");
-  auto map = fw::modbus::parse_modbus_map(*text, path.string());
+  auto doc = config::read_file(path);
+  if (!doc) return doc.error().context(what + ": unknown map \"" + a.map + "\"");
+  auto map = config::parse_modbus_map(*doc);
   if (!map) return map.error().context(what);
   ModbusEndpoint endpoint = a.modbus;
   return make_modbus_map_driver(ctx.links, display_name(a), endpoint, std::move(*map), ctx.options);

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
 
   std::string maps_dir;
   auto* list = app.add_subcommand("list-maps", "list the Modbus register maps edutainer-sim can serve");
-  list->add_option("--maps-dir", maps_dir, "folder of map files (default: $AE_CONFIG_DIR/devices or the source tree's configs/devices)");
+  list->add_option("--maps-dir", maps_dir, "folder of map files (default: $EDUTAINER_CONFIG_DIR/devices, /etc/edutainer/devices, the source tree's configs/devices)");
 
   auto* modbus = app.add_subcommand("modbus", "serve an emulated Modbus RGB(W) controller and log its light as JSON lines");
   std::string tcp, rtu, map_name, log_path = "-", parity = "N", response = "linear";

@@ -17,10 +17,7 @@ set(_ae_sim_devices_sources
 # The libmodbus slave and the edutainer-sim loop only with AE_WITH_MODBUS (modbus::modbus).
 if(TARGET modbus::modbus)
   list(APPEND _ae_sim_devices_sources modbus_slave.cpp modbus_sim.cpp)
-  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface PRIVATE_DEPS modbus::modbus)
+  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface ae::device_configs PRIVATE_DEPS modbus::modbus)
 else()
-  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface)
+  ae_add_module(sim_devices SOURCES ${_ae_sim_devices_sources} DEPS ae::firmware_iface ae::device_configs)
 endif()
-# The source tree's maps, the last fallback of resolve_maps_dir().
-set_source_files_properties(map_library.cpp PROPERTIES
-  COMPILE_DEFINITIONS "AE_SOURCE_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs/devices\"")

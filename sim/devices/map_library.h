@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Where edutainer-sim finds Modbus register maps (configs/devices/NAME.toml) and how it loads
-// them (the firmware_iface parser).
+// them (common/config/devices, the one config reader).
 #pragma once
 
 #include <filesystem>
@@ -13,12 +13,9 @@
 
 namespace ae::sim {
 
-/// The maps folder, first match wins:
-///  1. `explicit_dir` (--maps-dir) when given;
-///  2. $AE_CONFIG_DIR/devices, or $AE_CONFIG_DIR itself when it has no devices/ folder;
-///  3. next to the executable: <exe>/../configs/devices, <exe>/../../configs/devices,
-///     <exe>/../share/edutainer/configs/devices (a build tree's bin/ or an install);
-///  4. the source tree the binary was built from (compiled in).
+/// The maps folder: `explicit_dir` (--maps-dir) when given, else the devices folder every
+/// executable finds the same way (common/config/config_dir.h: $EDUTAINER_CONFIG_DIR/devices,
+/// /etc/edutainer/devices, the source tree's configs/devices).
 /// @param[in] explicit_dir  --maps-dir value, or empty
 [[nodiscard]] Result<std::filesystem::path> resolve_maps_dir(const std::optional<std::filesystem::path>& explicit_dir);
 
@@ -31,7 +28,9 @@ struct MapEntry {
   std::string error; ///< non-empty when the file is not a valid Modbus map
 };
 
-/// Every *.toml in `dir` that parses as a Modbus map (others are skipped), sorted by id.
+/// Every *.toml in `dir` whose parsed top level makes it a Modbus map (a `driver` key; the
+/// catalogue and DMX fixtures are skipped), sorted by id. A file that is not valid TOML is
+/// listed with its error.
 [[nodiscard]] Result<std::vector<MapEntry>> list_maps(const std::filesystem::path& dir);
 
 }  // namespace ae::sim

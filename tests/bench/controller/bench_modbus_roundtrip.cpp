@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/config/devices/device_configs.h"
 #include "controller/devices/catalogue.h"
 #include "controller/devices/drivers.h"
 #include "controller/devices/system_links.h"
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", text.error().message().c_str());
     return 1;
   }
-  auto map = fw::modbus::parse_modbus_map(*text, map_name);
+  auto map = config::parse_modbus_map(*text, map_name);
   if (!map) {
     std::fprintf(stderr, "%s\n", map.error().message().c_str());
     return 1;

@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include "common/config/devices/device_configs.h"
 #include "controller/devices/catalogue.h"
 #include "controller/devices/recording_links.h"
 #include "controller/devices/registry.h"
@@ -95,7 +96,7 @@ TEST(CtlDrivers, ModbusMapDriverWritesTheMapsRegisterWrites) {
   ASSERT_TRUE(rig.driver->write({kOrange, 1000ms}).ok());
   auto text = read_text_file(devices_dir() / "wirenboard-mrgb.toml");
   ASSERT_TRUE(text.ok());
-  auto map = fw::modbus::parse_modbus_map(*text, "wirenboard-mrgb.toml");
+  auto map = config::parse_modbus_map(*text, "wirenboard-mrgb.toml");
   ASSERT_TRUE(map.ok());
   const auto writes = fw::modbus::encode_colour(*map, kOrange, 1000ms);
   ASSERT_EQ(rig.links.calls().size(), writes.size());

@@ -6,6 +6,8 @@ ae_add_test(simdev_hid_test SOURCES simdev_hid_test.cpp DEPS ae::sim_devices LAB
 ae_add_test(simdev_udmx_test SOURCES simdev_udmx_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 # The firmware encoders against the emulators' independent parsing.
 ae_add_test(simdev_crosscheck_test SOURCES simdev_crosscheck_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
+# Finding and listing Modbus maps through the one config reader.
+ae_add_test(sim_map_library_test SOURCES sim_map_library_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 
 if(NOT TARGET modbus::modbus)
   return()  # the slave, edutainer-sim and their tests need AE_WITH_MODBUS
