@@ -67,6 +67,8 @@ Result<recipe::Recipe> recipe_from_flags(const Print2dFlags& f) {
   if (!f.title.empty()) recipe.title = f.title;
   if (!f.attribution.empty()) recipe.attribution = f.attribution;
   if (f.decimate_ratio) recipe.decimate = mesh::DecimateTarget{std::nullopt, *f.decimate_ratio};
+  // Flags bypass the recipe reader's range checks: the same ranges, checked once more here.
+  AE_TRY(recipe::validate_settings(recipe), "invalid flags");
   if (f.recipe.empty() || !f.layers.empty()) {
     recipe.warnings.clear();
     AE_TRY(recipe::validate_recipe(recipe), "invalid layers");

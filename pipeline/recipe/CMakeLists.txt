@@ -4,5 +4,4 @@
 ae_add_module(recipe
   SOURCES
     recipe.cpp
-    toml_reader.cpp
-  DEPS ae::camera ae::mesh ae::print ae::render ae::optics tomlplusplus::tomlplusplus fmt::fmt ae::firmware_iface)
+  DEPS ae::camera ae::mesh ae::print ae::render ae::optics ae::common_config fmt::fmt ae::firmware_iface)

@@ -2,14 +2,10 @@
 #include "pipeline/recipe/recipe.h"
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
-
 #include <cstdlib>
-#include <fstream>
 #include <set>
-#include <sstream>
 
-#include "pipeline/recipe/toml_reader.h"
+#include "common/config/config.h"
 
 namespace ae::recipe {
 namespace {
@@ -35,42 +31,48 @@ Result<std::string> expand_environment(const std::string& text) {
   return out + text.substr(pos);
 }
 
-// Each section reader takes the optional sub-table, fills its part of the recipe and finally
-// rejects keys it does not know.
+// Each section reader takes its table, fills its part of the recipe and finally rejects keys it
+// does not know. Every number is checked against its range in `limits` as it is read.
 
-Status read_decimate(TomlTableReader& t, std::optional<mesh::DecimateTarget>& out) {
-  auto ratio = t.number("decimate_ratio");
+using config::Table;
+
+// Read an optional number into `field` (left at its default when absent).
+Status read_number(Table& t, std::string_view key, config::Range range, double& field) {
+  auto v = t.optional_number(key, range);
+  if (!v) return v.error();
+  if (v->has_value()) field = **v;
+  return ok();
+}
+
+Status read_decimate(Table& t, std::optional<mesh::DecimateTarget>& out) {
+  auto ratio = t.optional_number("decimate_ratio", limits::decimate_ratio);
   if (!ratio) return ratio.error();
-  auto triangles = t.integer("decimate_triangles");
+  auto triangles = t.optional_integer("decimate_triangles", std::int64_t(limits::decimate_triangles.min),
+                                      std::int64_t(limits::decimate_triangles.max));
   if (!triangles) return triangles.error();
   if (!ratio->has_value() && !triangles->has_value()) return ok();
   mesh::DecimateTarget target;
   if (ratio->has_value()) {
-    if (**ratio <= 0.0 || **ratio > 1.0) return t.error_at("decimate_ratio", "must be in (0, 1]");
+    if (**ratio <= 0.0) return t.error_at("decimate_ratio", "must be in (0, 1]");
     target.ratio = **ratio;
   }
-  if (triangles->has_value()) {
-    if (**triangles < 4) return t.error_at("decimate_triangles", "must be at least 4");
-    target.triangles = std::size_t(**triangles);
-  }
+  if (triangles->has_value()) target.triangles = std::size_t(**triangles);
   out = target;
   return ok();
 }
 
-Status read_inv3(const toml::table& table, const std::string& source, const std::string& path,
-                 const std::filesystem::path& base_dir, std::optional<Inv3Source>& out) {
-  TomlTableReader t{table, source, path};
+Status read_inv3(Table t, const std::filesystem::path& base_dir, std::optional<Inv3Source>& out) {
   Inv3Source inv3;
-  auto file = t.string("inv3");
+  auto file = t.optional_string("inv3");
   if (!file) return file.error();
   if (!file->has_value()) return t.error_at("inv3", "missing: the InVesalius project file (.inv3)");
   auto expanded = expand_environment(**file);
   if (!expanded) return t.error_at("inv3", expanded.error().message());
   inv3.file = base_dir / *expanded;
-  auto surface = t.integer("surface");
+  auto surface = t.optional_integer("surface", std::int64_t(limits::surface_index.min), std::int64_t(limits::surface_index.max));
   if (!surface) return surface.error();
   if (surface->has_value()) inv3.surface = int(**surface);
-  auto extract = t.string("extract");
+  auto extract = t.optional_string("extract");
   if (!extract) return extract.error();
   if (extract->has_value()) {
     if (**extract != "airways") return t.error_at("extract", "unknown structure \"" + **extract + "\" (known: airways)");
@@ -78,27 +80,25 @@ Status read_inv3(const toml::table& table, const std::string& source, const std:
   }
   if (inv3.surface.has_value() == inv3.extract.has_value())
     return t.error_at("inv3", "give exactly one of surface = N or extract = \"airways\"");
-  AE_TRY(t.reject_unknown_keys(), "invalid layer source");
+  if (auto st = t.finish(); !st) return st;
   out = inv3;
   return ok();
 }
 
-Status read_layer(const toml::table& table, const std::string& source, const std::string& path,
-                  const std::filesystem::path& base_dir, LayerRecipe& layer) {
-  TomlTableReader t{table, source, path};
-  auto name = t.string("name");
+Status read_layer(Table& t, const std::filesystem::path& base_dir, LayerRecipe& layer) {
+  auto name = t.optional_string("name");
   if (!name) return name.error();
   if (!name->has_value() || (*name)->empty()) return t.error_at("name", "missing: every layer needs a name");
   layer.name = **name;
 
-  auto ink = t.string("ink");
+  auto ink = t.optional_string("ink");
   if (!ink) return ink.error();
   if (!ink->has_value()) return t.error_at("ink", "missing: cyan, magenta or yellow");
   const auto parsed = optics::parse_ink(**ink);
   if (!parsed) return t.error_at("ink", fmt::format("unknown ink \"{}\" (known: cyan, magenta, yellow; mixed: blue, red, green)", **ink));
   layer.ink = *parsed;
 
-  auto files = t.strings("files");
+  auto files = t.optional_strings("files");
   if (!files) return files.error();
   if (files->has_value()) {
     for (const std::string& pattern : **files) {
@@ -108,214 +108,236 @@ Status read_layer(const toml::table& table, const std::string& source, const std
     }
   }
 
-  auto src = t.table("source");
+  auto src = t.optional_table("source");
   if (!src) return src.error();
-  if (*src != nullptr) AE_TRY(read_inv3(**src, source, t.child_path("source"), base_dir, layer.inv3), "invalid layer");
+  if (src->has_value()) {
+    if (auto st = read_inv3(std::move(**src), base_dir, layer.inv3); !st) return st;
+  }
 
   if (layer.files.empty() && !layer.inv3)
     return t.error_at("files", fmt::format("layer \"{}\" is empty: give files = [...] or a source", layer.name));
   if (!layer.files.empty() && layer.inv3)
     return t.error_at("files", "give either files or a source, not both");
 
-  AE_TRY(read_decimate(t, layer.decimate), "invalid layer");
-  return t.reject_unknown_keys();
+  if (auto st = read_decimate(t, layer.decimate); !st) return st;
+  return t.finish();
 }
 
-Status read_camera(const toml::table& table, const std::string& source, camera::ViewSpec& view) {
-  TomlTableReader t{table, source, "camera"};
-  auto named = t.string("view");
+Status read_direction(Table& t, std::string_view key, std::optional<std::array<double, 3>>& out) {
+  auto v = t.optional_vec3(key, limits::direction);
+  if (!v) return v.error();
+  if (!v->has_value()) return ok();
+  const auto& d = **v;
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0) return t.error_at(key, "must not be the zero vector");
+  out = **v;
+  return ok();
+}
+
+Status read_camera(Table t, camera::ViewSpec& view) {
+  auto named = t.optional_string("view");
   if (!named) return named.error();
   if (named->has_value()) {
     const auto v = camera::parse_named_view(**named);
     if (!v) return t.error_at("view", fmt::format("unknown view \"{}\" (known: anterior, posterior, left, right, superior, inferior)", **named));
     view.named = *v;
   }
-  struct Angle { const char* key; double* field; };
-  for (const Angle& a : {Angle{"azimuth", &view.azimuth_deg}, Angle{"elevation", &view.elevation_deg}, Angle{"roll", &view.roll_deg}}) {
-    auto value = t.number(a.key);
-    if (!value) return value.error();
-    if (value->has_value()) *a.field = **value;
-  }
-  auto dir = t.vec3("view_direction");
-  if (!dir) return dir.error();
-  if (dir->has_value()) view.view_direction = **dir;
-  auto up = t.vec3("up");
-  if (!up) return up.error();
-  if (up->has_value()) view.up = **up;
-  auto projection = t.string("projection");
+  if (auto st = read_number(t, "azimuth", limits::angle_deg, view.azimuth_deg); !st) return st;
+  if (auto st = read_number(t, "elevation", limits::angle_deg, view.elevation_deg); !st) return st;
+  if (auto st = read_number(t, "roll", limits::angle_deg, view.roll_deg); !st) return st;
+  if (auto st = read_direction(t, "view_direction", view.view_direction); !st) return st;
+  if (auto st = read_direction(t, "up", view.up); !st) return st;
+  auto projection = t.optional_string("projection");
   if (!projection) return projection.error();
   if (projection->has_value()) {
     if (**projection == "orthographic") view.projection = camera::Projection::orthographic;
     else if (**projection == "perspective") view.projection = camera::Projection::perspective;
     else return t.error_at("projection", "expected \"orthographic\" or \"perspective\"");
   }
-  auto margin = t.number("fit_margin");
-  if (!margin) return margin.error();
-  if (margin->has_value()) {
-    if (**margin < 0.0 || **margin >= 0.5) return t.error_at("fit_margin", "must be in [0, 0.5)");
-    view.fit_margin = **margin;
-  }
-  auto fov = t.number("fov");
-  if (!fov) return fov.error();
-  if (fov->has_value()) {
-    if (**fov <= 1.0 || **fov >= 120.0) return t.error_at("fov", "must be between 1 and 120 degrees");
-    view.fov_deg = **fov;
-  }
-  return t.reject_unknown_keys();
+  if (auto st = read_number(t, "fit_margin", limits::fit_margin, view.fit_margin); !st) return st;
+  if (view.fit_margin >= 0.5) return t.error_at("fit_margin", "must be in [0, 0.5)");
+  if (auto st = read_number(t, "fov", limits::fov_deg, view.fov_deg); !st) return st;
+  return t.finish();
 }
 
-Status read_page(const toml::table& table, const std::string& source, print::PageSpec& page) {
-  TomlTableReader t{table, source, "page"};
-  auto size = t.string("size");
+Status read_page(Table t, print::PageSpec& page) {
+  auto size = t.optional_string("size");
   if (!size) return size.error();
   if (size->has_value()) {
     const auto s = print::parse_paper_size(**size);
     if (!s) return t.error_at("size", fmt::format("unknown paper size \"{}\" (known: A4, A3, Letter)", **size));
     page.size = *s;
   }
-  auto orientation = t.string("orientation");
+  auto orientation = t.optional_string("orientation");
   if (!orientation) return orientation.error();
   if (orientation->has_value()) {
     if (**orientation == "portrait") page.orientation = print::Orientation::portrait;
     else if (**orientation == "landscape") page.orientation = print::Orientation::landscape;
     else return t.error_at("orientation", "expected \"portrait\" or \"landscape\"");
   }
-  auto margin = t.number("margin_mm");
-  if (!margin) return margin.error();
-  if (margin->has_value()) page.margin_mm = **margin;
-  auto dpi = t.integer("dpi");
+  if (auto st = read_number(t, "margin_mm", limits::margin_mm, page.margin_mm); !st) return st;
+  auto dpi = t.optional_integer("dpi", std::int64_t(limits::dpi.min), std::int64_t(limits::dpi.max));
   if (!dpi) return dpi.error();
-  if (dpi->has_value()) {
-    if (**dpi < 72 || **dpi > 1200) return t.error_at("dpi", "must be between 72 and 1200");
-    page.dpi = int(**dpi);
-  }
-  auto crop = t.boolean("crop_marks");
+  if (dpi->has_value()) page.dpi = int(**dpi);
+  auto crop = t.optional_boolean("crop_marks");
   if (!crop) return crop.error();
   if (crop->has_value()) page.crop_marks = **crop;
-  auto legend = t.number("legend_height_mm");
-  if (!legend) return legend.error();
-  if (legend->has_value()) page.legend_height_mm = **legend;
-  return t.reject_unknown_keys();
+  if (auto st = read_number(t, "legend_height_mm", limits::legend_height_mm, page.legend_height_mm); !st) return st;
+  return t.finish();
 }
 
-Status read_rendering(const toml::table& table, const std::string& source, Recipe& recipe) {
-  TomlTableReader t{table, source, "rendering"};
-  auto backend = t.string("backend");
+Status read_rendering(Table t, Recipe& recipe) {
+  auto backend = t.optional_string("backend");
   if (!backend) return backend.error();
   if (backend->has_value()) {
     if (**backend == "gl") recipe.render.backend = render::RenderOptions::Backend::gl;
     else if (**backend == "cpu") recipe.render.backend = render::RenderOptions::Backend::cpu;
     else return t.error_at("backend", "expected \"gl\" or \"cpu\"");
   }
-  auto supersample = t.integer("supersample");
+  auto supersample =
+      t.optional_integer("supersample", std::int64_t(limits::supersample.min), std::int64_t(limits::supersample.max));
   if (!supersample) return supersample.error();
-  if (supersample->has_value()) {
-    if (**supersample < 1 || **supersample > 4) return t.error_at("supersample", "must be 1 to 4");
-    recipe.render.supersample = int(**supersample);
-  }
-  struct Field { const char* key; double* value; double lo; double hi; };
+  if (supersample->has_value()) recipe.render.supersample = int(**supersample);
+  struct Field { const char* key; double* value; config::Range range; };
   const Field fields[] = {
-      {"opacity", &recipe.render.shading.opacity, 0.0, 1.0},
-      {"edge_weight_min", &recipe.render.shading.edge_weight_min, 0.0, 1.0},
-      {"edge_exponent", &recipe.render.shading.edge_exponent, 0.0, 16.0},
-      {"brighten_floor", &recipe.brighten.floor, 0.0, 1.0},
-      {"brighten_gamma", &recipe.brighten.gamma, 0.05, 10.0},
-      {"normalise_percentile", &recipe.brighten.normalise_percentile, 0.5, 1.0},
+      {"opacity", &recipe.render.shading.opacity, limits::opacity},
+      {"edge_weight_min", &recipe.render.shading.edge_weight_min, limits::edge_weight_min},
+      {"edge_exponent", &recipe.render.shading.edge_exponent, limits::edge_exponent},
+      {"brighten_floor", &recipe.brighten.floor, limits::brighten_floor},
+      {"brighten_gamma", &recipe.brighten.gamma, limits::brighten_gamma},
+      {"normalise_percentile", &recipe.brighten.normalise_percentile, limits::normalise_percentile},
   };
   for (const Field& f : fields) {
-    auto value = t.number(f.key);
-    if (!value) return value.error();
-    if (!value->has_value()) continue;
-    if (**value < f.lo || **value > f.hi)
-      return t.error_at(f.key, fmt::format("must be between {} and {}", f.lo, f.hi));
-    *f.value = **value;
+    if (auto st = read_number(t, f.key, f.range, *f.value); !st) return st;
   }
-  AE_TRY(read_decimate(t, recipe.decimate), "invalid rendering section");
-  return t.reject_unknown_keys();
+  if (auto st = read_decimate(t, recipe.decimate); !st) return st;
+  return t.finish();
 }
 
-Status read_verify(const toml::table& table, const std::string& source, VerifyRecipe& verify) {
-  TomlTableReader t{table, source, "verify"};
-  auto model = t.string("model");
+Status read_verify(Table t, VerifyRecipe& verify) {
+  auto model = t.optional_string("model");
   if (!model) return model.error();
   if (model->has_value()) {
     if (**model == "ideal") verify.model = optics::InkModelKind::ideal;
     else if (**model == "measured") verify.model = optics::InkModelKind::measured;
     else return t.error_at("model", "expected \"ideal\" or \"measured\"");
   }
-  auto iou = t.number("min_iou");
-  if (!iou) return iou.error();
-  if (iou->has_value()) verify.min_iou = **iou;
-  auto leak = t.number("max_leak");
-  if (!leak) return leak.error();
-  if (leak->has_value()) verify.max_leak = **leak;
-  return t.reject_unknown_keys();
+  if (auto st = read_number(t, "min_iou", limits::min_iou, verify.min_iou); !st) return st;
+  if (auto st = read_number(t, "max_leak", limits::max_leak, verify.max_leak); !st) return st;
+  return t.finish();
+}
+
+Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::path& base_dir) {
+  Recipe recipe;
+  recipe.base_dir = base_dir;
+  Table t = Table::root(doc);
+
+  auto title = t.optional_string("title");
+  if (!title) return title.error();
+  if (title->has_value()) recipe.title = **title;
+  auto attribution = t.optional_string("attribution");
+  if (!attribution) return attribution.error();
+  if (attribution->has_value()) recipe.attribution = **attribution;
+
+  auto layers = t.tables("layers");
+  if (!layers) return layers.error();
+  for (Table& table : *layers) {
+    LayerRecipe layer;
+    if (auto st = read_layer(table, base_dir, layer); !st) return st.error();
+    recipe.layers.push_back(std::move(layer));
+  }
+
+  struct Section { const char* key; Status (*read)(Table, Recipe&); };
+  const Section sections[] = {
+      {"camera", [](Table s, Recipe& r) { return read_camera(std::move(s), r.view); }},
+      {"page", [](Table s, Recipe& r) { return read_page(std::move(s), r.page); }},
+      {"rendering", [](Table s, Recipe& r) { return read_rendering(std::move(s), r); }},
+      {"verify", [](Table s, Recipe& r) { return read_verify(std::move(s), r.verify); }},
+  };
+  for (const Section& section : sections) {
+    auto sub = t.optional_table(section.key);
+    if (!sub) return sub.error();
+    if (sub->has_value())
+      if (auto st = section.read(std::move(**sub), recipe); !st) return st.error();
+  }
+  if (auto st = t.finish(); !st) return st.error();
+  AE_TRY(validate_recipe(recipe), "invalid recipe " + doc.source);
+  return recipe;
 }
 
 }  // namespace
 
 Result<Recipe> parse_recipe(std::string_view text, const std::string& source_name,
                             const std::filesystem::path& base_dir) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    return fail(fmt::format("{}:{}:{}: {}", source_name, e.source().begin.line, e.source().begin.column,
-                            e.description()));
-  }
-  Recipe recipe;
-  recipe.base_dir = base_dir;
-  TomlTableReader t{root, source_name, ""};
-
-  auto title = t.string("title");
-  if (!title) return title.error();
-  if (title->has_value()) recipe.title = **title;
-  auto attribution = t.string("attribution");
-  if (!attribution) return attribution.error();
-  if (attribution->has_value()) recipe.attribution = **attribution;
-
-  auto layers = t.tables("layers");
-  if (!layers) return layers.error();
-  for (std::size_t i = 0; i < layers->size(); ++i) {
-    LayerRecipe layer;
-    AE_TRY(read_layer(*(*layers)[i], source_name, fmt::format("layers[{}]", i + 1), base_dir, layer),
-           "invalid recipe");
-    recipe.layers.push_back(std::move(layer));
-  }
-
-  struct Section { const char* key; Status (*read)(const toml::table&, const std::string&, Recipe&); };
-  const Section sections[] = {
-      {"camera", [](const toml::table& s, const std::string& n, Recipe& r) { return read_camera(s, n, r.view); }},
-      {"page", [](const toml::table& s, const std::string& n, Recipe& r) { return read_page(s, n, r.page); }},
-      {"rendering", [](const toml::table& s, const std::string& n, Recipe& r) { return read_rendering(s, n, r); }},
-      {"verify", [](const toml::table& s, const std::string& n, Recipe& r) { return read_verify(s, n, r.verify); }},
-  };
-  for (const Section& section : sections) {
-    auto sub = t.table(section.key);
-    if (!sub) return sub.error();
-    if (*sub != nullptr) AE_TRY(section.read(**sub, source_name, recipe), "invalid recipe");
-  }
-  AE_TRY(t.reject_unknown_keys(), "invalid recipe");
-  AE_TRY(validate_recipe(recipe), "invalid recipe " + source_name);
-  return recipe;
+  auto doc = config::parse(text, source_name);
+  if (!doc) return doc.error();
+  return recipe_from(*doc, base_dir);
 }
 
 Result<Recipe> read_recipe(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return fail(fmt::format("failed to open recipe \"{}\": no such file or not readable", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_recipe(text.str(), file.string(), file.parent_path());
+  auto doc = config::read_file(file);
+  if (!doc) return doc.error().context("failed to read recipe");
+  return recipe_from(*doc, file.parent_path());
+}
+
+Status validate_settings(const Recipe& r) {
+  struct Setting { const char* key; double value; config::Range range; };
+  const Setting settings[] = {
+      {"camera.azimuth", r.view.azimuth_deg, limits::angle_deg},
+      {"camera.elevation", r.view.elevation_deg, limits::angle_deg},
+      {"camera.roll", r.view.roll_deg, limits::angle_deg},
+      {"camera.fit_margin", r.view.fit_margin, limits::fit_margin},
+      {"camera.fov", r.view.fov_deg, limits::fov_deg},
+      {"page.margin_mm (--margin-mm)", r.page.margin_mm, limits::margin_mm},
+      {"page.dpi (--dpi)", double(r.page.dpi), limits::dpi},
+      {"page.legend_height_mm", r.page.legend_height_mm, limits::legend_height_mm},
+      {"rendering.supersample", double(r.render.supersample), limits::supersample},
+      {"rendering.opacity", r.render.shading.opacity, limits::opacity},
+      {"rendering.edge_weight_min", r.render.shading.edge_weight_min, limits::edge_weight_min},
+      {"rendering.edge_exponent", r.render.shading.edge_exponent, limits::edge_exponent},
+      {"rendering.brighten_floor", r.brighten.floor, limits::brighten_floor},
+      {"rendering.brighten_gamma", r.brighten.gamma, limits::brighten_gamma},
+      {"rendering.normalise_percentile", r.brighten.normalise_percentile, limits::normalise_percentile},
+      {"verify.min_iou", r.verify.min_iou, limits::min_iou},
+      {"verify.max_leak", r.verify.max_leak, limits::max_leak},
+  };
+  const auto refuse = [](const std::string& key, const std::string& why) {
+    return fail(ErrorKind::invalid_input, fmt::format("{}: {}", key, why));
+  };
+  for (const Setting& s : settings)
+    if (auto problem = config::range_problem(s.value, s.range)) return refuse(s.key, *problem);
+  if (r.view.fit_margin >= 0.5) return refuse("camera.fit_margin", "must be in [0, 0.5)");
+  for (const auto& [key, dir] : {std::pair{"camera.view_direction", r.view.view_direction}, std::pair{"camera.up", r.view.up}}) {
+    if (!dir) continue;
+    for (double c : *dir)
+      if (auto problem = config::range_problem(c, limits::direction)) return refuse(key, *problem);
+    if ((*dir)[0] == 0 && (*dir)[1] == 0 && (*dir)[2] == 0) return refuse(key, "must not be the zero vector");
+  }
+  const auto check_decimate = [&](const std::string& where, const std::optional<mesh::DecimateTarget>& d) -> Status {
+    if (!d) return ok();
+    if (d->ratio) {
+      if (auto problem = config::range_problem(*d->ratio, limits::decimate_ratio)) return refuse(where + ".decimate_ratio", *problem);
+      if (*d->ratio <= 0) return refuse(where + ".decimate_ratio", "must be in (0, 1]");
+    }
+    if (d->triangles && (double(*d->triangles) < limits::decimate_triangles.min ||
+                         double(*d->triangles) > limits::decimate_triangles.max))
+      return refuse(where + ".decimate_triangles", fmt::format("{} is out of range: must be between {} and {}", *d->triangles,
+                                                               limits::decimate_triangles.min, limits::decimate_triangles.max));
+    return ok();
+  };
+  AE_TRY(check_decimate("rendering (--decimate)", r.decimate), "invalid settings");
+  for (const LayerRecipe& layer : r.layers) AE_TRY(check_decimate("layer " + layer.name, layer.decimate), "invalid settings");
+  return ok();
 }
 
 Status validate_recipe(Recipe& recipe) {
-  if (recipe.layers.empty()) return fail("no layers: give at least one [[layers]] table (or --layer)");
+  AE_TRY(validate_settings(recipe), "invalid settings");
+  if (recipe.layers.empty()) return fail(ErrorKind::invalid_input, "no layers: give at least one [[layers]] table (or --layer)");
   std::set<std::string> names;
   std::set<optics::Ink> inks;
   for (const LayerRecipe& layer : recipe.layers) {
-    if (!names.insert(layer.name).second) return fail(fmt::format("layer name \"{}\" is used twice", layer.name));
+    if (!names.insert(layer.name).second) return fail(ErrorKind::invalid_input, fmt::format("layer name \"{}\" is used twice", layer.name));
     if (layer.name.find_first_of("/\\ ") != std::string::npos)
-      return fail(fmt::format("layer name \"{}\" must not contain spaces or slashes (it names mask-NAME.png)", layer.name));
+      return fail(ErrorKind::invalid_input, fmt::format("layer name \"{}\" must not contain spaces or slashes (it names mask-NAME.png)", layer.name));
     if (optics::is_mixed(layer.ink))
       recipe.warnings.push_back(fmt::format(
           "layer \"{}\" uses the mixed ink {}: it needs two filters to read and is dark under both", layer.name,
@@ -332,13 +354,13 @@ Result<LayerRecipe> parse_layer_flag(std::string_view flag) {
   const auto first = flag.find(':');
   const auto second = first == std::string_view::npos ? first : flag.find(':', first + 1);
   if (second == std::string_view::npos)
-    return fail(fmt::format("--layer \"{}\": expected NAME:INK:FILE[,FILE...]", flag));
+    return fail(ErrorKind::invalid_input, fmt::format("--layer \"{}\": expected NAME:INK:FILE[,FILE...]", flag));
   LayerRecipe layer;
   layer.name = std::string(flag.substr(0, first));
   const std::string_view ink = flag.substr(first + 1, second - first - 1);
   const auto parsed = optics::parse_ink(ink);
   if (!parsed)
-    return fail(fmt::format("--layer \"{}\": unknown ink \"{}\" (known: cyan, magenta, yellow; mixed: blue, red, green)", flag, ink));
+    return fail(ErrorKind::invalid_input, fmt::format("--layer \"{}\": unknown ink \"{}\" (known: cyan, magenta, yellow; mixed: blue, red, green)", flag, ink));
   layer.ink = *parsed;
   std::string_view files = flag.substr(second + 1);
   while (!files.empty()) {
@@ -348,8 +370,8 @@ Result<LayerRecipe> parse_layer_flag(std::string_view flag) {
     if (comma == std::string_view::npos) break;
     files.remove_prefix(comma + 1);
   }
-  if (layer.name.empty()) return fail(fmt::format("--layer \"{}\": the name is empty", flag));
-  if (layer.files.empty()) return fail(fmt::format("--layer \"{}\": layer \"{}\" is empty: no files", flag, layer.name));
+  if (layer.name.empty()) return fail(ErrorKind::invalid_input, fmt::format("--layer \"{}\": the name is empty", flag));
+  if (layer.files.empty()) return fail(ErrorKind::invalid_input, fmt::format("--layer \"{}\": layer \"{}\" is empty: no files", flag, layer.name));
   return layer;
 }
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config/range.h"
 #include "firmware_iface/core/result.h"
 #include "pipeline/mesh/decimate.h"
 #include "pipeline/print/page.h"
@@ -67,6 +68,30 @@ struct Recipe {
   std::vector<std::string> warnings;        // e.g. mixed inks that need two filters
 };
 
+/// The accepted range of every numeric key (docs/recipes.md lists them). The TOML reader and
+/// validate_settings (for values from flags) check against these same ranges.
+namespace limits {
+inline constexpr config::Range angle_deg{-360, 360};          // camera azimuth, elevation, roll
+inline constexpr config::Range direction{-1e6, 1e6};          // view_direction, up components
+inline constexpr config::Range fit_margin{0, 0.5};            // fraction of the image, [0, 0.5): 0.5 is refused
+inline constexpr config::Range fov_deg{1, 120};               // perspective field of view
+inline constexpr config::Range margin_mm{0, 100};             // page margin (the page layout checks the fit)
+inline constexpr config::Range legend_height_mm{0, 200};
+inline constexpr config::Range dpi{72, 1200};
+inline constexpr config::Range supersample{1, 4};
+inline constexpr config::Range opacity{0, 1};
+inline constexpr config::Range edge_weight_min{0, 1};
+inline constexpr config::Range edge_exponent{0, 16};
+inline constexpr config::Range brighten_floor{0, 1};
+inline constexpr config::Range brighten_gamma{0.05, 10};
+inline constexpr config::Range normalise_percentile{0.5, 1};
+inline constexpr config::Range decimate_ratio{0, 1};          // (0, 1]: 0 is refused
+inline constexpr config::Range decimate_triangles{4, 1e9};
+inline constexpr config::Range surface_index{0, 9999};        // surface_N.vtp of an .inv3
+inline constexpr config::Range min_iou{0, 1};
+inline constexpr config::Range max_leak{0, 1};
+}  // namespace limits
+
 /// Parse a recipe from TOML text.
 /// @param[in] text         the TOML document
 /// @param[in] source_name  file name used in error messages
@@ -78,7 +103,13 @@ struct Recipe {
 /// Read and parse a recipe file; relative paths resolve against the file's folder.
 [[nodiscard]] Result<Recipe> read_recipe(const std::filesystem::path& file);
 
-/// Checks that need the whole recipe: at least one layer, unique names, inks; adds warnings.
+/// Every numeric setting finite and inside its `limits` range, directions non-zero (for values set
+/// from flags after reading; the TOML reader already refused these with FILE:LINE:COL).
+/// Errors are ErrorKind::invalid_input and name the recipe key.
+[[nodiscard]] Status validate_settings(const Recipe& recipe);
+
+/// Checks that need the whole recipe: validate_settings, at least one layer, unique names, inks;
+/// adds warnings.
 [[nodiscard]] Status validate_recipe(Recipe& recipe);
 
 /// Parse "NAME:INK:FILE[,FILE...]" (the CLI's --layer flag).

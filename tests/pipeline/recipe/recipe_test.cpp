@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <functional>
+#include <limits>
 
 namespace ae::recipe {
 namespace {
@@ -174,6 +176,146 @@ TEST(Recipe, ExampleRecipesParse) {
     ASSERT_TRUE(r.ok()) << r.error().message();
     EXPECT_EQ(r->layers.size(), 3u);
   }
+}
+
+// Every numeric key of the recipe has a range: NaN, inf, absurd and out-of-range values are refused
+// when the recipe is read, as invalid input naming FILE:LINE:COL and the key (exit 2 in the CLI),
+// never at render time (`[camera] azimuth = inf` once gave a NaN camera and a blank page).
+struct NumericKey {
+  std::string section;  // "" for a layer key
+  std::string key;
+  std::string good;     // an accepted value
+  std::vector<std::string> bad;
+};
+
+const std::vector<NumericKey>& numeric_keys() {
+  static const std::vector<std::string> non_finite = {"nan", "inf", "-inf", "+nan", "1e300", "-1e300"};
+  const auto with = [](std::vector<std::string> extra) {
+    std::vector<std::string> out = non_finite;
+    out.insert(out.end(), extra.begin(), extra.end());
+    return out;
+  };
+  static const std::vector<NumericKey> keys = {
+      {"camera", "azimuth", "-45", with({"361", "-720"})},
+      {"camera", "elevation", "30.5", with({"400"})},
+      {"camera", "roll", "0", with({"-361"})},
+      {"camera", "fit_margin", "0.1", with({"-0.1", "0.5", "2"})},
+      {"camera", "fov", "40", with({"0", "-5", "180"})},
+      {"page", "margin_mm", "5", with({"-10", "-0.001", "1000"})},
+      {"page", "dpi", "150", with({"0", "-300", "20", "100000", "300.5"})},
+      {"page", "legend_height_mm", "0", with({"-1", "5000"})},
+      {"rendering", "supersample", "2", with({"0", "-1", "5", "2.0"})},
+      {"rendering", "opacity", "0.3", with({"-0.1", "1.5"})},
+      {"rendering", "edge_weight_min", "0.2", with({"-1", "2"})},
+      {"rendering", "edge_exponent", "2", with({"-1", "17"})},
+      {"rendering", "brighten_floor", "0.1", with({"-0.5", "1.1"})},
+      {"rendering", "brighten_gamma", "0.8", with({"0", "-1", "11"})},
+      {"rendering", "normalise_percentile", "0.99", with({"0.4", "1.01"})},
+      {"rendering", "decimate_ratio", "0.5", with({"0", "-0.5", "1.5"})},
+      {"rendering", "decimate_triangles", "1000", with({"0", "3", "-10", "1e12", "1000000000000"})},
+      {"verify", "min_iou", "0.8", with({"-0.1", "1.1"})},
+      {"verify", "max_leak", "0.2", with({"-0.1", "1.1"})},
+      {"", "decimate_ratio", "0.25", with({"0", "2"})},
+      {"", "decimate_triangles", "500", with({"2", "-1"})},
+  };
+  return keys;
+}
+
+std::string recipe_with(const NumericKey& k, const std::string& value) {
+  // The key is always on line 6 (sections) or line 5 (layer keys), column 1.
+  const std::string layer = "[[layers]]\nname = \"b\"\nink = \"cyan\"\nfiles = [\"a\"]\n";
+  if (k.section.empty()) return layer + k.key + " = " + value + "\n";
+  return layer + "[" + k.section + "]\n" + k.key + " = " + value + "\n";
+}
+
+TEST(RecipeRanges, EveryNumericKeyRefusesNonFiniteAndOutOfRange) {
+  for (const NumericKey& k : numeric_keys()) {
+    const std::string path = k.section.empty() ? "layers[1]." + k.key : k.section + "." + k.key;
+    {
+      SCOPED_TRACE(path + " = " + k.good);
+      auto r = parse(recipe_with(k, k.good));
+      EXPECT_TRUE(r.ok()) << r.error().message();
+    }
+    for (const std::string& bad : k.bad) {
+      SCOPED_TRACE(path + " = " + bad);
+      auto r = parse(recipe_with(k, bad));
+      ASSERT_FALSE(r.ok());
+      EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+      const std::string line = k.section.empty() ? "r.toml:5:" : "r.toml:6:";
+      EXPECT_THAT(r.error().message(), HasSubstr(line));
+      EXPECT_THAT(r.error().message(), HasSubstr(path + ":"));
+    }
+  }
+}
+
+TEST(RecipeRanges, TheHostileTestersCases) {
+  const std::string layer = "[[layers]]\nname = \"b\"\nink = \"cyan\"\nfiles = [\"a\"]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[camera]\nazimuth = inf\n", "r.toml:6:11: camera.azimuth: inf is not finite"},
+      {"[rendering]\nopacity = nan\n", "r.toml:6:11: rendering.opacity: nan is not a number"},
+      {"[verify]\nmin_iou = nan\n", "r.toml:6:11: verify.min_iou: nan is not a number"},
+      {"[page]\nmargin_mm = -10\n", "r.toml:6:13: page.margin_mm: -10 is out of range: must be between 0 and 100"},
+      {"[page]\ndpi = 99999999\n", "r.toml:6:7: page.dpi: 99999999 is out of range: must be between 72 and 1200"},
+      {"[camera]\nview_direction = [0, 0, 0]\n", "camera.view_direction: must not be the zero vector"},
+      {"[camera]\nup = [0, nan, 1]\n", "r.toml:6:10: camera.up[1]: nan is not a number"},
+      {"[camera]\nview_direction = [1e300, 0, 0]\n", "camera.view_direction[0]: 1e+300 is out of range"},
+      {"[[layers]]\nname = \"c\"\nink = \"magenta\"\nsource = { inv3 = \"x.inv3\", surface = -1 }\n",
+       "layers[2].source.surface: -1 is out of range"},
+  };
+  for (const auto& [text, want] : cases) {
+    SCOPED_TRACE(text);
+    auto r = parse(layer + text);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+    EXPECT_THAT(r.error().message(), HasSubstr(want));
+  }
+}
+
+// Values that come from flags (--margin-mm, --dpi, --decimate) skip the TOML reader: the same
+// ranges are checked by validate_settings.
+TEST(RecipeRanges, SettingsFromFlagsAreCheckedToo) {
+  auto base = parse("[[layers]]\nname = \"b\"\nink = \"cyan\"\nfiles = [\"a\"]\n");
+  ASSERT_TRUE(base.ok()) << base.error().message();
+  EXPECT_TRUE(validate_settings(*base).ok());
+  const std::vector<std::pair<std::function<void(Recipe&)>, std::string>> cases = {
+      {[](Recipe& r) { r.page.margin_mm = -10; }, "page.margin_mm (--margin-mm): -10 is out of range"},
+      {[](Recipe& r) { r.page.margin_mm = std::numeric_limits<double>::quiet_NaN(); }, "page.margin_mm (--margin-mm): nan"},
+      {[](Recipe& r) { r.page.dpi = 0; }, "page.dpi (--dpi): 0 is out of range"},
+      {[](Recipe& r) { r.view.azimuth_deg = std::numeric_limits<double>::infinity(); }, "camera.azimuth: inf is not finite"},
+      {[](Recipe& r) { r.view.fit_margin = 0.5; }, "camera.fit_margin: must be in [0, 0.5)"},
+      {[](Recipe& r) { r.view.up = std::array<double, 3>{0, 0, 0}; }, "camera.up: must not be the zero vector"},
+      {[](Recipe& r) { r.render.shading.opacity = -1; }, "rendering.opacity: -1 is out of range"},
+      {[](Recipe& r) { r.verify.min_iou = std::numeric_limits<double>::quiet_NaN(); }, "verify.min_iou: nan"},
+      {[](Recipe& r) { r.decimate = mesh::DecimateTarget{std::nullopt, 0.0}; }, "decimate_ratio: 0 is out of range"},
+      {[](Recipe& r) { r.decimate = mesh::DecimateTarget{std::nullopt, std::numeric_limits<double>::quiet_NaN()}; },
+       "decimate_ratio: nan"},
+      {[](Recipe& r) { r.layers[0].decimate = mesh::DecimateTarget{std::size_t{2}, std::nullopt}; },
+       "layer b.decimate_triangles: 2 is out of range"},
+  };
+  for (const auto& [change, want] : cases) {
+    SCOPED_TRACE(want);
+    Recipe r = *base;
+    change(r);
+    const Status st = validate_settings(r);
+    ASSERT_FALSE(st.ok());
+    EXPECT_EQ(st.error().kind(), ErrorKind::invalid_input);
+    EXPECT_THAT(st.error().message(), HasSubstr(want));
+    Recipe again = r;
+    EXPECT_FALSE(validate_recipe(again).ok());
+  }
+}
+
+TEST(Recipe, HostileFilesNameTheFile) {
+  auto folder = read_recipe("/");
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.error().kind(), ErrorKind::invalid_input);
+  auto missing = read_recipe("/nonexistent/recipe.toml");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().kind(), ErrorKind::not_found);
+  auto garbage = parse(std::string("\x00\xff\xfe[[[", 6));
+  ASSERT_FALSE(garbage.ok());
+  EXPECT_EQ(garbage.error().kind(), ErrorKind::invalid_input);
+  EXPECT_THAT(garbage.error().message(), HasSubstr("r.toml:1:"));
 }
 
 TEST(LayerFlag, ParsesNameInkAndFiles) {
