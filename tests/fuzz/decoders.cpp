@@ -8,7 +8,6 @@
 #include "firmware_iface/devices/blink1/blink1_protocol.h"
 #include "firmware_iface/devices/blinkstick/blinkstick_protocol.h"
 #include "firmware_iface/devices/config/catalogue.h"
-#include "firmware_iface/devices/config/toml_subset.h"
 #include "firmware_iface/devices/delcom/delcom_protocol.h"
 #include "firmware_iface/devices/edutainer_lamp/edutainer_lamp_protocol.h"
 #include "firmware_iface/devices/embrava/embrava_protocol.h"
@@ -113,15 +112,6 @@ void dmx_fixture_slots(Input in) {
   auto again = fw::dmx::decode(profile, slots);
   require(again.ok() && *again == *state);
 }
-void dmx_fixture_profiles(Input in) {
-  auto profiles = fw::dmx::parse_fixture_profiles(as_text(in), "fuzz.toml");
-  if (!profiles.ok()) return;
-  for (const auto& p : *profiles) {
-    require(fw::dmx::validate(p).ok());
-    require(fw::dmx::render(p, {1, 2, 3, 4}).size() == p.footprint);
-  }
-}
-
 void edutainer_lamp_set_levels(Input in) {
   round_trip(in, fw::edutainer_lamp::decode_set_levels,
              [](const fw::edutainer_lamp::SetLevels& s) { return fw::edutainer_lamp::encode(s); });
@@ -160,16 +150,6 @@ void edutainer_lamp_modbus_status(Input in) {
   require(again.ok() && *again == *s);
 }
 
-// A parsed map must validate and encode without throwing; its decoder must accept what
-// encode_colour wrote for the channel registers.
-void modbus_map_parse(Input in) {
-  auto map = fw::modbus::parse_modbus_map(as_text(in), "fuzz.toml");
-  if (!map.ok()) return;
-  require(fw::modbus::validate(*map).ok());
-  for (const auto& w : fw::modbus::encode_colour(*map, {1000, 2000, 3000, 4000}, std::chrono::milliseconds{500}))
-    require(!w.values.empty() && (w.function == fw::modbus::WriteFunction::fc16 || w.values.size() == 1));
-  if (map->signature) require(fw::modbus::check_signature(*map->signature, fw::modbus::encode_signature(*map->signature)).ok());
-}
 void modbus_decode_colour(Input in) {
   static const fw::modbus::ModbusMap map = [] {
     fw::modbus::ModbusMap m;
@@ -181,13 +161,5 @@ void modbus_decode_colour(Input in) {
   if (in.empty()) return;
   (void)fw::modbus::decode_colour(map, in[0] % 4, as_registers(in.subspan(1)));
 }
-
-void catalogue_parse(Input in) {
-  auto cat = fw::parse_catalogue(as_text(in), "fuzz.toml");
-  if (!cat.ok()) return;
-  for (const auto& e : *cat) require(fw::match(*cat, {e.vendor_id, e.product_id, e.usage_page,
-                                                      e.product.value_or(""), e.manufacturer.value_or("")}) != nullptr);
-}
-void toml_parse(Input in) { (void)fw::toml::parse(as_text(in), "fuzz.toml"); }
 
 }  // namespace ae::fuzz

@@ -24,16 +24,20 @@ void delcom_command(Input in);
 void delcom_firmware_info(Input in);
 void udmx_request(Input in);
 void dmx_fixture_slots(Input in);
-void dmx_fixture_profiles(Input in);
 void edutainer_lamp_set_levels(Input in);
 void edutainer_lamp_watchdog(Input in);
 void edutainer_lamp_status(Input in);
 void edutainer_lamp_modbus_set_levels(Input in);
 void edutainer_lamp_modbus_watchdog(Input in);
 void edutainer_lamp_modbus_status(Input in);
-void modbus_map_parse(Input in);
 void modbus_decode_colour(Input in);
+
+// Config and recipe readers (tests/fuzz/config_targets.cpp; they need ae_device_configs and
+// ae_recipe, i.e. toml++).
+void config_parse(Input in);
+void modbus_map_parse(Input in);
 void catalogue_parse(Input in);
-void toml_parse(Input in);
+void dmx_fixture_profiles(Input in);
+void recipe_parse(Input in);
 
 }  // namespace ae::fuzz

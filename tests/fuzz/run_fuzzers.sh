@@ -35,6 +35,7 @@ for target in "$build_dir"/fuzz/fuzz_*; do
   # Text decoders start from the real config files (read-only seeds; new inputs go to $corpus).
   seeds=
   case $name in
+    fuzz_recipe_parse) seeds="$source_dir/configs/examples" ;;
     *_parse|fuzz_dmx_fixture_profiles) seeds="$source_dir/configs/devices" ;;
   esac
   # shellcheck disable=SC2086  # $seeds is empty or one path without spaces
