@@ -286,7 +286,7 @@ TEST(RecipeRanges, SettingsFromFlagsAreCheckedToo) {
       {[](Recipe& r) { r.view.up = std::array<double, 3>{0, 0, 0}; }, "camera.up: must not be the zero vector"},
       {[](Recipe& r) { r.render.shading.opacity = -1; }, "rendering.opacity: -1 is out of range"},
       {[](Recipe& r) { r.verify.min_iou = std::numeric_limits<double>::quiet_NaN(); }, "verify.min_iou: nan"},
-      {[](Recipe& r) { r.decimate = mesh::DecimateTarget{std::nullopt, 0.0}; }, "decimate_ratio: 0 is out of range"},
+      {[](Recipe& r) { r.decimate = mesh::DecimateTarget{std::nullopt, 0.0}; }, "decimate_ratio: must be in (0, 1]"},
       {[](Recipe& r) { r.decimate = mesh::DecimateTarget{std::nullopt, std::numeric_limits<double>::quiet_NaN()}; },
        "decimate_ratio: nan"},
       {[](Recipe& r) { r.layers[0].decimate = mesh::DecimateTarget{std::size_t{2}, std::nullopt}; },
