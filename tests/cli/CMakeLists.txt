@@ -2,3 +2,6 @@
 # End-to-end tests of the executables, run as a user runs them.
 ae_add_test(cli_print2d_test SOURCES print2d_cli_test.cpp DEPS nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(cli_print2d_test edutainer)
+# Recipe numbers and the flags that set them, refused before any work (exit 2, FILE:LINE:COL).
+ae_add_test(cli_recipe_test SOURCES recipe_cli_test.cpp TIMEOUT 120)
+add_dependencies(cli_recipe_test edutainer)
