@@ -256,8 +256,8 @@ Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::p
   for (const Section& section : sections) {
     auto sub = t.optional_table(section.key);
     if (!sub) return sub.error();
-    if (sub->has_value())
-      if (auto st = section.read(std::move(**sub), recipe); !st) return st.error();
+    if (!sub->has_value()) continue;
+    if (auto st = section.read(std::move(**sub), recipe); !st) return st.error();
   }
   if (auto st = t.finish(); !st) return st.error();
   AE_TRY(validate_recipe(recipe), "invalid recipe " + doc.source);
