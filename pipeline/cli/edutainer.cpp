@@ -53,8 +53,8 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember(cli::page_choices(), CLI::ignore_case));
   print2d->add_option("--orientation", p.orientation, help("Orientation", cli::orientation_choices()))
       ->check(CLI::IsMember(cli::orientation_choices()));
-  print2d->add_option("--dpi", p.dpi, "Print resolution (72-1200)")->check(CLI::Range(72, 1200));
-  print2d->add_option("--margin-mm", p.margin_mm, "Page margin in mm")->check(kFinite & CLI::NonNegativeNumber);
+  print2d->add_option("--dpi", p.dpi, "Print resolution (72-1200)");  // ranges: recipe::limits, checked with the recipe
+  print2d->add_option("--margin-mm", p.margin_mm, "Page margin in mm (0-100)");
   print2d->add_flag("--crop-marks", p.crop_marks, "Add crop marks outside the trim box");
   print2d->add_option("--backend", p.backend, help("Renderer (gl = OSMesa, cpu = reference rasteriser)", cli::backend_choices()))
       ->check(CLI::IsMember(cli::backend_choices()));

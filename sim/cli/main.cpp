@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   cli::ListMapsArgs list_args;
   auto* list = app.add_subcommand("list-maps", "list the Modbus register maps edutainer-sim can serve");
   list->add_option("--maps-dir", list_args.maps_dir,
-                   "folder of map files (default: $AE_CONFIG_DIR/devices or the source tree's configs/devices)");
+                   "folder of map files (default: $EDUTAINER_CONFIG_DIR/devices, /etc/edutainer/devices, the source tree's configs/devices)");
 
   cli::ModbusArgs m;
   auto* modbus = app.add_subcommand("modbus", "serve an emulated Modbus RGB(W) controller and log its light as JSON lines");

@@ -3,3 +3,6 @@
 ae_add_test(cli_print2d_test SOURCES print2d_cli_test.cpp DEPS nlohmann_json::nlohmann_json opencv::imgcodecs TIMEOUT 600)
 add_dependencies(cli_print2d_test edutainer)
 ae_add_test(cli_commands_test SOURCES commands_test.cpp DEPS ae::edutainer_cli)
+# Recipe numbers and the flags that set them, refused before any work (exit 2, FILE:LINE:COL).
+ae_add_test(cli_recipe_test SOURCES recipe_cli_test.cpp TIMEOUT 120)
+add_dependencies(cli_recipe_test edutainer)

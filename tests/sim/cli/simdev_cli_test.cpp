@@ -145,7 +145,7 @@ TEST_F(SimdevCli, HelpAndListMaps) {
 TEST_F(SimdevCli, UnknownMapAndBadArgumentsFail) {
   auto bad = run({sim_, "modbus", "--tcp", "127.0.0.1:1", "--map", "nope", "--maps-dir", maps_.string()}, dir_.path(), "bad", 5s);
   ASSERT_TRUE(bad.code.has_value());
-  EXPECT_EQ(*bad.code, 1);
+  EXPECT_EQ(*bad.code, 2);  // an unknown map is an input error (exit_codes.h)
   EXPECT_NE(bad.err.find("failed to load map \"nope\""), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("known: ledsc, wb"), std::string::npos) << bad.err;
   auto none = run({sim_, "modbus", "--map", "wb", "--maps-dir", maps_.string()}, dir_.path(), "none", 5s);

@@ -8,3 +8,5 @@ ae_add_test(simdev_udmx_test SOURCES simdev_udmx_test.cpp DEPS ae::sim_devices L
 ae_add_test(simdev_crosscheck_test SOURCES simdev_crosscheck_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 ae_add_test(simdev_modbus_test SOURCES simdev_modbus_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 target_compile_definitions(simdev_modbus_test PRIVATE "AE_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+# Finding and listing Modbus maps through the one config reader.
+ae_add_test(sim_map_library_test SOURCES sim_map_library_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
