@@ -3,7 +3,8 @@
 # weld, degenerate removal, checks, decimation, layer globs and the parallel loader.
 ae_add_module(mesh
   SOURCES
-    file_bytes.cpp
+    header_counts.cpp
+    vtk_data.cpp
     validate_mesh.cpp
     read_vtk_legacy.cpp
     read_vtp.cpp
@@ -14,4 +15,5 @@ ae_add_module(mesh
     decimate.cpp
     layer_files.cpp
     load_meshes.cpp
-  DEPS openmesh::openmesh ZLIB::ZLIB Threads::Threads fmt::fmt ae::firmware_iface)
+  DEPS ae::common_files openmesh::openmesh ZLIB::ZLIB Threads::Threads fmt::fmt ae::firmware_iface
+  PRIVATE_DEPS pugixml::pugixml)

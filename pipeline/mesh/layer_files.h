@@ -11,8 +11,9 @@
 
 namespace ae::mesh {
 
-/// Shell-style match of one file name: `*` any run, `?` one character, `[abc]`, `[a-z]`,
-/// `[!x]`/`[^x]` sets. A leading '.' is only matched by a literal '.' (like the shell).
+/// Shell-style match of one file name (fnmatch(3) with FNM_PERIOD): `*` any run, `?` one
+/// character, `[abc]`, `[a-z]`, `[!x]`/`[^x]` sets, `\\` escapes. A leading '.' is only matched
+/// by a literal '.' (like the shell).
 /// @param[in] pattern  the file-name pattern (no '/')
 /// @param[in] name     a file name
 [[nodiscard]] bool glob_match(std::string_view pattern, std::string_view name);

@@ -15,7 +15,8 @@
 #include <mutex>
 #include <string>
 
-#include "pipeline/mesh/file_bytes.h"
+#include "common/files/read_file.h"
+#include "pipeline/mesh/header_counts.h"
 #include "pipeline/mesh/read_vtk_legacy.h"
 #include "pipeline/mesh/read_vtp.h"
 #include "pipeline/mesh/validate_mesh.h"
@@ -156,10 +157,13 @@ Status scan_off(std::string_view text) {
 
 Result<TriMesh> read_with_openmesh(const std::filesystem::path& file, const std::string& ext) {
   const std::string name = file.string();
-  if (ext == ".obj" || ext == ".off") {
-    auto bytes = read_file_bytes(file);
+  {
+    // Checked in memory first: OpenMesh reserves what a header claims and drops bad faces silently.
+    auto bytes = files::read_file(file);
     if (!bytes) return bytes.error();
-    Status st = ext == ".obj" ? scan_obj(*bytes) : scan_off(*bytes);
+    Status st = check_header_counts(*bytes, ext);
+    if (st && ext == ".obj") st = scan_obj(*bytes);
+    if (st && ext == ".off") st = scan_off(*bytes);
     if (!st) return st.error().context(fmt::format("failed to read \"{}\"", name));
   }
   OmMesh om;
@@ -201,15 +205,16 @@ Result<TriMesh> read_with_openmesh(const std::filesystem::path& file, const std:
 
 Result<TriMesh> read_mesh(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) return fail(fmt::format("failed to read \"{}\": no such file", name));
-  if (!std::filesystem::is_regular_file(file, ec))
-    return fail(fmt::format("failed to read \"{}\": not a regular file", name));
+  // A folder, a FIFO, a device or a symlink loop is named as what it is, whatever its extension.
+  if (files::describe_path(file) != "a regular file") {
+    auto not_regular = files::read_file(file, 0);
+    if (!not_regular) return not_regular.error();
+  }
   const std::string ext = lower(file.extension().string());
   if (ext == ".vtk") return read_vtk_legacy(file);
   if (ext == ".vtp") return read_vtp(file);
   if (ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off") return read_with_openmesh(file, ext);
-  return fail(fmt::format("failed to read \"{}\": unknown extension \"{}\" (expected .obj .stl .ply .off .vtk .vtp)",
+  return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": unknown extension \"{}\" (expected .obj .stl .ply .off .vtk .vtp)",
                           name, file.extension().string()));
 }
 

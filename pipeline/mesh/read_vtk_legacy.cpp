@@ -16,13 +16,14 @@
 #include <optional>
 #include <vector>
 
-#include "pipeline/mesh/file_bytes.h"
+#include "common/files/read_file.h"
 #include "pipeline/mesh/validate_mesh.h"
+#include "pipeline/mesh/vtk_data.h"
 
 namespace ae::mesh {
 namespace {
 
-enum class Scalar { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kInt64, kUInt64, kFloat32, kFloat64, kBit };
+using Scalar = VtkScalar;
 
 std::string upper(std::string_view s) {
   std::string out(s);
@@ -32,53 +33,18 @@ std::string upper(std::string_view s) {
 
 std::optional<Scalar> parse_scalar(std::string_view name) {
   const std::string t = upper(name);
-  if (t == "CHAR") return Scalar::kInt8;
-  if (t == "UNSIGNED_CHAR") return Scalar::kUInt8;
-  if (t == "SHORT") return Scalar::kInt16;
-  if (t == "UNSIGNED_SHORT") return Scalar::kUInt16;
-  if (t == "INT") return Scalar::kInt32;
-  if (t == "UNSIGNED_INT") return Scalar::kUInt32;
-  if (t == "LONG" || t == "VTKTYPEINT64" || t == "VTKIDTYPE") return Scalar::kInt64;
-  if (t == "UNSIGNED_LONG" || t == "VTKTYPEUINT64") return Scalar::kUInt64;
-  if (t == "FLOAT") return Scalar::kFloat32;
-  if (t == "DOUBLE") return Scalar::kFloat64;
-  if (t == "BIT") return Scalar::kBit;
+  if (t == "CHAR") return Scalar::int8;
+  if (t == "UNSIGNED_CHAR") return Scalar::uint8;
+  if (t == "SHORT") return Scalar::int16;
+  if (t == "UNSIGNED_SHORT") return Scalar::uint16;
+  if (t == "INT") return Scalar::int32;
+  if (t == "UNSIGNED_INT") return Scalar::uint32;
+  if (t == "LONG" || t == "VTKTYPEINT64" || t == "VTKIDTYPE") return Scalar::int64;
+  if (t == "UNSIGNED_LONG" || t == "VTKTYPEUINT64") return Scalar::uint64;
+  if (t == "FLOAT") return Scalar::float32;
+  if (t == "DOUBLE") return Scalar::float64;
+  if (t == "BIT") return Scalar::bit;
   return std::nullopt;
-}
-
-std::size_t scalar_size(Scalar s) {
-  switch (s) {
-    case Scalar::kInt8: case Scalar::kUInt8: case Scalar::kBit: return 1;
-    case Scalar::kInt16: case Scalar::kUInt16: return 2;
-    case Scalar::kInt32: case Scalar::kUInt32: case Scalar::kFloat32: return 4;
-    case Scalar::kInt64: case Scalar::kUInt64: case Scalar::kFloat64: return 8;
-  }
-  return 1;
-}
-
-std::uint16_t load_be16(const unsigned char* p) { return static_cast<std::uint16_t>((p[0] << 8) | p[1]); }
-std::uint32_t load_be32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
-}
-std::uint64_t load_be64(const unsigned char* p) {
-  return (std::uint64_t{load_be32(p)} << 32) | std::uint64_t{load_be32(p + 4)};
-}
-
-/// One big-endian binary value as double (exact for all index and coordinate ranges we meet).
-double load_be(Scalar s, const unsigned char* p) {
-  switch (s) {
-    case Scalar::kInt8: return static_cast<std::int8_t>(p[0]);
-    case Scalar::kUInt8: case Scalar::kBit: return p[0];
-    case Scalar::kInt16: return static_cast<std::int16_t>(load_be16(p));
-    case Scalar::kUInt16: return load_be16(p);
-    case Scalar::kInt32: return static_cast<std::int32_t>(load_be32(p));
-    case Scalar::kUInt32: return load_be32(p);
-    case Scalar::kInt64: return static_cast<double>(static_cast<std::int64_t>(load_be64(p)));
-    case Scalar::kUInt64: return static_cast<double>(load_be64(p));
-    case Scalar::kFloat32: return std::bit_cast<float>(load_be32(p));
-    case Scalar::kFloat64: return std::bit_cast<double>(load_be64(p));
-  }
-  return 0.0;
 }
 
 class Parser {
@@ -164,14 +130,14 @@ class Parser {
     const int header_line = current_line_;
     const auto total = static_cast<std::size_t>(n);
     if (binary_) {
-      if (s == Scalar::kBit) return err_at(header_line, what + ": bit arrays are only skipped, not read");
-      const std::size_t size = scalar_size(s);
+      if (s == Scalar::bit) return err_at(header_line, what + ": bit arrays are only skipped, not read");
+      const std::size_t size = vtk_scalar_size(s);
       const auto avail = static_cast<std::size_t>(end_ - p_) / size;
       if (avail < total)
         return err_at(header_line, fmt::format("{} {} but file ends after {} {} (offset {})", what, n / per_unit,
                                                static_cast<std::int64_t>(avail) / per_unit, unit, p_ - begin_));
       const auto* u = reinterpret_cast<const unsigned char*>(p_);  // NOLINT: byte view of char data
-      for (std::size_t i = 0; i < total; ++i) sink(i, load_be(s, u + i * size));
+      for (std::size_t i = 0; i < total; ++i) sink(i, load_vtk_scalar(u + i * size, s, true));
       p_ += total * size;
       return ok();
     }
@@ -197,15 +163,15 @@ class Parser {
   /// Skip `n` values of type `s` (attributes we do not use).
   Status skip_values(std::int64_t n, Scalar s, const std::string& what) {
     if (binary_) {
-      const std::size_t bytes = s == Scalar::kBit ? (static_cast<std::size_t>(n) + 7) / 8
-                                                  : static_cast<std::size_t>(n) * scalar_size(s);
+      const std::size_t bytes = s == Scalar::bit ? (static_cast<std::size_t>(n) + 7) / 8
+                                                  : static_cast<std::size_t>(n) * vtk_scalar_size(s);
       if (static_cast<std::size_t>(end_ - p_) < bytes)
         return err_at(current_line_, fmt::format("{} needs {} bytes but file ends after {} (offset {})", what, bytes,
                                                  end_ - p_, p_ - begin_));
       p_ += bytes;
       return ok();
     }
-    return read_values(n, s == Scalar::kBit ? Scalar::kUInt8 : s, what, 1, "values", [](std::size_t, auto) {});
+    return read_values(n, s == Scalar::bit ? Scalar::uint8 : s, what, 1, "values", [](std::size_t, auto) {});
   }
 
   Status read_points(const Tokens& t);
@@ -239,21 +205,11 @@ Status Parser::read_points(const Tokens& t) {
 }
 
 void Parser::emit_polygon(const std::int64_t* ids, std::size_t n) {
-  if (n < 3) return;
-  for (std::size_t k = 1; k + 1 < n; ++k)
-    mesh_.triangles.push_back({static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[k]),
-                               static_cast<std::uint32_t>(ids[k + 1])});
+  append_polygon(mesh_.triangles, n, [ids](std::size_t k) { return ids[k]; });
 }
 
 void Parser::emit_strip(const std::int64_t* ids, std::size_t n) {
-  for (std::size_t k = 0; k + 2 < n; ++k) {
-    auto a = static_cast<std::uint32_t>(ids[k]);
-    auto b = static_cast<std::uint32_t>(ids[k + 1]);
-    const auto c = static_cast<std::uint32_t>(ids[k + 2]);
-    if (a == b || b == c || a == c) continue;  // stitching triangle between strip runs
-    if (k % 2 == 1) std::swap(a, b);           // odd strip triangles are stored clockwise
-    mesh_.triangles.push_back({a, b, c});
-  }
+  append_strip(mesh_.triangles, n, [ids](std::size_t k) { return ids[k]; });
 }
 
 Status Parser::read_cells(const Tokens& t, bool keep, bool strips) {
@@ -311,11 +267,11 @@ Status Parser::read_cells(const Tokens& t, bool keep, bool strips) {
 
   // Classic layout: per cell "n i0 ... i(n-1)", `size` integers in total (int32 when binary).
   if (!fits(*size))
-    return read_values(*size, binary_ ? Scalar::kInt32 : Scalar::kInt64, kw + " size", 1, "values",
+    return read_values(*size, binary_ ? Scalar::int32 : Scalar::int64, kw + " size", 1, "values",
                        [](std::size_t, double) {});
   std::vector<std::int64_t> data(static_cast<std::size_t>(*size));
   auto* d = data.data();
-  Status st = read_values(*size, binary_ ? Scalar::kInt32 : Scalar::kInt64, kw + " size", 1, "values",
+  Status st = read_values(*size, binary_ ? Scalar::int32 : Scalar::int64, kw + " size", 1, "values",
                                     [d](std::size_t i, double v) { d[i] = static_cast<std::int64_t>(v); });
   if (!st) return st;
   if (!keep) return ok();
@@ -373,12 +329,12 @@ Status Parser::read_attributes(const Tokens& t, std::int64_t n) {
   if (kw == "COLOR_SCALARS") {
     auto c = count(t, 2, "component count");
     if (!c) return c.error();
-    return skip_values(n * *c, binary_ ? Scalar::kUInt8 : Scalar::kFloat32, what);
+    return skip_values(n * *c, binary_ ? Scalar::uint8 : Scalar::float32, what);
   }
   if (kw == "LOOKUP_TABLE") {
     auto c = count(t, 2, "size");
     if (!c) return c.error();
-    return skip_values(*c * 4, binary_ ? Scalar::kUInt8 : Scalar::kFloat32, what);
+    return skip_values(*c * 4, binary_ ? Scalar::uint8 : Scalar::float32, what);
   }
   if (kw == "VECTORS" || kw == "NORMALS") {
     auto s = scalar(t, 2);
@@ -491,7 +447,7 @@ Result<TriMesh> read_vtk_legacy_buffer(std::string_view bytes, const std::string
 }
 
 Result<TriMesh> read_vtk_legacy(const std::filesystem::path& file) {
-  auto bytes = read_file_bytes(file);
+  auto bytes = files::read_file(file);
   if (!bytes) return bytes.error();
   return read_vtk_legacy_buffer(*bytes, file.string());
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// A small XML tag scanner (no DOM): we need the attributes of a handful of elements and the
-// text of their DataArrays. Array payloads are decoded only for Points, Polys and Strips.
+// The markup up to <AppendedData> is parsed by pugixml (what follows its '_' marker is payload:
+// raw bytes that may hold '<' and '&'). Array payloads are decoded only for Points, Polys and Strips.
 // Binary payload layout (VTK XML format): a header of UInt32/UInt64 words, then the data.
 //   uncompressed: [byte count] data
 //   zlib:         [nblocks, blocksize, lastblocksize, compsize_0 .. compsize_n-1] blocks
@@ -9,6 +9,7 @@
 #include "pipeline/mesh/read_vtp.h"
 
 #include <fmt/format.h>
+#include <pugixml.hpp>
 #include <zlib.h>
 
 #include <algorithm>
@@ -20,146 +21,12 @@
 #include <optional>
 #include <vector>
 
-#include "pipeline/mesh/file_bytes.h"
+#include "common/files/read_file.h"
 #include "pipeline/mesh/validate_mesh.h"
+#include "pipeline/mesh/vtk_data.h"
 
 namespace ae::mesh {
 namespace {
-
-struct Attr {
-  std::string_view name, value;
-};
-
-struct Tag {
-  std::string_view name;
-  std::vector<Attr> attrs;
-  bool closing = false;
-  bool self_closing = false;
-  const char* after = nullptr;  // first byte after '>'
-  std::size_t offset = 0;       // of '<', for line numbers
-
-  [[nodiscard]] std::optional<std::string_view> attr(std::string_view n) const {
-    for (const Attr& a : attrs)
-      if (a.name == n) return a.value;
-    return std::nullopt;
-  }
-};
-
-class Scanner {
- public:
-  explicit Scanner(std::string_view doc) : begin_{doc.data()}, p_{doc.data()}, end_{doc.data() + doc.size()} {}
-
-  [[nodiscard]] int line_of(std::size_t offset) const {
-    return 1 + static_cast<int>(std::count(begin_, begin_ + offset, '\n'));
-  }
-  [[nodiscard]] const char* begin() const { return begin_; }
-  [[nodiscard]] const char* end() const { return end_; }
-
-  /// The next element tag, skipping text, comments, declarations and processing instructions.
-  /// Returns nullopt at end of input; sets error_ on malformed markup.
-  std::optional<Tag> next() {
-    for (;;) {
-      const void* lt = std::memchr(p_, '<', static_cast<std::size_t>(end_ - p_));
-      if (lt == nullptr) {
-        p_ = end_;
-        return std::nullopt;
-      }
-      p_ = static_cast<const char*>(lt);
-      const std::size_t at = static_cast<std::size_t>(p_ - begin_);
-      if (starts("<!--")) {
-        if (!skip_past("-->")) return bad(at, "unterminated comment");
-        continue;
-      }
-      if (starts("<?")) {
-        if (!skip_past("?>")) return bad(at, "unterminated processing instruction");
-        continue;
-      }
-      if (starts("<!")) {
-        if (!skip_past(">")) return bad(at, "unterminated declaration");
-        continue;
-      }
-      Tag tag;
-      tag.offset = at;
-      ++p_;
-      if (p_ < end_ && *p_ == '/') {
-        tag.closing = true;
-        ++p_;
-      }
-      tag.name = name();
-      if (tag.name.empty()) return bad(at, "malformed tag");
-      for (;;) {
-        space();
-        if (p_ >= end_) return bad(at, fmt::format("unterminated <{}> tag", tag.name));
-        if (*p_ == '>') {
-          ++p_;
-          break;
-        }
-        if (*p_ == '/' && p_ + 1 < end_ && p_[1] == '>') {
-          tag.self_closing = true;
-          p_ += 2;
-          break;
-        }
-        Attr a;
-        a.name = name();
-        if (a.name.empty()) return bad(at, fmt::format("malformed attribute in <{}>", tag.name));
-        space();
-        if (p_ >= end_ || *p_ != '=') return bad(at, fmt::format("attribute {} of <{}> has no value", a.name, tag.name));
-        ++p_;
-        space();
-        if (p_ >= end_ || (*p_ != '"' && *p_ != '\'')) return bad(at, fmt::format("attribute {} of <{}> is not quoted", a.name, tag.name));
-        const char q = *p_++;
-        const void* close = std::memchr(p_, q, static_cast<std::size_t>(end_ - p_));
-        if (close == nullptr) return bad(at, fmt::format("attribute {} of <{}> is not terminated", a.name, tag.name));
-        a.value = std::string_view(p_, static_cast<std::size_t>(static_cast<const char*>(close) - p_));
-        p_ = static_cast<const char*>(close) + 1;
-        tag.attrs.push_back(a);
-      }
-      tag.after = p_;
-      return tag;
-    }
-  }
-
-  /// Text from p_ up to the next '<' (an element's character content); p_ does not move.
-  [[nodiscard]] std::string_view text() const {
-    const void* lt = std::memchr(p_, '<', static_cast<std::size_t>(end_ - p_));
-    const char* stop = lt != nullptr ? static_cast<const char*>(lt) : end_;
-    return {p_, static_cast<std::size_t>(stop - p_)};
-  }
-
-  [[nodiscard]] const std::optional<std::string>& error() const { return error_; }
-
- private:
-  bool starts(std::string_view s) const {
-    return static_cast<std::size_t>(end_ - p_) >= s.size() && std::string_view(p_, s.size()) == s;
-  }
-  bool skip_past(std::string_view s) {
-    const std::string_view rest(p_, static_cast<std::size_t>(end_ - p_));
-    const std::size_t k = rest.find(s);
-    if (k == std::string_view::npos) return false;
-    p_ += k + s.size();
-    return true;
-  }
-  void space() {
-    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r' || *p_ == '\n')) ++p_;
-  }
-  std::string_view name() {
-    const char* s = p_;
-    while (p_ < end_ && (std::isalnum(static_cast<unsigned char>(*p_)) != 0 || *p_ == '_' || *p_ == ':' ||
-                         *p_ == '-' || *p_ == '.'))
-      ++p_;
-    return {s, static_cast<std::size_t>(p_ - s)};
-  }
-  std::optional<Tag> bad(std::size_t at, const std::string& what) {
-    error_ = fmt::format("line {}: {}", line_of(at), what);
-    p_ = end_;
-    return std::nullopt;
-  }
-
-  const char* begin_;
-  const char* p_;
-  const char* end_;
-  std::optional<std::string> error_;
-};
 
 // ---- payload sources -------------------------------------------------------------------------
 
@@ -177,6 +44,12 @@ class Source {
  public:
   static Source raw(const char* p, const char* end) { return Source{p, end, false}; }
   static Source base64(const char* p, const char* end) { return Source{p, end, true}; }
+
+  /// At most how many bytes are left (base64: 3 per 4 characters, whitespace counted too).
+  [[nodiscard]] std::size_t max_left() const {
+    const auto chars = static_cast<std::size_t>(end_ - p_);
+    return b64_ ? chars / 4 * 3 + 3 + (have_ - pos_) : chars;
+  }
 
   /// Read exactly n bytes into out; error text names what ran short.
   Status read(unsigned char* out, std::size_t n, const char* what) {
@@ -243,30 +116,20 @@ class Source {
 
 // ---- arrays --------------------------------------------------------------------------------
 
-enum class Type { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kInt64, kUInt64, kFloat32, kFloat64 };
+using Type = VtkScalar;
 
 std::optional<Type> parse_type(std::string_view t) {
-  if (t == "Int8" || t == "Char") return Type::kInt8;
-  if (t == "UInt8" || t == "UChar") return Type::kUInt8;
-  if (t == "Int16") return Type::kInt16;
-  if (t == "UInt16") return Type::kUInt16;
-  if (t == "Int32") return Type::kInt32;
-  if (t == "UInt32") return Type::kUInt32;
-  if (t == "Int64") return Type::kInt64;
-  if (t == "UInt64") return Type::kUInt64;
-  if (t == "Float32") return Type::kFloat32;
-  if (t == "Float64") return Type::kFloat64;
+  if (t == "Int8" || t == "Char") return Type::int8;
+  if (t == "UInt8" || t == "UChar") return Type::uint8;
+  if (t == "Int16") return Type::int16;
+  if (t == "UInt16") return Type::uint16;
+  if (t == "Int32") return Type::int32;
+  if (t == "UInt32") return Type::uint32;
+  if (t == "Int64") return Type::int64;
+  if (t == "UInt64") return Type::uint64;
+  if (t == "Float32") return Type::float32;
+  if (t == "Float64") return Type::float64;
   return std::nullopt;
-}
-
-std::size_t type_size(Type t) {
-  switch (t) {
-    case Type::kInt8: case Type::kUInt8: return 1;
-    case Type::kInt16: case Type::kUInt16: return 2;
-    case Type::kInt32: case Type::kUInt32: case Type::kFloat32: return 4;
-    case Type::kInt64: case Type::kUInt64: case Type::kFloat64: return 8;
-  }
-  return 1;
 }
 
 struct Format {
@@ -280,7 +143,7 @@ struct Format {
 
 struct ArrayRef {
   std::string_view name;
-  Type type = Type::kFloat32;
+  Type type = Type::float32;
   std::size_t components = 1;
   enum class Where { kAscii, kBinary, kAppended } where = Where::kAscii;
   std::string_view text;    // inline content
@@ -297,23 +160,6 @@ std::uint64_t load_uint(const unsigned char* p, std::size_t size, bool big) {
   return v;
 }
 
-double load_value(const unsigned char* p, Type t, bool big) {
-  const std::uint64_t u = load_uint(p, type_size(t), big);
-  switch (t) {
-    case Type::kInt8: return static_cast<std::int8_t>(u);
-    case Type::kUInt8: return static_cast<double>(u);
-    case Type::kInt16: return static_cast<std::int16_t>(u);
-    case Type::kUInt16: return static_cast<double>(u);
-    case Type::kInt32: return static_cast<std::int32_t>(u);
-    case Type::kUInt32: return static_cast<double>(u);
-    case Type::kInt64: return static_cast<double>(static_cast<std::int64_t>(u));
-    case Type::kUInt64: return static_cast<double>(u);
-    case Type::kFloat32: return std::bit_cast<float>(static_cast<std::uint32_t>(u));
-    case Type::kFloat64: return std::bit_cast<double>(u);
-  }
-  return 0.0;
-}
-
 /// The raw (decompressed) bytes of a binary or appended array.
 Result<std::vector<unsigned char>> payload(Source src, const Format& f) {
   const std::size_t word = f.header64 ? 8 : 4;
@@ -326,7 +172,8 @@ Result<std::vector<unsigned char>> payload(Source src, const Format& f) {
   if (!f.zlib) {
     auto n = read_word("array header");
     if (!n) return n.error();
-    if (*n > (std::uint64_t{1} << 36)) return fail(fmt::format("array size {} is implausible", *n));
+    if (*n > src.max_left())
+      return fail(fmt::format("array data: header claims {} bytes but at most {} are left", *n, src.max_left()));
     out.resize(static_cast<std::size_t>(*n));
     if (Status st = src.read(out.data(), out.size(), "array data"); !st) return st.error();
     return out;
@@ -339,6 +186,9 @@ Result<std::vector<unsigned char>> payload(Source src, const Format& f) {
   if (!last_size) return last_size.error();
   if (*nblocks > (std::uint64_t{1} << 24) || *block_size > (std::uint64_t{1} << 32))
     return fail(fmt::format("compression header [{} blocks of {} bytes] is implausible", *nblocks, *block_size));
+  if (*nblocks * word > src.max_left())
+    return fail(fmt::format("compression header: {} blocks need {} bytes of block sizes but at most {} are left",
+                            *nblocks, *nblocks * word, src.max_left()));
   std::vector<std::uint64_t> comp(static_cast<std::size_t>(*nblocks));
   for (auto& c : comp) {
     auto v = read_word("compressed block sizes");
@@ -347,15 +197,22 @@ Result<std::vector<unsigned char>> payload(Source src, const Format& f) {
   }
   if (*nblocks == 0) return out;
   const std::uint64_t last = *last_size == 0 ? *block_size : *last_size;
-  out.resize(static_cast<std::size_t>((*nblocks - 1) * *block_size + last));
+  if (last > *block_size)
+    return fail(fmt::format("compression header: last block of {} bytes is larger than the block size {}", last, *block_size));
+  // Sizes are checked block by block before allocating: a block's bytes must be in the data, and
+  // zlib inflates at most 1032:1, so the output grows only with what the file really holds.
   std::vector<unsigned char> cbuf;
   std::size_t pos = 0;
   for (std::size_t b = 0; b < comp.size(); ++b) {
     const std::uint64_t want = b + 1 == comp.size() ? last : *block_size;
-    if (comp[b] > (std::uint64_t{1} << 33)) return fail(fmt::format("zlib block {} size {} is implausible", b, comp[b]));
-    cbuf.resize(static_cast<std::size_t>(comp[b]));
     const std::string what = fmt::format("zlib block {} of {}", b, comp.size());
+    if (comp[b] > src.max_left())
+      return fail(fmt::format("{}: needs {} bytes but at most {} are left", what, comp[b], src.max_left()));
+    if (want > comp[b] * 1032 + 64)
+      return fail(fmt::format("{}: {} compressed bytes cannot inflate to {} bytes", what, comp[b], want));
+    cbuf.resize(static_cast<std::size_t>(comp[b]));
     if (Status st = src.read(cbuf.data(), cbuf.size(), what.c_str()); !st) return st.error();
+    out.resize(pos + static_cast<std::size_t>(want));
     uLongf got = static_cast<uLongf>(want);
     const int rc = uncompress(out.data() + pos, &got, cbuf.data(), static_cast<uLong>(cbuf.size()));
     if (rc != Z_OK || got != want)
@@ -398,12 +255,12 @@ Result<std::vector<double>> decode(const ArrayRef& a, const Format& f) {
     bytes = payload(f.appended_base64 ? Source::base64(start, f.appended_end) : Source::raw(start, f.appended_end), f);
   }
   if (!bytes) return bytes.error();
-  const std::size_t size = type_size(a.type);
+  const std::size_t size = vtk_scalar_size(a.type);
   if (bytes->size() % size != 0)
     return fail(fmt::format("{} bytes is not a whole number of {}-byte values", bytes->size(), size));
   values.resize(bytes->size() / size);
   const unsigned char* p = bytes->data();
-  if (a.type == Type::kFloat32 && !f.big_endian) {
+  if (a.type == Type::float32 && !f.big_endian) {
     for (std::size_t i = 0; i < values.size(); ++i) {
       std::uint32_t u = 0;
       std::memcpy(&u, p + 4 * i, 4);
@@ -412,7 +269,7 @@ Result<std::vector<double>> decode(const ArrayRef& a, const Format& f) {
     }
     return values;
   }
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = load_value(p + i * size, a.type, f.big_endian);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = load_vtk_scalar(p + i * size, a.type, f.big_endian);
   return values;
 }
 
@@ -423,17 +280,23 @@ struct Piece {
   std::optional<ArrayRef> poly_conn, poly_offsets, strip_conn, strip_offsets;
 };
 
-Result<std::uint64_t> count_attr(const Tag& t, std::string_view attr, int line, bool required) {
-  const auto v = t.attr(attr);
+std::optional<std::string_view> attr(const pugi::xml_node& n, const char* name) {
+  const pugi::xml_attribute a = n.attribute(name);
+  if (!a) return std::nullopt;
+  return std::string_view(a.value());
+}
+
+Result<std::uint64_t> count_attr(const pugi::xml_node& n, const char* name, int line, bool required) {
+  const auto v = attr(n, name);
   if (!v) {
     if (!required) return std::uint64_t{0};
-    return fail(fmt::format("line {}: <{}> has no {} attribute", line, t.name, attr));
+    return fail(fmt::format("line {}: <{}> has no {} attribute", line, n.name(), name));
   }
-  std::uint64_t n = 0;
-  const auto r = std::from_chars(v->data(), v->data() + v->size(), n);
+  std::uint64_t value = 0;
+  const auto r = std::from_chars(v->data(), v->data() + v->size(), value);
   if (r.ec != std::errc{} || r.ptr != v->data() + v->size())
-    return fail(fmt::format("line {}: <{}> {}=\"{}\" is not a count", line, t.name, attr, *v));
-  return n;
+    return fail(fmt::format("line {}: <{}> {}=\"{}\" is not a count", line, n.name(), name, *v));
+  return value;
 }
 
 Status add_cells(TriMesh& mesh, std::size_t base, std::size_t npoints, const std::vector<double>& conn,
@@ -454,125 +317,172 @@ Status add_cells(TriMesh& mesh, std::size_t base, std::size_t npoints, const std
     }
     auto id = [&](std::size_t k) { return static_cast<std::uint32_t>(base + static_cast<std::size_t>(conn[k])); };
     const std::size_t n = stop - start;
-    if (strips) {
-      for (std::size_t k = 0; k + 2 < n; ++k) {
-        std::uint32_t a = id(start + k), b = id(start + k + 1);
-        const std::uint32_t cc = id(start + k + 2);
-        if (a == b || b == cc || a == cc) continue;  // stitching triangle
-        if (k % 2 == 1) std::swap(a, b);            // odd strip triangles are stored clockwise
-        mesh.triangles.push_back({a, b, cc});
-      }
-    } else {
-      for (std::size_t k = 1; k + 1 < n; ++k) mesh.triangles.push_back({id(start), id(start + k), id(start + k + 1)});
-    }
+    const auto local = [&](std::size_t k) { return id(start + k); };
+    if (strips) append_strip(mesh.triangles, n, local);
+    else append_polygon(mesh.triangles, n, local);
     start = stop;
   }
   return ok();
 }
 
-Result<TriMesh> parse(std::string_view xml, const std::string& name) {
-  Scanner sc{xml};
-  Format f;
-  std::vector<Piece> pieces;
-  enum class Section { kNone, kPoints, kPolys, kStrips, kOther } section = Section::kNone;
-  bool seen_root = false;
-  for (;;) {
-    std::optional<Tag> tag = sc.next();
-    if (!tag) break;
-    const int line = sc.line_of(tag->offset);
-    if (!seen_root) {
-      if (tag->closing || tag->name != "VTKFile") return fail(fmt::format("line {}: root element is <{}>, not <VTKFile>", line, tag->name));
-      seen_root = true;
-      const auto type = tag->attr("type");
-      if (!type) return fail(fmt::format("line {}: <VTKFile> has no type attribute", line));
-      if (*type != "PolyData") return fail(fmt::format("line {}: VTKFile type \"{}\" is not PolyData", line, *type));
-      const auto order = tag->attr("byte_order").value_or("LittleEndian");
-      if (order == "BigEndian") f.big_endian = true;
-      else if (order != "LittleEndian") return fail(fmt::format("line {}: unknown byte_order \"{}\"", line, order));
-      const auto header = tag->attr("header_type").value_or("UInt32");
-      if (header == "UInt64") f.header64 = true;
-      else if (header != "UInt32") return fail(fmt::format("line {}: unsupported header_type \"{}\"", line, header));
-      if (const auto comp = tag->attr("compressor"); comp && !comp->empty()) {
-        if (*comp != "vtkZLibDataCompressor")
-          return fail(fmt::format("line {}: unsupported compressor \"{}\" (only vtkZLibDataCompressor)", line, *comp));
-        f.zlib = true;
-      }
-      continue;
+class Document {
+ public:
+  explicit Document(std::string_view xml) : xml_{xml} {}
+
+  [[nodiscard]] int line_of(std::ptrdiff_t offset) const {
+    const auto end = static_cast<std::ptrdiff_t>(xml_.size());
+    return 1 + static_cast<int>(std::count(xml_.begin(), xml_.begin() + std::clamp<std::ptrdiff_t>(offset, 0, end), '\n'));
+  }
+  [[nodiscard]] int line_of(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
+
+  /// Parse the markup; the tree stays valid while this object lives.
+  Status load(Format& f) {
+    // The markup ends with the <AppendedData ...> start tag; after it come '_' and the payload.
+    std::string_view markup = xml_;
+    const std::size_t at = xml_.find("<AppendedData");
+    std::size_t payload_from = std::string_view::npos;
+    if (at != std::string_view::npos) {
+      const std::size_t gt = xml_.find('>', at);
+      if (gt == std::string_view::npos) return fail(fmt::format("line {}: unterminated <AppendedData> tag", line_of(static_cast<std::ptrdiff_t>(at))));
+      markup = xml_.substr(0, gt + 1);
+      payload_from = gt + 1;
     }
-    if (tag->name == "AppendedData" && !tag->closing) {
-      const auto enc = tag->attr("encoding");
+    const pugi::xml_parse_result r = doc_.load_buffer(markup.data(), markup.size(), pugi::parse_default, pugi::encoding_utf8);
+    // A document that simply stops (cut before <AppendedData>'s payload, or truncated) keeps the
+    // tree parsed so far: the checks below say what is missing.
+    const bool ends_early = r.status == pugi::status_end_element_mismatch &&
+                            static_cast<std::size_t>(r.offset) + 1 >= markup.size();
+    if (r.status == pugi::status_no_document_element) return fail("no <VTKFile> element");
+    if (!r && !ends_early) {
+      std::string what = r.description();
+      if (!what.empty()) what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+      return fail(fmt::format("line {}: malformed XML: {}", line_of(r.offset), what));
+    }
+    truncated_ = ends_early && payload_from == std::string_view::npos;
+    root_ = doc_.document_element();
+    if (!root_) return fail("no <VTKFile> element");
+    const pugi::xml_node appended = root_.child("AppendedData");
+    if (appended && payload_from != std::string_view::npos) {
+      const int line = line_of(appended);
+      const auto enc = attr(appended, "encoding");
       if (!enc) return fail(fmt::format("line {}: <AppendedData> has no encoding attribute", line));
       if (*enc == "base64") f.appended_base64 = true;
       else if (*enc != "raw") return fail(fmt::format("line {}: unknown AppendedData encoding \"{}\"", line, *enc));
-      const void* us = std::memchr(tag->after, '_', static_cast<std::size_t>(sc.end() - tag->after));
-      if (us == nullptr) return fail(fmt::format("line {}: <AppendedData> has no '_' marker", line));
-      f.appended = static_cast<const char*>(us) + 1;
-      f.appended_end = sc.end();
-      break;  // the rest is payload (raw bytes may contain '<')
+      const std::size_t us = xml_.find('_', payload_from);
+      if (us == std::string_view::npos) return fail(fmt::format("line {}: <AppendedData> has no '_' marker", line));
+      f.appended = xml_.data() + us + 1;
+      f.appended_end = xml_.data() + xml_.size();
     }
-    if (tag->name == "Piece" && !tag->closing) {
+    return ok();
+  }
+
+  [[nodiscard]] const pugi::xml_node& root() const { return root_; }
+  [[nodiscard]] bool truncated() const { return truncated_; }
+  [[nodiscard]] int end_line() const { return line_of(static_cast<std::ptrdiff_t>(xml_.size())); }
+
+ private:
+  std::string_view xml_;
+  pugi::xml_document doc_;
+  pugi::xml_node root_;
+  bool truncated_ = false;
+};
+
+Status read_format(const Document& doc, Format& f) {
+  const pugi::xml_node& root = doc.root();
+  const int line = doc.line_of(root);
+  if (std::string_view(root.name()) != "VTKFile") return fail(fmt::format("line {}: root element is <{}>, not <VTKFile>", line, root.name()));
+  const auto type = attr(root, "type");
+  if (!type) return fail(fmt::format("line {}: <VTKFile> has no type attribute", line));
+  if (*type != "PolyData") return fail(fmt::format("line {}: VTKFile type \"{}\" is not PolyData", line, *type));
+  const auto order = attr(root, "byte_order").value_or("LittleEndian");
+  if (order == "BigEndian") f.big_endian = true;
+  else if (order != "LittleEndian") return fail(fmt::format("line {}: unknown byte_order \"{}\"", line, order));
+  const auto header = attr(root, "header_type").value_or("UInt32");
+  if (header == "UInt64") f.header64 = true;
+  else if (header != "UInt32") return fail(fmt::format("line {}: unsupported header_type \"{}\"", line, header));
+  if (const auto comp = attr(root, "compressor"); comp && !comp->empty()) {
+    if (*comp != "vtkZLibDataCompressor")
+      return fail(fmt::format("line {}: unsupported compressor \"{}\" (only vtkZLibDataCompressor)", line, *comp));
+    f.zlib = true;
+  }
+  return ok();
+}
+
+Result<ArrayRef> array_ref(const Document& doc, const pugi::xml_node& n) {
+  ArrayRef a;
+  a.line = doc.line_of(n);
+  const int line = a.line;
+  a.name = attr(n, "Name").value_or("");
+  const auto type = attr(n, "type");
+  if (!type) return fail(fmt::format("line {}: <DataArray> has no type attribute", line));
+  const auto t = parse_type(*type);
+  if (!t) return fail(fmt::format("line {}: unsupported DataArray type \"{}\"", line, *type));
+  a.type = *t;
+  auto comps = count_attr(n, "NumberOfComponents", line, false);
+  if (!comps) return comps.error();
+  a.components = *comps == 0 ? 1 : static_cast<std::size_t>(*comps);
+  const auto format = attr(n, "format");
+  if (!format) return fail(fmt::format("line {}: <DataArray> has no format attribute", line));
+  if (*format == "ascii") a.where = ArrayRef::Where::kAscii;
+  else if (*format == "binary") a.where = ArrayRef::Where::kBinary;
+  else if (*format == "appended") {
+    a.where = ArrayRef::Where::kAppended;
+    auto off = count_attr(n, "offset", line, true);
+    if (!off) return off.error();
+    a.offset = *off;
+  } else {
+    return fail(fmt::format("line {}: unknown DataArray format \"{}\"", line, *format));
+  }
+  a.text = n.child_value();
+  return a;
+}
+
+Result<std::vector<Piece>> read_pieces(const Document& doc) {
+  std::vector<Piece> pieces;
+  for (const pugi::xml_node& poly : doc.root().children("PolyData")) {
+    for (const pugi::xml_node& piece : poly.children("Piece")) {
       Piece p;
-      p.line = line;
-      auto np = count_attr(*tag, "NumberOfPoints", line, true);
+      p.line = doc.line_of(piece);
+      auto np = count_attr(piece, "NumberOfPoints", p.line, true);
       if (!np) return np.error();
-      auto npolys = count_attr(*tag, "NumberOfPolys", line, false);
+      auto npolys = count_attr(piece, "NumberOfPolys", p.line, false);
       if (!npolys) return npolys.error();
-      auto nstrips = count_attr(*tag, "NumberOfStrips", line, false);
+      auto nstrips = count_attr(piece, "NumberOfStrips", p.line, false);
       if (!nstrips) return nstrips.error();
       p.points = *np;
       p.polys = *npolys;
       p.strips = *nstrips;
+      for (const pugi::xml_node& section : piece.children()) {
+        const std::string_view sname = section.name();
+        if (sname != "Points" && sname != "Polys" && sname != "Strips") continue;
+        for (const pugi::xml_node& da : section.children("DataArray")) {
+          auto a = array_ref(doc, da);
+          if (!a) return a.error();
+          if (sname == "Points") {
+            if (!p.point_array) p.point_array = *a;
+          } else {
+            auto& conn = sname == "Polys" ? p.poly_conn : p.strip_conn;
+            auto& offs = sname == "Polys" ? p.poly_offsets : p.strip_offsets;
+            if (a->name == "connectivity") conn = *a;
+            else if (a->name == "offsets") offs = *a;
+          }
+        }
+      }
       pieces.push_back(p);
-      section = Section::kNone;
-      continue;
-    }
-    if (tag->name == "Points" || tag->name == "Polys" || tag->name == "Strips" || tag->name == "Verts" ||
-        tag->name == "Lines" || tag->name == "PointData" || tag->name == "CellData" || tag->name == "FieldData") {
-      if (tag->closing || tag->self_closing) section = Section::kNone;
-      else section = tag->name == "Points" ? Section::kPoints
-                   : tag->name == "Polys"  ? Section::kPolys
-                   : tag->name == "Strips" ? Section::kStrips
-                                           : Section::kOther;
-      continue;
-    }
-    if (tag->name != "DataArray" || tag->closing) continue;
-    if (section == Section::kNone || section == Section::kOther || pieces.empty()) continue;
-    ArrayRef a;
-    a.line = line;
-    a.name = tag->attr("Name").value_or("");
-    const auto type = tag->attr("type");
-    if (!type) return fail(fmt::format("line {}: <DataArray> has no type attribute", line));
-    const auto t = parse_type(*type);
-    if (!t) return fail(fmt::format("line {}: unsupported DataArray type \"{}\"", line, *type));
-    a.type = *t;
-    auto comps = count_attr(*tag, "NumberOfComponents", line, false);
-    if (!comps) return comps.error();
-    a.components = *comps == 0 ? 1 : static_cast<std::size_t>(*comps);
-    const auto format = tag->attr("format");
-    if (!format) return fail(fmt::format("line {}: <DataArray> has no format attribute", line));
-    if (*format == "ascii") a.where = ArrayRef::Where::kAscii;
-    else if (*format == "binary") a.where = ArrayRef::Where::kBinary;
-    else if (*format == "appended") {
-      a.where = ArrayRef::Where::kAppended;
-      auto off = count_attr(*tag, "offset", line, true);
-      if (!off) return off.error();
-      a.offset = *off;
-    } else {
-      return fail(fmt::format("line {}: unknown DataArray format \"{}\"", line, *format));
-    }
-    if (!tag->self_closing) a.text = sc.text();
-    Piece& p = pieces.back();
-    if (section == Section::kPoints) {
-      if (!p.point_array) p.point_array = a;
-    } else {
-      auto& conn = section == Section::kPolys ? p.poly_conn : p.strip_conn;
-      auto& offs = section == Section::kPolys ? p.poly_offsets : p.strip_offsets;
-      if (a.name == "connectivity") conn = a;
-      else if (a.name == "offsets") offs = a;
     }
   }
-  if (sc.error()) return fail(*sc.error());
-  if (!seen_root) return fail("no <VTKFile> element");
+  return pieces;
+}
+
+Result<TriMesh> parse(std::string_view xml, const std::string& name) {
+  Format f;
+  Document doc{xml};
+  if (Status st = doc.load(f); !st) return st.error();
+  if (Status st = read_format(doc, f); !st) return st.error();
+  auto parsed = read_pieces(doc);
+  if (!parsed) return parsed.error();
+  if (doc.truncated()) return fail(fmt::format("line {}: malformed XML: the document ends inside an element", doc.end_line()));
+  const std::vector<Piece>& pieces = *parsed;
   if (pieces.empty()) return fail("no <Piece> element");
 
   TriMesh mesh;
@@ -624,7 +534,7 @@ Result<TriMesh> read_vtp_buffer(std::string_view xml, const std::string& name) {
 }
 
 Result<TriMesh> read_vtp(const std::filesystem::path& file) {
-  auto bytes = read_file_bytes(file);
+  auto bytes = files::read_file(file);
   if (!bytes) return bytes.error();
   return read_vtp_buffer(*bytes, file.string());
 }

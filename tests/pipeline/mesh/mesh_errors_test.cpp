@@ -5,6 +5,10 @@
 
 #include <fmt/format.h>
 
+#include <sys/stat.h>
+
+#include <chrono>
+#include <future>
 #include <random>
 #include <string>
 
@@ -120,7 +124,59 @@ TEST(MeshErrors, MissingFileAndUnknownExtension) {
   write_file(dir / "mesh.xyz", "1 2 3\n");
   EXPECT_EQ(read_error(dir / "mesh.xyz"),
             prefix(dir / "mesh.xyz") + "unknown extension \".xyz\" (expected .obj .stl .ply .off .vtk .vtp)");
-  EXPECT_EQ(read_error(dir.path()), prefix(dir.path()) + "not a regular file");
+  EXPECT_EQ(read_error(dir.path()), prefix(dir.path()) + "is a folder, not a regular file");
+}
+
+TEST(MeshErrors, AFifoAFolderAndASymlinkLoopSayWhatTheyAre) {
+  ae::test::TempDir dir;
+  // A FIFO with no writer: opening it for reading would block for ever.
+  ASSERT_EQ(::mkfifo((dir / "pipe.ply").c_str(), 0600), 0);
+  auto done = std::async(std::launch::async, [&] { return read_error(dir / "pipe.ply"); });
+  ASSERT_EQ(done.wait_for(std::chrono::seconds(10)), std::future_status::ready) << "read_mesh blocked on a FIFO";
+  EXPECT_EQ(done.get(), prefix(dir / "pipe.ply") + "is a FIFO, not a regular file");
+  std::filesystem::create_directory(dir / "folder.stl");
+  EXPECT_EQ(read_error(dir / "folder.stl"), prefix(dir / "folder.stl") + "is a folder, not a regular file");
+  std::filesystem::create_symlink(dir / "b.vtk", dir / "a.vtk");
+  std::filesystem::create_symlink(dir / "a.vtk", dir / "b.vtk");
+  EXPECT_EQ(read_error(dir / "a.vtk"), prefix(dir / "a.vtk") + "is a symlink loop");
+  std::filesystem::create_symlink(dir / "a.vtk", dir / "loop");  // no extension: still named
+  EXPECT_EQ(read_error(dir / "loop"), prefix(dir / "loop") + "is a symlink loop");
+}
+
+TEST(MeshErrors, PlyHeaderClaimingBillionsOfVerticesIsRefusedBeforeAllocating) {
+  ae::test::TempDir dir;
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  write_file(dir / "huge.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" + body);
+  EXPECT_EQ(read_error(dir / "huge.ply"),
+            prefix(dir / "huge.ply") + "header claims 4000000000 vertices, which need at least 20000000000 bytes, but " +
+                std::to_string(body.size()) + " bytes follow the header");
+  std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 4000000000\nproperty list uchar int vertex_indices\nend_header\n";
+  bin += std::string(36, '\0');
+  write_file(dir / "faces.ply", bin);
+  EXPECT_EQ(read_error(dir / "faces.ply"),
+            prefix(dir / "faces.ply") + "header claims 4000000000 face elements, which need at least 4000000000 bytes, "
+                                        "but 36 bytes follow the header");
+  write_file(dir / "neg.ply", "ply\nformat ascii 1.0\nelement vertex -3\nproperty float x\nend_header\n");
+  EXPECT_EQ(read_error(dir / "neg.ply"), prefix(dir / "neg.ply") + "line 3: bad vertex count \"-3\"");
+  write_file(dir / "noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+  EXPECT_EQ(read_error(dir / "noend.ply"), prefix(dir / "noend.ply") + "PLY header has no end_header");
+}
+
+TEST(MeshErrors, StlAndOffCountsAreCheckedAgainstTheFile) {
+  ae::test::TempDir dir;
+  std::string stl(80, ' ');
+  for (std::uint32_t b : {0x00u, 0x28u, 0x6Bu, 0xEEu}) stl.push_back(static_cast<char>(b));  // 4 000 000 000
+  stl += std::string(50, '\0');
+  write_file(dir / "huge.stl", stl);
+  EXPECT_EQ(read_error(dir / "huge.stl"), prefix(dir / "huge.stl") +
+                                              "header claims 4000000000 triangles, which need at least 200000000000 "
+                                              "bytes, but 50 bytes follow the header");
+  write_file(dir / "huge.off", "OFF\n4000000000 1 0\n0 0 0\n");
+  EXPECT_EQ(read_error(dir / "huge.off"), prefix(dir / "huge.off") +
+                                              "header claims 4000000000 vertices and 1 faces, which need at least "
+                                              "24000000002 bytes, but 6 bytes follow the header");
 }
 
 TEST(MeshErrors, VtpBadBase64) {
@@ -147,7 +203,66 @@ TEST(MeshErrors, VtpShortZlibBlock) {
   auto r = read_vtp_buffer(doc, "z.vtp");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(),
-            "failed to read \"z.vtp\": line 1: Points: zlib block 0 of 1: base64 data ends after 5 of 200 bytes");
+            "failed to read \"z.vtp\": line 1: Points: zlib block 0 of 1: needs 200 bytes but at most 9 are left");
+}
+
+TEST(MeshErrors, VtpArrayHeadersAreCheckedBeforeAllocating) {
+  // An uncompressed array claiming 32 GiB (old limit 64 GiB: std::bad_alloc).
+  std::string h;
+  test::put_le32(h, 0);
+  test::put_le32(h, 8);  // UInt64 header: 0x800000000 = 32 GiB
+  const std::string doc =
+      "<VTKFile type='PolyData' header_type='UInt64'><PolyData><Piece NumberOfPoints='8'>"
+      "<Points><DataArray type='Float32' NumberOfComponents='3' format='binary'>" + test::base64(h + std::string(12, '\0')) +
+      "</DataArray></Points></Piece></PolyData></VTKFile>";
+  auto r = read_vtp_buffer(doc, "big.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "failed to read \"big.vtp\": line 1: Points: array data: header claims 34359738368 bytes but at most 16 are left");
+  // A zlib block claiming to inflate 4 GiB from 8 bytes.
+  std::string z;
+  test::put_le32(z, 1);
+  test::put_le32(z, 0xFFFFFFFFu);
+  test::put_le32(z, 0xFFFFFFFFu);
+  test::put_le32(z, 8);
+  const std::string zdoc =
+      "<VTKFile type='PolyData' compressor='vtkZLibDataCompressor'><PolyData><Piece NumberOfPoints='8'>"
+      "<Points><DataArray type='Float32' NumberOfComponents='3' format='binary'>" + test::base64(z) +
+      test::base64("12345678") + "</DataArray></Points></Piece></PolyData></VTKFile>";
+  r = read_vtp_buffer(zdoc, "bomb.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "failed to read \"bomb.vtp\": line 1: Points: zlib block 0 of 1: 8 compressed bytes cannot inflate to 4294967295 bytes");
+}
+
+TEST(MeshErrors, VtpMalformedXmlAndRawAppendedData) {
+  auto r = read_vtp_buffer("<VTKFile type='PolyData'>\n<PolyData x='1></PolyData></VTKFile>", "m.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error().message(), StartsWith("failed to read \"m.vtp\": line 2: malformed XML: "));
+  r = read_vtp_buffer("", "e.vtp");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to read \"e.vtp\": no <VTKFile> element");
+  // Raw appended payload holding '<' and '&' bytes: never seen by the XML parser.
+  const std::uint32_t odd = 0x3F3C263Cu;  // bytes 3C 26 3C 3F in the file: '<', '&', '<', '?'
+  std::string payload;
+  test::put_le32(payload, 36);
+  for (std::uint32_t c : {test::float_bits(0.f), test::float_bits(0.f), test::float_bits(0.f), test::float_bits(1.f),
+                          test::float_bits(0.f), test::float_bits(0.f), test::float_bits(0.f), odd, test::float_bits(0.f)})
+    test::put_le32(payload, c);
+  test::put_le32(payload, 12);
+  for (std::uint32_t v : {0u, 1u, 2u}) test::put_le32(payload, v);
+  test::put_le32(payload, 4);
+  test::put_le32(payload, 3);
+  const std::string raw =
+      "<VTKFile type='PolyData' byte_order='LittleEndian'><PolyData><Piece NumberOfPoints='3' NumberOfPolys='1'>"
+      "<Points><DataArray type='Float32' NumberOfComponents='3' format='appended' offset='0'/></Points>"
+      "<Polys><DataArray type='Int32' Name='connectivity' format='appended' offset='40'/>"
+      "<DataArray type='Int32' Name='offsets' format='appended' offset='56'/></Polys></Piece></PolyData>"
+      "<AppendedData encoding='raw'>\n_" + payload + "\n</AppendedData></VTKFile>\n";
+  auto m = read_vtp_buffer(raw, "raw.vtp");
+  ASSERT_TRUE(m.ok()) << m.error().message();
+  ASSERT_EQ(m->triangles.size(), 1u);
+  EXPECT_EQ(test::float_bits(m->positions[2][1]), odd);
 }
 
 TEST(MeshErrors, VtpCorruptZlibBlock) {

@@ -70,6 +70,26 @@ TEST_F(MeshLayerFiles, PatternMatchingNothingIsNamed) {
   r = expand_layer_files({"D*/x.vtk"}, dir_.path());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "failed to expand \"D*/x.vtk\": wildcards are only supported in the file name");
+  EXPECT_EQ(r.error().kind(), ErrorKind::failed);
+}
+
+TEST_F(MeshLayerFiles, AnEntryThatIsNotAFileSaysWhatItIs) {
+  auto r = expand_layer_files({"Data/sub_psoas.vtk"}, dir_.path());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(), "failed to expand \"Data/sub_psoas.vtk\": \"" +
+                                     (dir_.path() / "Data" / "sub_psoas.vtk").string() + "\" is a folder, not a regular file");
+  EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+  r = expand_layer_files({"Data/absent.vtk"}, dir_.path());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind(), ErrorKind::not_found);
+}
+
+TEST(MeshGlob, HiddenFilesAndEscapes) {
+  EXPECT_FALSE(glob_match("?hidden", ".hidden"));
+  EXPECT_FALSE(glob_match("[.]hidden", ".hidden"));
+  EXPECT_TRUE(glob_match("a\\*b", "a*b"));
+  EXPECT_FALSE(glob_match("a\\*b", "axb"));
+  EXPECT_TRUE(glob_match("x*", "x.y"));  // a dot that does not lead is an ordinary character
 }
 
 }  // namespace
