@@ -13,4 +13,5 @@ ae_add_module(volume
     patient_frame.cpp
     make_manifold.cpp
     head_example.cpp
-  DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface Threads::Threads)
+  DEPS ae::mesh ae::common_files ZLIB::ZLIB fmt::fmt ae::firmware_iface Threads::Threads
+  PRIVATE_DEPS pugixml::pugixml)

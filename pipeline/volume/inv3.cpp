@@ -2,11 +2,12 @@
 #include "pipeline/volume/inv3.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <utility>
 
+#include "common/files/read_file.h"
 #include "pipeline/volume/gunzip.h"
 #include "pipeline/volume/plist.h"
 #include "pipeline/volume/ustar.h"
@@ -14,17 +15,6 @@
 namespace ae::volume {
 
 namespace {
-
-Result<std::string> read_whole_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) return fail("failed to open " + file.string());
-  const std::streamoff size = in.tellg();
-  if (size < 0) return fail("failed to read " + file.string());
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  if (!in.read(bytes.data(), size)) return fail("failed to read " + file.string());
-  return bytes;
-}
 
 std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
@@ -104,9 +94,10 @@ std::vector<std::pair<long, std::string>> indexed_files(const PlistValue& dict) 
   std::vector<std::pair<long, std::string>> out;
   for (const auto& [key, value] : dict.entries) {
     if (value.kind != PlistValue::Kind::string) continue;
-    char* end = nullptr;
-    const long n = std::strtol(key.c_str(), &end, 10);
-    out.emplace_back(end != nullptr && *end == '\0' ? n : static_cast<long>(out.size()), value.text);
+    long n = 0;
+    const auto [p, ec] = std::from_chars(key.data(), key.data() + key.size(), n);
+    const bool numeric = !key.empty() && ec == std::errc{} && p == key.data() + key.size();
+    out.emplace_back(numeric ? n : static_cast<long>(out.size()), value.text);
   }
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   return out;
@@ -173,7 +164,7 @@ Result<Inv3Project> read_inv3_buffer(std::string_view gz, const std::string& lab
 }
 
 Result<Inv3Project> read_inv3(const std::filesystem::path& file) {
-  auto bytes = read_whole_file(file);
+  auto bytes = files::read_file(file);
   if (!bytes.ok()) return bytes.error();
   return read_inv3_buffer(*bytes, file.string());
 }

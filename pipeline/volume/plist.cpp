@@ -1,261 +1,158 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+// The XML is parsed by pugixml (iterative, so deep documents cannot overflow the stack); this
+// file only maps its elements to PlistValue, with a nesting limit, and parses numbers without
+// the C locale's help (std::from_chars: "2.5" is 2.5 under a comma-decimal locale too).
 #include "pipeline/volume/plist.h"
 
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cctype>
 #include <charconv>
-#include <cstdlib>
-#include <optional>
+#include <string>
 
 namespace ae::volume {
 
 namespace {
 
-struct Tag {
-  std::string name;   // without '/', e.g. "dict"
-  bool closing = false;
-  bool self_closing = false;
-};
-
-class Parser {
+class Converter {
  public:
-  explicit Parser(std::string_view xml) : s_{xml} {}
+  explicit Converter(std::string_view xml) : xml_{xml} {}
 
   Result<PlistValue> document() {
-    // Prolog: <?xml ...?>, <!DOCTYPE ...>, comments, then <plist ...>.
-    auto tag = next_tag();
-    if (!tag.ok()) return tag.error();
-    if (tag->name != "plist" || tag->closing) return err("expected <plist>, found " + show(*tag));
-    if (tag->self_closing) return err("empty <plist/>");
-    auto value = parse_value_from(next_tag());
-    if (!value.ok()) return value.error();
-    auto end = next_tag();
-    if (!end.ok()) return end.error();
-    if (end->name != "plist" || !end->closing) return err("expected </plist>, found " + show(*end));
-    return value;
+    pugi::xml_document doc;
+    // parse_default: entities, CDATA, EOL normalisation; comments, PIs and DOCTYPE are dropped.
+    const pugi::xml_parse_result parsed = doc.load_buffer(xml_.data(), xml_.size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!parsed) {
+      std::string what = parsed.description();
+      if (!what.empty()) what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+      if (parsed.status == pugi::status_end_element_mismatch && parsed.offset >= static_cast<std::ptrdiff_t>(xml_.size()))
+        what = "unexpected end of document";
+      return fail(ErrorKind::invalid_input, "line " + std::to_string(line_at(parsed.offset)) + ": malformed XML: " + what);
+    }
+    const pugi::xml_node root = doc.document_element();
+    if (std::string_view(root.name()) != "plist") return err(root, "expected <plist>, found <" + std::string(root.name()) + ">");
+    const pugi::xml_node first = next_element(root.first_child());
+    if (!first) return err(root, "empty <plist>");
+    if (const pugi::xml_node extra = next_element(first.next_sibling()))
+      return err(extra, "expected </plist>, found <" + std::string(extra.name()) + ">");
+    return value(first, 1);
   }
 
  private:
-  std::string_view s_;
-  std::size_t pos_ = 0;
+  std::string_view xml_;
 
-  [[nodiscard]] int line() const {
-    int n = 1;
-    for (std::size_t i = 0; i < pos_ && i < s_.size(); ++i) n += s_[i] == '\n' ? 1 : 0;
+  [[nodiscard]] int line_at(std::ptrdiff_t offset) const {
+    const auto end = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(offset, 0, static_cast<std::ptrdiff_t>(xml_.size())));
+    return 1 + static_cast<int>(std::count(xml_.begin(), xml_.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
+  }
+  [[nodiscard]] Error err(const pugi::xml_node& at, const std::string& what) const {
+    return fail(ErrorKind::invalid_input, "line " + std::to_string(line_at(at.offset_debug())) + ": " + what);
+  }
+
+  // The first element at or after `n` (text between elements is whitespace in a plist).
+  static pugi::xml_node next_element(pugi::xml_node n) {
+    while (n && n.type() != pugi::node_element) n = n.next_sibling();
     return n;
-  }
-  [[nodiscard]] Error err(const std::string& what) const {
-    return fail("line " + std::to_string(line()) + ": " + what);
-  }
-  static std::string show(const Tag& t) {
-    return std::string("<") + (t.closing ? "/" : "") + t.name + (t.self_closing ? "/" : "") + ">";
-  }
-
-  // The next element tag, skipping text, the XML declaration, DOCTYPE and comments.
-  Result<Tag> next_tag() {
-    while (true) {
-      const auto lt = s_.find('<', pos_);
-      if (lt == std::string_view::npos) {
-        pos_ = s_.size();
-        return err("unexpected end of document");
-      }
-      pos_ = lt;
-      if (s_.substr(pos_, 4) == "<!--") {
-        const auto end = s_.find("-->", pos_);
-        if (end == std::string_view::npos) return err("unterminated comment");
-        pos_ = end + 3;
-        continue;
-      }
-      if (s_.substr(pos_, 2) == "<?" || s_.substr(pos_, 2) == "<!") {
-        const auto end = s_.find('>', pos_);
-        if (end == std::string_view::npos) return err("unterminated declaration");
-        pos_ = end + 1;
-        continue;
-      }
-      const auto gt = s_.find('>', pos_);
-      if (gt == std::string_view::npos) return err("unterminated tag");
-      std::string_view body = s_.substr(pos_ + 1, gt - pos_ - 1);
-      Tag tag;
-      if (!body.empty() && body.front() == '/') {
-        tag.closing = true;
-        body.remove_prefix(1);
-      }
-      if (!body.empty() && body.back() == '/') {
-        tag.self_closing = true;
-        body.remove_suffix(1);
-      }
-      const auto name_end = body.find_first_of(" \t\r\n");
-      tag.name = std::string(body.substr(0, name_end));
-      pos_ = gt + 1;
-      return tag;
-    }
-  }
-
-  // Raw text up to the closing tag `</name>`, entity-decoded.
-  Result<std::string> text_until(const std::string& name) {
-    const std::string close = "</" + name + ">";
-    const auto end = s_.find(close, pos_);
-    if (end == std::string_view::npos) return err("missing " + close);
-    std::string_view raw = s_.substr(pos_, end - pos_);
-    pos_ = end + close.size();
-    return decode_entities(raw);
-  }
-
-  Result<std::string> decode_entities(std::string_view raw) const {
-    std::string out;
-    out.reserve(raw.size());
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-      if (raw[i] != '&') {
-        out += raw[i];
-        continue;
-      }
-      const auto semi = raw.find(';', i);
-      if (semi == std::string_view::npos) return err("unterminated entity");
-      const std::string_view ent = raw.substr(i + 1, semi - i - 1);
-      if (ent == "amp") out += '&';
-      else if (ent == "lt") out += '<';
-      else if (ent == "gt") out += '>';
-      else if (ent == "quot") out += '"';
-      else if (ent == "apos") out += '\'';
-      else if (!ent.empty() && ent[0] == '#') {
-        const bool hex = ent.size() > 1 && (ent[1] == 'x' || ent[1] == 'X');
-        const std::string digits(ent.substr(hex ? 2 : 1));
-        char* end = nullptr;
-        const unsigned long cp = std::strtoul(digits.c_str(), &end, hex ? 16 : 10);
-        if (digits.empty() || *end != '\0' || cp > 0x10FFFF) return err("bad character reference &" + std::string(ent) + ";");
-        append_utf8(out, static_cast<std::uint32_t>(cp));
-      } else {
-        return err("unknown entity &" + std::string(ent) + ";");
-      }
-      i = semi;
-    }
-    return out;
-  }
-
-  static void append_utf8(std::string& out, std::uint32_t cp) {
-    if (cp < 0x80) {
-      out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-      out += static_cast<char>(0xC0 | (cp >> 6));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      out += static_cast<char>(0xE0 | (cp >> 12));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-      out += static_cast<char>(0xF0 | (cp >> 18));
-      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
   }
 
   static std::string_view trim(std::string_view v) {
-    while (!v.empty() && (v.front() == ' ' || v.front() == '\t' || v.front() == '\r' || v.front() == '\n')) v.remove_prefix(1);
-    while (!v.empty() && (v.back() == ' ' || v.back() == '\t' || v.back() == '\r' || v.back() == '\n')) v.remove_suffix(1);
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    while (!v.empty() && space(v.front())) v.remove_prefix(1);
+    while (!v.empty() && space(v.back())) v.remove_suffix(1);
     return v;
   }
 
-  Result<PlistValue> parse_value_from(Result<Tag> tag_result) {
-    if (!tag_result.ok()) return tag_result.error();
-    const Tag tag = std::move(tag_result).value();
-    if (tag.closing) return err("expected a value, found " + show(tag));
+  Result<PlistValue> value(const pugi::xml_node& n, int depth) const {
+    if (depth > max_plist_depth)
+      return err(n, "values nested deeper than " + std::to_string(max_plist_depth) + " levels");
+    const std::string_view name = n.name();
     PlistValue v;
-    const std::string& n = tag.name;
-    if (n == "true" || n == "false") {
+    if (name == "true" || name == "false") {
       v.kind = PlistValue::Kind::boolean;
-      v.boolean = n == "true";
-      if (!tag.self_closing) {
-        auto t = text_until(n);
-        if (!t.ok()) return t.error();
-      }
+      v.boolean = name == "true";
       return v;
     }
-    if (n == "dict") return tag.self_closing ? dict_value() : parse_dict();
-    if (n == "array") {
+    if (name == "array") {
       v.kind = PlistValue::Kind::array;
-      return tag.self_closing ? Result<PlistValue>{v} : parse_array();
-    }
-    if (n == "string" || n == "date" || n == "data" || n == "integer" || n == "real") {
-      std::string text;
-      if (!tag.self_closing) {
-        auto t = text_until(n);
-        if (!t.ok()) return t.error();
-        text = std::move(t).value();
+      for (pugi::xml_node c = next_element(n.first_child()); c; c = next_element(c.next_sibling())) {
+        auto item = value(c, depth + 1);
+        if (!item.ok()) return item.error();
+        v.items.push_back(std::move(item).value());
       }
-      if (n == "integer") return parse_integer(text);
-      if (n == "real") return parse_real(text);
-      v.kind = PlistValue::Kind::string;
-      v.text = std::move(text);
       return v;
     }
-    return err("unknown plist element " + show(tag));
+    if (name == "dict") return dict(n, depth);
+    if (name == "string" || name == "date" || name == "data") {
+      v.kind = PlistValue::Kind::string;
+      v.text = n.text().get();
+      return v;
+    }
+    if (name == "integer") return integer(n);
+    if (name == "real") return real(n);
+    return err(n, "unknown plist element <" + std::string(name) + ">");
   }
 
-  static PlistValue dict_value() {
+  Result<PlistValue> dict(const pugi::xml_node& n, int depth) const {
     PlistValue v;
     v.kind = PlistValue::Kind::dict;
+    for (pugi::xml_node k = next_element(n.first_child()); k; k = next_element(k.next_sibling())) {
+      if (std::string_view(k.name()) != "key") return err(k, "expected <key> in <dict>, found <" + std::string(k.name()) + ">");
+      std::string key = k.text().get();
+      const pugi::xml_node item_node = next_element(k.next_sibling());
+      if (!item_node) return err(k, "key \"" + key + "\" has no value");
+      auto item = value(item_node, depth + 1);
+      if (!item.ok()) return item.error().context("key \"" + key + "\"");
+      v.entries.emplace_back(std::move(key), std::move(item).value());
+      k = item_node;
+    }
     return v;
   }
 
-  Result<PlistValue> parse_integer(const std::string& text) const {
-    const std::string_view t = trim(text);
+  Result<PlistValue> integer(const pugi::xml_node& n) const {
+    const std::string_view text = n.text().get();
+    std::string_view t = trim(text);
+    if (!t.empty() && t.front() == '+') t.remove_prefix(1);
     PlistValue v;
     v.kind = PlistValue::Kind::integer;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v.integer);
-    if (ec != std::errc{} || p != t.data() + t.size() || t.empty()) return err("bad integer \"" + text + "\"");
+    if (t.empty() || ec != std::errc{} || p != t.data() + t.size()) return err(n, "bad integer \"" + std::string(text) + "\"");
     v.real = static_cast<double>(v.integer);
     return v;
   }
 
-  Result<PlistValue> parse_real(const std::string& text) const {
-    const std::string t(trim(text));
+  Result<PlistValue> real(const pugi::xml_node& n) const {
+    const std::string_view text = n.text().get();
+    auto r = parse_plist_real(text);
+    if (!r.ok()) return err(n, "bad real \"" + std::string(text) + "\"");
     PlistValue v;
     v.kind = PlistValue::Kind::real;
-    char* end = nullptr;
-    v.real = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0') return err("bad real \"" + text + "\"");
+    v.real = *r;
     return v;
-  }
-
-  Result<PlistValue> parse_array() {
-    PlistValue v;
-    v.kind = PlistValue::Kind::array;
-    while (true) {
-      auto tag = next_tag();
-      if (!tag.ok()) return tag.error();
-      if (tag->closing) {
-        if (tag->name != "array") return err("expected </array>, found " + show(*tag));
-        return v;
-      }
-      auto item = parse_value_from(std::move(tag));
-      if (!item.ok()) return item.error();
-      v.items.push_back(std::move(item).value());
-    }
-  }
-
-  Result<PlistValue> parse_dict() {
-    PlistValue v = dict_value();
-    while (true) {
-      auto tag = next_tag();
-      if (!tag.ok()) return tag.error();
-      if (tag->closing) {
-        if (tag->name != "dict") return err("expected </dict>, found " + show(*tag));
-        return v;
-      }
-      if (tag->name != "key") return err("expected <key> in <dict>, found " + show(*tag));
-      std::string key;
-      if (!tag->self_closing) {
-        auto k = text_until("key");
-        if (!k.ok()) return k.error();
-        key = std::move(k).value();
-      }
-      auto item = parse_value_from(next_tag());
-      if (!item.ok()) return item.error().context("key \"" + key + "\"");
-      v.entries.emplace_back(std::move(key), std::move(item).value());
-    }
   }
 };
 
 }  // namespace
+
+Result<double> parse_plist_real(std::string_view text) {
+  std::string_view t = text;
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  while (!t.empty() && space(t.front())) t.remove_prefix(1);
+  while (!t.empty() && space(t.back())) t.remove_suffix(1);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double v = 0.0;
+  const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc{} || p != t.data() + t.size())
+    return fail(ErrorKind::invalid_input, "bad real \"" + std::string(text) + "\"");
+  return v;
+}
+
+PlistValue::PlistValue() = default;
+PlistValue::~PlistValue() = default;
+PlistValue::PlistValue(const PlistValue&) = default;
+PlistValue::PlistValue(PlistValue&&) noexcept = default;
+PlistValue& PlistValue::operator=(const PlistValue&) = default;
+PlistValue& PlistValue::operator=(PlistValue&&) noexcept = default;
 
 const PlistValue* PlistValue::find(std::string_view key) const {
   if (kind != Kind::dict) return nullptr;
@@ -264,23 +161,24 @@ const PlistValue* PlistValue::find(std::string_view key) const {
   return nullptr;
 }
 
-Result<PlistValue> parse_plist(std::string_view xml) { return Parser{xml}.document(); }
+Result<PlistValue> parse_plist(std::string_view xml) { return Converter{xml}.document(); }
 
 Result<std::string> plist_string(const PlistValue& dict, std::string_view key) {
   const PlistValue* v = dict.find(key);
-  if (v == nullptr) return fail("missing key \"" + std::string(key) + "\"");
-  if (v->kind != PlistValue::Kind::string) return fail("key \"" + std::string(key) + "\": expected a string");
+  if (v == nullptr) return fail(ErrorKind::invalid_input, "missing key \"" + std::string(key) + "\"");
+  if (v->kind != PlistValue::Kind::string)
+    return fail(ErrorKind::invalid_input, "key \"" + std::string(key) + "\": expected a string");
   return v->text;
 }
 
 Result<std::vector<double>> plist_numbers(const PlistValue& dict, std::string_view key, std::size_t count) {
   const PlistValue* v = dict.find(key);
-  if (v == nullptr) return fail("missing key \"" + std::string(key) + "\"");
+  if (v == nullptr) return fail(ErrorKind::invalid_input, "missing key \"" + std::string(key) + "\"");
   const std::string what = "key \"" + std::string(key) + "\": expected an array of " + std::to_string(count) + " numbers";
-  if (v->kind != PlistValue::Kind::array || v->items.size() != count) return fail(what);
+  if (v->kind != PlistValue::Kind::array || v->items.size() != count) return fail(ErrorKind::invalid_input, what);
   std::vector<double> out;
   for (const PlistValue& item : v->items) {
-    if (!item.is_number()) return fail(what);
+    if (!item.is_number()) return fail(ErrorKind::invalid_input, what);
     out.push_back(item.real);
   }
   return out;

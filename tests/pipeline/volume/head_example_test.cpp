@@ -28,7 +28,7 @@ TEST(VolumeMakeManifold, SplitsABowTieVertexAndFlipsAMisfit) {
 TEST(VolumeHeadExample, MissingFileIsNamed) {
   auto ex = load_head_example("/nonexistent/Cranium.inv3");
   ASSERT_FALSE(ex.ok());
-  EXPECT_NE(ex.error().message().find("failed to load the head example /nonexistent/Cranium.inv3: failed to open"),
+  EXPECT_NE(ex.error().message().find("failed to load the head example /nonexistent/Cranium.inv3: failed to read \"/nonexistent/Cranium.inv3\": no such file"),
             std::string::npos)
       << ex.error().message();
 }

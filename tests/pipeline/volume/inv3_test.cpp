@@ -2,6 +2,7 @@
 #include "pipeline/volume/inv3.h"
 
 #include <gmock/gmock.h>
+#include <clocale>
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -257,6 +258,18 @@ TEST(VolumeGunzip, ConcatenatedMembersAreJoined) {
   EXPECT_EQ(*out, "first second");
 }
 
+TEST(VolumeGunzip, AGzipBombStopsAtTheLimit) {
+  test::TempDir dir;
+  const std::string gz = write_gz(dir / "bomb.gz", std::string(std::size_t{8} << 20, '\0'));  // 8 MiB of zeros, ~8 kB
+  auto out = gunzip(gz, 0, std::size_t{1} << 20);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error().message(), "gzip stream inflates to more than the limit of 1048576 bytes");
+  EXPECT_EQ(out.error().kind(), ErrorKind::invalid_input);
+  auto whole = gunzip(gz, 0, std::size_t{8} << 20);
+  ASSERT_TRUE(whole.ok()) << whole.error().message();
+  EXPECT_EQ(whole->size(), std::size_t{8} << 20);
+}
+
 TEST(VolumeGunzip, CorruptStream) {
   test::TempDir dir;
   std::string gz = write_gz(dir / "a.gz", std::string(5000, 'q') + "tail");
@@ -295,7 +308,63 @@ TEST(VolumePlist, ErrorsCarryTheLine) {
   EXPECT_THAT(v.error().message(), HasSubstr("line 4: bad integer \"12x\""));
   auto unterminated = parse_plist("<plist>\n<array>\n<string>a</string>\n");
   ASSERT_FALSE(unterminated.ok());
-  EXPECT_THAT(unterminated.error().message(), HasSubstr("unexpected end of document"));
+  EXPECT_THAT(unterminated.error().message(), HasSubstr("malformed XML"));
+}
+
+TEST(VolumePlist, DeepNestingIsAClearErrorNotACrash) {
+  // 200 000 nested arrays overflowed the stack of the hand-written recursive parser.
+  std::string deep = "<plist>";
+  for (int i = 0; i < 200000; ++i) deep += "<array>";
+  for (int i = 0; i < 200000; ++i) deep += "</array>";
+  deep += "</plist>";
+  auto v = parse_plist(deep);
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.error().message(), "line 1: values nested deeper than 64 levels");
+  EXPECT_EQ(v.error().kind(), ErrorKind::invalid_input);
+  // Within the limit is fine.
+  std::string ok_depth = "<plist>";
+  for (int i = 0; i < max_plist_depth; ++i) ok_depth += "<array>";
+  for (int i = 0; i < max_plist_depth; ++i) ok_depth += "</array>";
+  ok_depth += "</plist>";
+  EXPECT_TRUE(parse_plist(ok_depth).ok());
+}
+
+TEST(VolumePlist, DeepNestingInAProjectNamesTheMember) {
+  auto members = project_members();
+  std::string deep = "<plist><dict><key>spacing</key>";
+  for (int i = 0; i < 100000; ++i) deep += "<array>";
+  deep += "</plist>";
+  members[0].data = deep;
+  test::TempDir dir;
+  auto p = read_inv3_buffer(write_gz(dir / "deep.inv3", make_tar(members)), "deep.inv3");
+  ASSERT_FALSE(p.ok());
+  EXPECT_THAT(p.error().message(), HasSubstr("failed to read deep.inv3: member \"tmpabc/main.plist\": line 1: malformed XML"));
+}
+
+TEST(VolumePlist, RealsRefuseWhatStrtodAccepts) {
+  auto v = parse_plist("<plist><array><real>2.5</real><real> -1e-3 </real><real>+7</real></array></plist>");
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_DOUBLE_EQ(v->items[0].real, 2.5);
+  EXPECT_DOUBLE_EQ(v->items[1].real, -0.001);
+  EXPECT_DOUBLE_EQ(v->items[2].real, 7.0);
+  // strtod takes hex floats (and its decimal point from the locale); a plist <real> is decimal.
+  for (const char* bad : {"0x1p3", "2,5", "2.5abc", "", " ", "1e"}) EXPECT_FALSE(parse_plist_real(bad).ok()) << bad;
+  auto hex = parse_plist("<plist><real>0x1p3</real></plist>");
+  ASSERT_FALSE(hex.ok());
+  EXPECT_EQ(hex.error().message(), "line 1: bad real \"0x1p3\"");
+}
+
+TEST(VolumePlist, RealsDoNotDependOnTheLocale) {
+  // strtod reads "2.5" as 2 under a comma-decimal locale; std::from_chars never looks at it.
+  const char* set = nullptr;
+  for (const char* n : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "pt_BR.UTF-8", "ru_RU.UTF-8"})
+    if ((set = std::setlocale(LC_NUMERIC, n)) != nullptr) break;
+  if (set == nullptr) GTEST_SKIP() << "no comma-decimal locale installed (RealsRefuseWhatStrtodAccepts still runs)";
+  auto v = parse_plist("<plist><array><real>2.5</real><real>-0.125</real></array></plist>");
+  std::setlocale(LC_NUMERIC, "C");
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_DOUBLE_EQ(v->items[0].real, 2.5);
+  EXPECT_DOUBLE_EQ(v->items[1].real, -0.125);
 }
 
 TEST(VolumeInv3, ReadsTheDebianCraniumExample) {
