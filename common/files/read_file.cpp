@@ -11,6 +11,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "common/files/unique_fd.h"
+
 namespace ae::files {
 
 namespace {
@@ -40,20 +42,6 @@ Error read_error(const std::filesystem::path& file, ErrorKind kind, const std::s
   return fail(kind, fmt::format("failed to read \"{}\": {}", file.string(), what));
 }
 
-class Fd {
- public:
-  explicit Fd(int fd) : fd_{fd} {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  [[nodiscard]] int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
 }  // namespace
 
 std::string describe_path(const std::filesystem::path& path) {
@@ -82,7 +70,7 @@ Result<std::string> read_file(const std::filesystem::path& file, std::uintmax_t 
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) return too_big(static_cast<std::uintmax_t>(st.st_size));
 
   // O_NONBLOCK: if the path was swapped for a FIFO since the stat, open does not wait for a writer.
-  const Fd fd{::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
+  const UniqueFd fd{::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (fd.get() < 0) {
     const int err = errno;
     if (err == EACCES) return read_error(file, ErrorKind::io, "permission denied");
