@@ -234,7 +234,7 @@ Status Parser::read_cells(const Tokens& t, bool keep, bool strips) {
     std::vector<std::int64_t> offsets(static_cast<std::size_t>(*ncells));
     auto* o = offsets.data();
     Status st = read_values(*ncells, *ots, kw + " OFFSETS count", 1, "offsets",
-                                [o](std::size_t i, double v) { o[i] = static_cast<std::int64_t>(v); });
+                                [o](std::size_t i, double v) { o[i] = vtk_index(v); });
     if (!st) return st;
     Tokens ct = next_tokens();
     if (ct.empty() || upper(ct[0]) != "CONNECTIVITY") return err_at(current_line_, kw + ": expected CONNECTIVITY after OFFSETS");
@@ -243,7 +243,7 @@ Status Parser::read_cells(const Tokens& t, bool keep, bool strips) {
     std::vector<std::int64_t> conn(static_cast<std::size_t>(*size));
     auto* c = conn.data();
     st = read_values(*size, *cts, kw + " CONNECTIVITY count", 1, "indices",
-                         [c](std::size_t i, double v) { c[i] = static_cast<std::int64_t>(v); });
+                         [c](std::size_t i, double v) { c[i] = vtk_index(v); });
     if (!st) return st;
     if (!keep) return ok();
     for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
@@ -272,7 +272,7 @@ Status Parser::read_cells(const Tokens& t, bool keep, bool strips) {
   std::vector<std::int64_t> data(static_cast<std::size_t>(*size));
   auto* d = data.data();
   Status st = read_values(*size, binary_ ? Scalar::int32 : Scalar::int64, kw + " size", 1, "values",
-                                    [d](std::size_t i, double v) { d[i] = static_cast<std::int64_t>(v); });
+                                    [d](std::size_t i, double v) { d[i] = vtk_index(v); });
   if (!st) return st;
   if (!keep) return ok();
   const auto npts = static_cast<std::int64_t>(mesh_.positions.size());

@@ -306,12 +306,12 @@ Status add_cells(TriMesh& mesh, std::size_t base, std::size_t npoints, const std
   std::size_t start = 0;
   for (std::size_t c = 0; c < ncells; ++c) {
     const double e = offsets[c];
-    if (e < static_cast<double>(start) || e > static_cast<double>(conn.size()))
+    if (!(e >= static_cast<double>(start) && e <= static_cast<double>(conn.size())))  // also NaN
       return fail(fmt::format("line {}: {} cell {} ends at offset {} (previous {}, connectivity size {})", line, what,
                               c, e, start, conn.size()));
     const auto stop = static_cast<std::size_t>(e);
     for (std::size_t k = start; k < stop; ++k) {
-      if (conn[k] < 0 || conn[k] >= static_cast<double>(npoints))
+      if (!(conn[k] >= 0 && conn[k] < static_cast<double>(npoints)))  // also NaN
         return fail(fmt::format("line {}: {} cell {} references point {} but the piece has {} points", line, what, c,
                                 conn[k], npoints));
     }
@@ -495,7 +495,7 @@ Result<TriMesh> parse(std::string_view xml, const std::string& name) {
       if (a.components != 3) return fail(fmt::format("line {}: Points have {} components, not 3", a.line, a.components));
       auto v = decode(a, f);
       if (!v) return v.error().context(fmt::format("line {}: Points", a.line));
-      if (v->size() < p.points * 3)
+      if (p.points > v->size() / 3)
         return fail(fmt::format("line {}: Points hold {} values but the piece has {} points", a.line, v->size(), p.points));
       for (std::size_t i = 0; i < p.points; ++i)
         mesh.positions.push_back({static_cast<float>((*v)[3 * i]), static_cast<float>((*v)[3 * i + 1]),

@@ -15,6 +15,13 @@ std::size_t vtk_scalar_size(VtkScalar s) {
   return 1;
 }
 
+std::int64_t vtk_index(double v) {
+  constexpr double kLimit = 4611686018427387904.0;  // 2^62
+  if (v >= kLimit) return std::int64_t{1} << 62;
+  if (!(v > -kLimit)) return -(std::int64_t{1} << 62);  // also NaN
+  return static_cast<std::int64_t>(v);
+}
+
 double load_vtk_scalar(const unsigned char* p, VtkScalar s, bool big_endian) {
   const std::size_t size = vtk_scalar_size(s);
   std::uint64_t u = 0;

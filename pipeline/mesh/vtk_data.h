@@ -23,6 +23,11 @@ enum class VtkScalar { int8, uint8, int16, uint16, int32, uint32, int64, uint64,
 /// @param[in] big_endian  byte order of the file (legacy files are always big-endian)
 [[nodiscard]] double load_vtk_scalar(const unsigned char* p, VtkScalar s, bool big_endian);
 
+/// A cell value (count, offset or point index) read as double, as an integer: values beyond
+/// ±2^62 and NaN saturate (NaN to the lowest), so range checks reject them without undefined
+/// behaviour; fractions are truncated.
+[[nodiscard]] std::int64_t vtk_index(double v);
+
 /// Append the triangles of one polygon of n points as a fan around its first point.
 /// @param[in] id  id(k) is the mesh index of the polygon's k-th point, k < n
 template <typename IdAt>

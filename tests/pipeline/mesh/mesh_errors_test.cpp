@@ -14,6 +14,7 @@
 
 #include "pipeline/mesh/load_meshes.h"
 #include "pipeline/mesh/read_mesh.h"
+#include "pipeline/mesh/read_vtk_legacy.h"
 #include "pipeline/mesh/read_vtp.h"
 #include "tests/pipeline/mesh/mesh_fixtures.h"
 #include "tests/support/shared_data.h"
@@ -263,6 +264,34 @@ TEST(MeshErrors, VtpMalformedXmlAndRawAppendedData) {
   ASSERT_TRUE(m.ok()) << m.error().message();
   ASSERT_EQ(m->triangles.size(), 1u);
   EXPECT_EQ(test::float_bits(m->positions[2][1]), odd);
+}
+
+TEST(MeshErrors, HugeOrNanCellValuesAreRangeErrors) {
+  // Found by fuzz_mesh_vtk_legacy: a 1.4e71 point index was converted to int64 (undefined behaviour).
+  auto r = read_vtk_legacy_buffer("# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                                  "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 1444444444444444444444444444444444444444444444444444444444444444444444444\n",
+                                  "huge.vtk");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "failed to read \"huge.vtk\": line 7: POLYGONS: cell 0 references point 4611686018427387904 but there are 3 points");
+  // NaN passed both "< 0" and ">= n" checks of the VTP reader.
+  auto v = read_vtp_buffer(
+      "<VTKFile type='PolyData'><PolyData><Piece NumberOfPoints='3' NumberOfPolys='1'><Points>"
+      "<DataArray type='Float32' NumberOfComponents='3' format='ascii'>0 0 0 1 0 0 0 1 0</DataArray></Points><Polys>"
+      "<DataArray type='Float64' Name='connectivity' format='ascii'>0 1 nan</DataArray>"
+      "<DataArray type='Float64' Name='offsets' format='ascii'>3</DataArray></Polys></Piece></PolyData></VTKFile>",
+      "nan.vtp");
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.error().message(), "failed to read \"nan.vtp\": line 1: Polys cell 0 references point nan but the piece has 3 points");
+  // NumberOfPoints * 3 wrapped around and let the reader index past the Points array.
+  v = read_vtp_buffer(
+      "<VTKFile type='PolyData'><PolyData><Piece NumberOfPoints='6148914691236517206'><Points>"
+      "<DataArray type='Float32' NumberOfComponents='3' format='ascii'>0 0 0 1 0 0 0 1 0</DataArray></Points>"
+      "</Piece></PolyData></VTKFile>",
+      "wrap.vtp");
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.error().message(),
+            "failed to read \"wrap.vtp\": line 1: Points hold 9 values but the piece has 6148914691236517206 points");
 }
 
 TEST(MeshErrors, VtpCorruptZlibBlock) {
