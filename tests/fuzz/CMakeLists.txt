@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# libFuzzer targets, one per decoder (firmware_iface). Off unless AE_BUILD_FUZZ=ON with clang;
-# tests/fuzz/run_fuzzers.sh configures such a build in its own folder and runs each target.
+# libFuzzer targets. Off unless AE_BUILD_FUZZ=ON with clang; tests/fuzz/run_fuzzers.sh configures
+# such a build in its own folder and runs each target.
+#
+# A target is a function `void NAME(ae::fuzz::Input)` (tests/fuzz/fuzz_input.h) in a group's
+# source file; each group is ONE ae_add_fuzz_targets entry at the end of this file, naming the
+# modules its functions call. Those modules (and the ae_* modules they link, recursively) are
+# rebuilt as instrumented copies (ae_X_fuzz), so the normal libraries stay uninstrumented and
+# everything else in this build still links.
 if(NOT AE_BUILD_FUZZ)
   return()
 endif()
@@ -9,27 +15,78 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-# 1. An instrumented copy of ae_firmware_iface, so the normal library stays uninstrumented and
-#    everything else in this build still links.
-get_target_property(_fw_sources ae_firmware_iface SOURCES)
-get_target_property(_fw_dir ae_firmware_iface SOURCE_DIR)
-set(_fw_abs_sources)
-foreach(src ${_fw_sources})
-  if(IS_ABSOLUTE "${src}")
-    list(APPEND _fw_abs_sources "${src}")
-  else()
-    list(APPEND _fw_abs_sources "${_fw_dir}/${src}")
-  endif()
-endforeach()
 set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-add_library(ae_firmware_iface_fuzz STATIC ${_fw_abs_sources} decoders.cpp)
-target_include_directories(ae_firmware_iface_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(ae_firmware_iface_fuzz PRIVATE -fsanitize=fuzzer-no-link ${_fuzz_flags})
-target_link_libraries(ae_firmware_iface_fuzz PRIVATE ae_warnings)
+add_custom_target(ae_fuzz)
 
-# 2. One executable per decoder: fuzz_main.cpp calls the function (decoders.cpp, compiled once
-#    into the library above) named by AE_FUZZ_FN.
-set(AE_FUZZ_DECODERS
+# 1. ae_fuzz_instrumented(OUT module): OUT = an instrumented copy ae_<module>_fuzz of the static
+#    library ae_<module>, linking the instrumented copies of its own ae_* static dependencies
+#    and everything else (third-party targets, header-only ae modules) as it is.
+function(ae_fuzz_instrumented out_var module)
+  set(copy ae_${module}_fuzz)
+  if(NOT TARGET ${copy})
+    get_target_property(type ae_${module} TYPE)
+    if(NOT type STREQUAL "STATIC_LIBRARY")
+      set(${out_var} ae_${module} PARENT_SCOPE)  # header-only: compiled (and instrumented) by its users
+      return()
+    endif()
+    get_target_property(sources ae_${module} SOURCES)
+    get_target_property(dir ae_${module} SOURCE_DIR)
+    set(abs_sources)
+    foreach(src ${sources})
+      if(IS_ABSOLUTE "${src}")
+        list(APPEND abs_sources "${src}")
+      else()
+        list(APPEND abs_sources "${dir}/${src}")
+      endif()
+    endforeach()
+    add_library(${copy} STATIC ${abs_sources})
+    target_include_directories(${copy} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_compile_options(${copy} PRIVATE -fsanitize=fuzzer-no-link ${_fuzz_flags})
+    get_target_property(deps ae_${module} LINK_LIBRARIES)
+    foreach(dep ${deps})
+      if(dep MATCHES "^ae(::|_)(.+)$")
+        set(dep_module ${CMAKE_MATCH_2})
+        if(dep_module STREQUAL "warnings" OR dep_module STREQUAL "warnings_iface")
+          target_link_libraries(${copy} PRIVATE ae_${dep_module})
+          continue()
+        endif()
+        ae_fuzz_instrumented(dep_copy ${dep_module})
+        target_link_libraries(${copy} PUBLIC ${dep_copy})
+      elseif(dep)
+        target_link_libraries(${copy} PUBLIC ${dep})
+      endif()
+    endforeach()
+  endif()
+  set(${out_var} ${copy} PARENT_SCOPE)
+endfunction()
+
+# 2. ae_add_fuzz_targets(GROUP g SOURCES a.cpp MODULES m... TARGETS t...): the group's sources
+#    compiled once (instrumented) into ae_fuzz_g, and one executable fuzz_t per target, whose
+#    fuzz_main.cpp calls ae::fuzz::t.
+function(ae_add_fuzz_targets)
+  cmake_parse_arguments(ARG "" "GROUP" "SOURCES;MODULES;TARGETS" ${ARGN})
+  set(group_lib ae_fuzz_${ARG_GROUP})
+  add_library(${group_lib} STATIC ${ARG_SOURCES})
+  target_include_directories(${group_lib} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${group_lib} PRIVATE -fsanitize=fuzzer-no-link ${_fuzz_flags})
+  target_link_libraries(${group_lib} PRIVATE ae_warnings)
+  foreach(module ${ARG_MODULES})
+    ae_fuzz_instrumented(copy ${module})
+    target_link_libraries(${group_lib} PUBLIC ${copy})
+  endforeach()
+  foreach(name ${ARG_TARGETS})
+    add_executable(fuzz_${name} fuzz_main.cpp)
+    target_compile_definitions(fuzz_${name} PRIVATE AE_FUZZ_FN=${name})
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${_fuzz_flags})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${_fuzz_flags})
+    target_link_libraries(fuzz_${name} PRIVATE ${group_lib} ae_warnings)
+    set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+    add_dependencies(ae_fuzz fuzz_${name})
+  endforeach()
+endfunction()
+
+# 3. The groups, one entry each.
+ae_add_fuzz_targets(GROUP firmware SOURCES decoders.cpp MODULES firmware_iface TARGETS
   blink1_command blink1_colour_reply blink1_version_reply
   blinkstick_command blinkstick_replies
   luxafor_command
@@ -41,13 +98,5 @@ set(AE_FUZZ_DECODERS
   edutainer_lamp_modbus_set_levels edutainer_lamp_modbus_watchdog edutainer_lamp_modbus_status
   modbus_map_parse modbus_decode_colour
   catalogue_parse toml_parse)
-add_custom_target(ae_fuzz)
-foreach(name ${AE_FUZZ_DECODERS})
-  add_executable(fuzz_${name} fuzz_main.cpp)
-  target_compile_definitions(fuzz_${name} PRIVATE AE_FUZZ_FN=ae::fuzz::${name})
-  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${_fuzz_flags})
-  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${_fuzz_flags})
-  target_link_libraries(fuzz_${name} PRIVATE ae_firmware_iface_fuzz ae_warnings)
-  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
-  add_dependencies(ae_fuzz fuzz_${name})
-endforeach()
+ae_add_fuzz_targets(GROUP pipeline SOURCES pipeline_targets.cpp MODULES mesh volume TARGETS
+  mesh_vtk_legacy mesh_vtp mesh_header_counts volume_plist volume_tar volume_gunzip volume_inv3)

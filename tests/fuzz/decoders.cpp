@@ -21,14 +21,6 @@
 namespace ae::fuzz {
 namespace {
 
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
-
-std::string_view as_text(Input in) {
-  return {reinterpret_cast<const char*>(in.data()), in.size()};  // NOLINT: fuzz input viewed as text
-}
-
 std::vector<std::uint16_t> as_registers(Input in) {
   std::vector<std::uint16_t> regs;
   for (std::size_t i = 0; i + 1 < in.size(); i += 2) regs.push_back(static_cast<std::uint16_t>((in[i] << 8) | in[i + 1]));

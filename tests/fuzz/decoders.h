@@ -5,12 +5,9 @@
 // reports). fuzz_main.cpp calls the one named by AE_FUZZ_FN.
 #pragma once
 
-#include <cstdint>
-#include <span>
+#include "tests/fuzz/fuzz_input.h"
 
 namespace ae::fuzz {
-
-using Input = std::span<const std::uint8_t>;
 
 void blink1_command(Input in);
 void blink1_colour_reply(Input in);

@@ -37,7 +37,11 @@ for target in "$build_dir"/fuzz/fuzz_*; do
   case $name in
     *_parse|fuzz_dmx_fixture_profiles) seeds="$source_dir/configs/devices" ;;
   esac
-  # shellcheck disable=SC2086  # $seeds is empty or one path without spaces
+  # Parsers of user files start from small examples of their format (tests/fuzz/seeds/<target>/).
+  if [ -d "$source_dir/tests/fuzz/seeds/${name#fuzz_}" ]; then
+    seeds="$seeds $source_dir/tests/fuzz/seeds/${name#fuzz_}"
+  fi
+  # shellcheck disable=SC2086  # $seeds is empty or paths without spaces
   if "$target" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=1024 -print_final_stats=1 \
       -artifact_prefix="$artifacts" "$corpus" $seeds >"$build_dir/fuzz-$name.log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build_dir/fuzz-$name.log")
