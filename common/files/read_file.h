@@ -31,4 +31,10 @@ inline constexpr std::uintmax_t default_max_bytes = std::uintmax_t{1} << 30;
 [[nodiscard]] Result<std::string> read_file(const std::filesystem::path& file,
                                             std::uintmax_t max_bytes = default_max_bytes);
 
+/// An error about what a file holds (a parser's error), as invalid_input unless it already has
+/// a kind, so a malformed file exits like a missing one (2, common/exit_codes.h), not like a crash.
+[[nodiscard]] inline Error content_error(const Error& e) {
+  return e.kind() == ErrorKind::failed ? Error{ErrorKind::invalid_input, e.message()} : e;
+}
+
 }  // namespace ae::files

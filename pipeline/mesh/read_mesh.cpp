@@ -164,7 +164,7 @@ Result<TriMesh> read_with_openmesh(const std::filesystem::path& file, const std:
     Status st = check_header_counts(*bytes, ext);
     if (st && ext == ".obj") st = scan_obj(*bytes);
     if (st && ext == ".off") st = scan_off(*bytes);
-    if (!st) return st.error().context(fmt::format("failed to read \"{}\"", name));
+    if (!st) return files::content_error(st.error().context(fmt::format("failed to read \"{}\"", name)));
   }
   OmMesh om;
   bool read_ok = false;
@@ -178,7 +178,8 @@ Result<TriMesh> read_with_openmesh(const std::filesystem::path& file, const std:
     omerr().enable();
     omlog().enable();
   }
-  if (!read_ok) return fail(fmt::format("failed to read \"{}\": not a valid {} file", name, file.extension().string()));
+  if (!read_ok)
+    return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": not a valid {} file", name, file.extension().string()));
   TriMesh mesh;
   mesh.source = name;
   mesh.positions.reserve(om.n_vertices());
@@ -196,7 +197,8 @@ Result<TriMesh> read_with_openmesh(const std::filesystem::path& file, const std:
     }
     if (k == 3) mesh.triangles.push_back(t);
   }
-  if (Status st = validate_mesh(mesh); !st) return st.error().context(fmt::format("failed to read \"{}\"", name));
+  if (Status st = validate_mesh(mesh); !st)
+    return files::content_error(st.error().context(fmt::format("failed to read \"{}\"", name)));
   return mesh;
 }
 

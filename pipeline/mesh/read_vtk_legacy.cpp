@@ -443,7 +443,9 @@ Result<TriMesh> Parser::run() {
 
 Result<TriMesh> read_vtk_legacy_buffer(std::string_view bytes, const std::string& name) {
   Parser parser{bytes, name};
-  return parser.run().context(fmt::format("failed to read \"{}\"", name));
+  auto mesh = parser.run();
+  if (!mesh) return files::content_error(mesh.error().context(fmt::format("failed to read \"{}\"", name)));
+  return mesh;
 }
 
 Result<TriMesh> read_vtk_legacy(const std::filesystem::path& file) {

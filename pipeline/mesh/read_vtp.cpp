@@ -530,7 +530,9 @@ Result<TriMesh> parse(std::string_view xml, const std::string& name) {
 }  // namespace
 
 Result<TriMesh> read_vtp_buffer(std::string_view xml, const std::string& name) {
-  return parse(xml, name).context(fmt::format("failed to read \"{}\"", name));
+  auto mesh = parse(xml, name);
+  if (!mesh) return files::content_error(mesh.error().context(fmt::format("failed to read \"{}\"", name)));
+  return mesh;
 }
 
 Result<TriMesh> read_vtp(const std::filesystem::path& file) {

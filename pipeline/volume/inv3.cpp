@@ -129,7 +129,9 @@ Status read_surfaces(const Archive& archive, const PlistValue& main, Inv3Project
 
 }  // namespace
 
-Result<Inv3Project> read_inv3_buffer(std::string_view gz, const std::string& label) {
+namespace {
+
+Result<Inv3Project> parse_inv3(std::string_view gz, const std::string& label) {
   const std::string what = "failed to read " + label;
   auto tar = gunzip(gz);
   if (!tar.ok()) return tar.error().context(what);
@@ -160,6 +162,14 @@ Result<Inv3Project> read_inv3_buffer(std::string_view gz, const std::string& lab
   if (!ct.ok()) return ct.error().context(what);
   project.ct = std::move(ct).value();
   AE_TRY(read_surfaces(archive, *main, project), what);
+  return project;
+}
+
+}  // namespace
+
+Result<Inv3Project> read_inv3_buffer(std::string_view gz, const std::string& label) {
+  auto project = parse_inv3(gz, label);
+  if (!project) return files::content_error(project.error());
   return project;
 }
 

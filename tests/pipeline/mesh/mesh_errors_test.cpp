@@ -119,6 +119,19 @@ TEST(MeshErrors, ObjIndexOutOfRange) {
   EXPECT_EQ(read_error(dir / "bad.off"), prefix(dir / "bad.off") + "line 6: face 0 references vertex 3 but there are 3 vertices");
 }
 
+TEST(MeshErrors, AMalformedFileIsAnInputError) {
+  ae::test::TempDir dir;
+  for (const char* name : {"bad.vtk", "bad.vtp", "bad.ply", "bad.off", "bad.obj"}) {
+    write_file(dir / name, "garbage\n");
+    auto r = read_mesh(dir / name);
+    ASSERT_FALSE(r.ok()) << name;
+    EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input) << name << ": " << r.error().message();
+  }
+  auto missing = read_mesh(dir / "absent.ply");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().kind(), ErrorKind::not_found);
+}
+
 TEST(MeshErrors, MissingFileAndUnknownExtension) {
   ae::test::TempDir dir;
   EXPECT_EQ(read_error(dir / "absent.vtk"), prefix(dir / "absent.vtk") + "no such file");

@@ -190,6 +190,7 @@ TEST(VolumeInv3, NotAGzipFile) {
   auto p = read_inv3_buffer("plain text, not gzip at all", "x.inv3");
   ASSERT_FALSE(p.ok());
   EXPECT_THAT(p.error().message(), HasSubstr("failed to read x.inv3: not a gzip stream"));
+  EXPECT_EQ(p.error().kind(), ErrorKind::invalid_input);
 }
 
 TEST(VolumeInv3, MissingMemberIsNamed) {
