@@ -3,7 +3,8 @@
 # weld, degenerate removal, checks, decimation, layer globs and the parallel loader.
 ae_add_module(mesh
   SOURCES
-    file_bytes.cpp
+    header_counts.cpp
+    vtk_data.cpp
     validate_mesh.cpp
     read_vtk_legacy.cpp
     read_vtp.cpp
@@ -14,4 +15,5 @@ ae_add_module(mesh
     decimate.cpp
     layer_files.cpp
     load_meshes.cpp
-  DEPS openmesh::openmesh ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel)
+  DEPS ae::common_files openmesh::openmesh ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel
+  PRIVATE_DEPS pugixml::pugixml)

@@ -13,4 +13,5 @@ ae_add_module(volume
     patient_frame.cpp
     make_manifold.cpp
     volume_source.cpp
-  DEPS ae::mesh ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel)
+  DEPS ae::mesh ae::common_files ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_parallel
+  PRIVATE_DEPS pugixml::pugixml)

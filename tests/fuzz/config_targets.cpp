@@ -8,16 +8,10 @@
 #include "common/config/config.h"
 #include "common/config/devices/device_configs.h"
 #include "pipeline/recipe/recipe.h"
-#include "tests/fuzz/decoders.h"
+#include "tests/fuzz/fuzz_input.h"
 
 namespace ae::fuzz {
 namespace {
-
-void require(bool condition) {
-  if (!condition) __builtin_trap();
-}
-
-std::string_view as_text(Input in) { return {reinterpret_cast<const char*>(in.data()), in.size()}; }
 
 bool finite_in(double v, config::Range r) { return std::isfinite(v) && v >= r.min && v <= r.max; }
 

@@ -5,12 +5,9 @@
 // reports). fuzz_main.cpp calls the one named by AE_FUZZ_FN.
 #pragma once
 
-#include <cstdint>
-#include <span>
+#include "tests/fuzz/fuzz_input.h"
 
 namespace ae::fuzz {
-
-using Input = std::span<const std::uint8_t>;
 
 void blink1_command(Input in);
 void blink1_colour_reply(Input in);
@@ -32,12 +29,5 @@ void edutainer_lamp_modbus_watchdog(Input in);
 void edutainer_lamp_modbus_status(Input in);
 void modbus_decode_colour(Input in);
 
-// Config and recipe readers (tests/fuzz/config_targets.cpp; they need ae_device_configs and
-// ae_recipe, i.e. toml++).
-void config_parse(Input in);
-void modbus_map_parse(Input in);
-void catalogue_parse(Input in);
-void dmx_fixture_profiles(Input in);
-void recipe_parse(Input in);
 
 }  // namespace ae::fuzz
