@@ -1,11 +1,21 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# The real transports: the only code that includes hidapi, libusb or libmodbus.
+# The real transports: the only code that includes hidapi, libusb or libmodbus. A backend that is
+# configured off (AE_WITH_HIDAPI/LIBUSB/MODBUS=OFF) is replaced by its *_disabled.cpp, which has
+# the same API and fails every device call with "this build has no ... transport".
+set(_ae_transport_sources transport_errors.cpp presence_tracker.cpp)
+set(_ae_transport_libs)
+foreach(backend "hidapi_link|hidapi::hidraw" "libusb_link|libusb::libusb" "libmodbus_link|modbus::modbus")
+  string(REPLACE "|" ";" parts "${backend}")
+  list(GET parts 0 source)
+  list(GET parts 1 lib)
+  if(TARGET ${lib})
+    list(APPEND _ae_transport_sources ${source}.cpp)
+    list(APPEND _ae_transport_libs ${lib})
+  else()
+    list(APPEND _ae_transport_sources ${source}_disabled.cpp)
+  endif()
+endforeach()
 ae_add_module(transport
-  SOURCES
-    transport_errors.cpp
-    presence_tracker.cpp
-    hidapi_link.cpp
-    libusb_link.cpp
-    libmodbus_link.cpp
+  SOURCES ${_ae_transport_sources}
   DEPS ae::firmware_iface
-  PRIVATE_DEPS hidapi::hidraw libusb::libusb modbus::modbus)
+  PRIVATE_DEPS ${_ae_transport_libs})
