@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The mechanical checks (CONTRIBUTING.md), run by scripts/test.sh:
+#   1. clang-format (.clang-format) on the lines changed since BASE (git clang-format), so the
+#      tree is never reformatted in one go;
+#   2. clang-tidy (.clang-tidy) on the C++ sources changed since BASE, with BUILD_DIR's
+#      compile_commands.json;
+#   3. the include rules of docs/architecture.md over the whole tree (scripts/check_includes.py).
+# Usage: scripts/lint.sh [--base REV] [--build-dir DIR] [--fix]
+#   REV defaults to the merge-base with origin/main, else main, else HEAD~1; DIR to build/.
+#   --fix applies clang-format to the changed lines instead of failing on them.
+# Exits 0 when every check passes, 1 when one fails, 2 on a usage error.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+base=""
+build_dir="$here/build"
+fix=0
+while (($#)); do
+  case $1 in
+    --base) base=${2:?--base needs a revision}; shift 2 ;;
+    --build-dir) build_dir=${2:?--build-dir needs a folder}; shift 2 ;;
+    --fix) fix=1; shift ;;
+    -h|--help) sed -n '3,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "lint: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+if [[ -z $base ]]; then
+  for candidate in origin/main main; do
+    if git rev-parse -q --verify "$candidate^{commit}" > /dev/null && base=$(git merge-base HEAD "$candidate"); then
+      [[ $base != $(git rev-parse HEAD) ]] && break
+      base=""
+    fi
+  done
+  [[ -n $base ]] || base=HEAD~1
+fi
+git rev-parse -q --verify "$base^{commit}" > /dev/null || { echo "lint: failed to resolve base '$base'" >&2; exit 2; }
+
+tool() {  # the first of the names that is installed
+  local t
+  for t in "$@"; do command -v "$t" > /dev/null && { echo "$t"; return 0; }; done
+  return 1
+}
+failed=()
+mapfile -t changed < <(git diff --name-only --diff-filter=ACMR "$base" -- '*.cpp' '*.h' '*.hpp' '*.cc' | sort -u)
+echo "lint: ${#changed[@]} changed C++ files since $(git rev-parse --short "$base")"
+
+# 1. clang-format on the changed lines.
+if ((${#changed[@]})); then
+  clang_format=$(tool clang-format-14 clang-format) || { echo "lint: clang-format is not installed (scripts/setup.sh)" >&2; exit 1; }
+  if ((fix)); then
+    git clang-format --binary "$clang_format" "$base" -- "${changed[@]}" || true
+  else
+    diff=$(git clang-format --binary "$clang_format" --diff "$base" -- "${changed[@]}" 2>&1 || true)
+    if [[ -n $diff && $diff != *"no modified files to format"* && $diff != *"did not modify any files"* ]]; then
+      printf '%s\n' "$diff"
+      echo "lint: clang-format: the changed lines above are not in the house layout (scripts/lint.sh --fix)"
+      failed+=(clang-format)
+    fi
+  fi
+fi
+
+# 2. clang-tidy on the changed sources that the build compiles.
+mapfile -t sources < <(printf '%s\n' "${changed[@]}" | grep -E '\.(cpp|cc)$' || true)
+if ((${#sources[@]})); then
+  clang_tidy=$(tool clang-tidy-14 clang-tidy) || { echo "lint: clang-tidy is not installed (scripts/setup.sh)" >&2; exit 1; }
+  if [[ ! -f $build_dir/compile_commands.json ]]; then
+    echo "lint: failed to find $build_dir/compile_commands.json (configure first, or pass --build-dir)" >&2
+    exit 1
+  fi
+  tidy_failed=0
+  for f in "${sources[@]}"; do
+    grep -q "\"file\": \"$here/$f\"" "$build_dir/compile_commands.json" || continue  # not in this build
+    "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors='*' "$f" 2> /dev/null || tidy_failed=1
+  done
+  ((tidy_failed)) && { echo "lint: clang-tidy found problems (above)"; failed+=(clang-tidy); }
+fi
+
+# 3. Which folders may include which third-party library.
+/usr/bin/python3 "$here/scripts/check_includes.py" || failed+=(include-rules)
+
+if ((${#failed[@]})); then
+  echo "lint: FAILED: ${failed[*]}"
+  exit 1
+fi
+echo "lint: ok"
