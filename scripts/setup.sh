@@ -12,6 +12,8 @@ shift || true
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
+  # scripts/lint.sh: layout and static checks of changed files
+  clang-format clang-tidy
   # pipeline: meshes, offscreen GL, images, PDF, recipes, CLI
   libopenmesh-dev libosmesa6-dev libopencv-dev libhpdf-dev zlib1g-dev libpng-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libeigen3-dev
@@ -19,6 +21,9 @@ packages=(
   libhidapi-dev libusb-1.0-0-dev libmodbus-dev
   # tests and third-party peers for interoperability tests
   libgtest-dev libgmock-dev googletest python3-pymodbus mbpoll socat
+  # pymodbus.client and pymodbus.server import serial_asyncio: only a Recommends of python3-pymodbus,
+  # which --no-install-recommends leaves out
+  python3-serial-asyncio
   # the built-in example: a head CT with bone and skin surfaces
   invesalius-examples
   # tools the tests and docs use to look at outputs

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
-# The test command (README, .ci/run): installs what is missing, builds, runs every test, then
-# builds the unit tests again with address + undefined behaviour sanitizers and runs them, then
-# gives each fuzz target a short bounded run.
-# Environment: AE_SHARED_DATA (default ../shared/data beside the checkout), AE_SKIP_SANITIZE=1,
-# AE_SKIP_FUZZ=1 to leave out the slower stages locally.
+# The test command (README, .ci/run): installs what is missing, builds with warnings as errors,
+# checks that every third-party test peer works, runs every test, lints the change, configures
+# and builds each supported build option once, then builds the unit tests again with address +
+# undefined behaviour sanitizers and runs them, then gives each fuzz target a short bounded run.
+# Environment: AE_SHARED_DATA (default ../shared/data beside the checkout); AE_SKIP_OPTIONS=1,
+# AE_SKIP_SANITIZE=1, AE_SKIP_FUZZ=1 to leave out the slower stages locally. Under CI=true a test
+# whose peer (mbpoll, socat, pymodbus, poppler-utils, edutainer-sim) is missing fails, not skips.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,11 +15,39 @@ jobs=$(nproc)
 started=$(date +%s)
 stage() { printf '\n== %s (%ds)\n' "$*" $(( $(date +%s) - started )); }
 
-stage "set-up and build"
-"$here/scripts/setup.sh" "$here/build" -DAE_SHARED_DATA="$AE_SHARED_DATA"
+stage "set-up and build (warnings are errors)"
+"$here/scripts/setup.sh" "$here/build" -DAE_SHARED_DATA="$AE_SHARED_DATA" -DAE_WARNINGS_AS_ERRORS=ON
+
+stage "third-party test peers"
+peers_ok=1
+peer() {  # peer NAME COMMAND...: the peer works when COMMAND succeeds
+  local name=$1
+  shift
+  if "$@" > /dev/null 2>&1; then echo "peer ok: $name"; else echo "peer MISSING: $name (failed: $*)" >&2; peers_ok=0; fi
+}
+peer pymodbus /usr/bin/python3 -c 'import pymodbus.client, pymodbus.server'
+peer mbpoll mbpoll -h
+peer socat socat -V
+peer poppler-utils pdfinfo -v
+((peers_ok)) || { echo "test: a test peer is missing: run scripts/setup.sh as root" >&2; exit 1; }
 
 stage "tests"
 ctest --test-dir "$here/build" -j "$jobs" --output-on-failure --timeout 600
+
+stage "lint (changed files, include rules)"
+"$here/scripts/lint.sh" --build-dir "$here/build"
+
+if [[ ${AE_SKIP_OPTIONS:-0} != 1 ]]; then
+  # Each supported option once, off from the default: configure and build the libraries and
+  # executables (no tests, no benchmarks), with warnings as errors, each into build-opt-NAME.
+  for option in AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OSMESA AE_BUILD_SIM; do
+    name=$(tr '[:upper:]_' '[:lower:]-' <<< "${option#AE_}")
+    stage "build option $option=OFF (build-opt-$name)"
+    cmake -S "$here" -B "$here/build-opt-$name" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -D"$option"=OFF \
+          -DAE_BUILD_TESTS=OFF -DAE_BUILD_BENCH=OFF -DAE_WARNINGS_AS_ERRORS=ON > /dev/null
+    cmake --build "$here/build-opt-$name" -j "$jobs"
+  done
+fi
 
 if [[ ${AE_SKIP_SANITIZE:-0} != 1 ]]; then
   stage "sanitizer build (address + undefined)"
