@@ -27,6 +27,15 @@ function(ae_add_executable name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 
+# ae_test_locations(TARGET): compile in the source folder, the executables' folder and the shared
+# data folder that tests/support/paths.h falls back to when AE_SOURCE_DIR, AE_BIN_DIR and
+# AE_SHARED_DATA are not set (a test or benchmark run by hand). The one place these are defined.
+function(ae_test_locations target)
+  target_compile_definitions(${target} PRIVATE
+    AE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AE_TEST_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+    AE_TEST_SHARED_DATA="${AE_SHARED_DATA}")
+endfunction()
+
 # ae_add_test(NAME SOURCES x_test.cpp DEPS ae::x ... [LABELS a;b] [TIMEOUT s])
 # One GoogleTest binary; every TEST becomes a CTest test. Tests find real data through the
 # AE_SHARED_DATA environment variable and the binaries through AE_BIN_DIR.
@@ -39,9 +48,7 @@ function(ae_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} ae_test_support GTest::gtest_main GTest::gmock ae_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   # The same locations compiled in, for running a test binary by hand outside ctest.
-  target_compile_definitions(${name} PRIVATE
-    AE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AE_TEST_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-    AE_TEST_SHARED_DATA="${AE_SHARED_DATA}")
+  ae_test_locations(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
   # gtest_discover_tests (CMake 3.25) splits list-valued PROPERTIES, so only the first variable of
   # ENVIRONMENT would survive and an empty LABELS eats the next keyword. Set them in a CTest
@@ -62,6 +69,8 @@ function(ae_add_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} ae_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/*.h without gtest
+  ae_test_locations(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endfunction()
 

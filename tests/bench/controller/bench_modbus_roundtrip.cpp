@@ -3,13 +3,6 @@
 // and back), p50/p99 over N iterations, against edutainer-sim (or pymodbus when the simulator is
 // not built); plus the encoders' cost per frame.
 //   bench_modbus_roundtrip [--sim PATH|--pymodbus] [--iterations N] [--map NAME]
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,49 +18,15 @@
 #include "firmware_iface/devices/blink1/blink1_protocol.h"
 #include "firmware_iface/devices/kuando/kuando_protocol.h"
 #include "firmware_iface/modbus_map.h"
+#include "tests/support/net.h"
+#include "tests/support/paths.h"
+#include "tests/support/process.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace ae;
 using namespace ae::controller;
-
-int free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  (void)::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  (void)::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-bool port_open(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(std::uint16_t(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(fd);
-  return ok;
-}
-
-pid_t spawn(std::vector<std::string> argv) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> args;
-    for (auto& s : argv) args.push_back(s.data());
-    args.push_back(nullptr);
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
-  return pid;
-}
 
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
@@ -84,7 +43,7 @@ double ns_per_call(F&& f, int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sim = (std::filesystem::path(argv[0]).parent_path().parent_path() / "bin" / "edutainer-sim").string();
+  std::string sim = ae::test::executable("edutainer-sim").string();
   bool pymodbus = false;
   int iterations = 2000;
   std::string map_name = "wirenboard-mrgb";
@@ -111,14 +70,15 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  const int port = free_port();
+  const int port = ae::test::free_tcp_port();
   if (!pymodbus && !std::filesystem::exists(sim)) pymodbus = true;
   const std::string server = pymodbus ? "pymodbus 3.0 (tests/controller/peers/modbus_server.py)" : "edutainer-sim " + sim;
-  const pid_t pid =
-      pymodbus ? spawn({"/usr/bin/python3", std::string(AE_PEERS_DIR) + "/modbus_server.py", "tcp", std::to_string(port)})
-               : spawn({sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", map_name, "--log",
-                        "/dev/null"});
-  for (int i = 0; i < 400 && !port_open(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string peers = ae::test::source_path("tests/controller/peers").string();
+  ae::test::Child server_process{
+      pymodbus ? std::vector<std::string>{"/usr/bin/python3", peers + "/modbus_server.py", "tcp", std::to_string(port)}
+               : std::vector<std::string>{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map",
+                                          map_name, "--log", "/dev/null"}};
+  (void)ae::test::wait_for_port(port);
 
   SystemLinks links;
   ModbusEndpoint e;
@@ -130,8 +90,6 @@ int main(int argc, char** argv) {
   auto driver = make_modbus_map_driver(links, "modbus-tcp://127.0.0.1:" + std::to_string(port) + "/1", e, *map, opt);
   if (Status s = driver->open(); !s) {
     std::fprintf(stderr, "%s\n", s.error().message().c_str());
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, nullptr, 0);
     return 1;
   }
   std::vector<double> set_us;
@@ -151,8 +109,7 @@ int main(int argc, char** argv) {
     read_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
   }
   driver->close();
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  server_process.kill();
 
   std::printf("server: %s, map %s (%zu register write frames per set)\n", server.c_str(), map_name.c_str(),
               fw::modbus::encode_colour(*map, {1, 2, 3, 0}, std::chrono::milliseconds(0)).size());

@@ -1,3 +1,2 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 ae_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS ae::mesh fmt::fmt)
-target_compile_definitions(bench_mesh PRIVATE AE_DEFAULT_SHARED_DATA="${AE_SHARED_DATA}")

@@ -18,6 +18,7 @@
 #include "pipeline/mesh/decimate.h"
 #include "pipeline/mesh/layer_files.h"
 #include "pipeline/mesh/load_meshes.h"
+#include "tests/support/paths.h"
 
 namespace {
 
@@ -44,11 +45,7 @@ std::size_t triangle_count(const std::vector<ae::mesh::TriMesh>& meshes) {
 int main(int argc, char** argv) {
   unsigned threads = 0;
   bool load_only = false;
-  std::filesystem::path atlas;
-  if (const char* env = std::getenv("AE_SHARED_DATA"); env != nullptr && *env != '\0')
-    atlas = std::filesystem::path(env) / "spl-abdominal-atlas" / "Data";
-  else
-    atlas = std::filesystem::path(AE_DEFAULT_SHARED_DATA) / "spl-abdominal-atlas" / "Data";
+  std::filesystem::path atlas = ae::test::shared_data("spl-abdominal-atlas/Data");
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--threads" && i + 1 < argc) threads = static_cast<unsigned>(std::stoul(argv[++i]));

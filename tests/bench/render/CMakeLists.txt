@@ -1,3 +1,2 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 ae_add_bench(bench_render SOURCES bench_render.cpp DEPS ae::render ae::mesh opencv::imgcodecs)
-target_compile_definitions(bench_render PRIVATE AE_DEFAULT_SHARED_DATA="${AE_SHARED_DATA}")

@@ -25,6 +25,7 @@
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
 #include "pipeline/camera/camera.h"
+#include "tests/support/paths.h"
 
 namespace {
 
@@ -100,9 +101,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  const char* env = std::getenv("AE_SHARED_DATA");
-  const std::filesystem::path data =
-      std::filesystem::path(env != nullptr && *env != '\0' ? env : AE_DEFAULT_SHARED_DATA) / "spl-abdominal-atlas" / "Data";
+  const std::filesystem::path data = ae::test::shared_data("spl-abdominal-atlas/Data");
   if (!std::filesystem::exists(data)) {
     std::fprintf(stderr, "bench_render: atlas not found at %s (set AE_SHARED_DATA)\n", data.c_str());
     return 1;

@@ -3,11 +3,10 @@
 // name the device. Runs the built binary.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
 
-#include "tests/support/shared_data.h"
+#include "tests/support/paths.h"
+#include "tests/support/process.h"
 
 namespace {
 
@@ -16,21 +15,11 @@ struct CliRun {
   std::string out;
 };
 
-// $AE_BIN_DIR when ctest passes it, else this build's bin folder.
-std::string edutainerctl() {
-  const auto from_env = ae::test::bin_dir() / "edutainerctl";
-  if (std::filesystem::exists(from_env)) return from_env.string();
-  return std::string(AE_BUILD_BIN_DIR) + "/edutainerctl";
-}
+std::string edutainerctl() { return ae::test::executable("edutainerctl").string(); }
 
 CliRun run(const std::string& args) {
-  const std::string cmd = edutainerctl() + " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), p) != nullptr) out += buf.data();
-  const int status = ::pclose(p);
-  return {WEXITSTATUS(status), out};
+  const auto r = ae::test::run_command(edutainerctl() + " " + args);
+  return {r.exit_code, r.output};
 }
 
 TEST(CtlCli, EncodeBlink1) {

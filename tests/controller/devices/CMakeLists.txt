@@ -2,4 +2,3 @@
 ae_add_test(ctl_writer_test SOURCES ctl_writer_test.cpp DEPS ae::devices)
 ae_add_test(ctl_address_test SOURCES ctl_address_test.cpp DEPS ae::devices)
 ae_add_test(ctl_drivers_test SOURCES ctl_drivers_test.cpp DEPS ae::devices tomlplusplus::tomlplusplus)
-target_compile_definitions(ctl_drivers_test PRIVATE AE_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../..")

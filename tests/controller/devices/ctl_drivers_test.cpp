@@ -17,6 +17,7 @@
 #include "firmware_iface/devices/luxafor/luxafor_protocol.h"
 #include "firmware_iface/devices/udmx/udmx_protocol.h"
 #include "tests/support/bytes_matcher.h"
+#include "tests/support/paths.h"
 
 namespace ae::controller {
 namespace {
@@ -24,7 +25,7 @@ namespace {
 using namespace std::chrono_literals;
 using ae::test::BytesAre;
 
-std::filesystem::path devices_dir() { return std::filesystem::path(AE_REPO_DIR) / "configs" / "devices"; }
+std::filesystem::path devices_dir() { return ae::test::source_path("configs/devices"); }
 
 struct Rig {
   RecordingLinks links;
@@ -163,7 +164,7 @@ TEST(CtlCatalogue, EveryDeviceConfigIsToml10) {
 TEST(CtlUdevRules, CommittedFileIsUpToDate) {
   auto cat = load_catalogue(devices_dir());
   ASSERT_TRUE(cat.ok());
-  auto committed = read_text_file(std::filesystem::path(AE_REPO_DIR) / "configs" / "udev" / kUdevRulesFile);
+  auto committed = read_text_file(ae::test::source_path("configs/udev") / kUdevRulesFile);
   ASSERT_TRUE(committed.ok());
   EXPECT_EQ(*committed, generate_udev_rules(*cat, kDefaultLightsGroup))
       << "regenerate: edutainerctl udev-rules --output configs/udev/70-edutainer-lights.rules";

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// LibmodbusLink over loopback TCP against python3-pymodbus (skipped when absent), a silent
+// LibmodbusLink over loopback TCP against python3-pymodbus (skipped when absent, failed under CI=true), a silent
 // server (timeouts), raw servers sending bad MBAP frames, a server killed and restarted while a
 // Writer drives a light (reconnect + state replay), and RTU over a socat pty pair.
 #include <gtest/gtest.h>
@@ -14,16 +14,19 @@
 #include "controller/transport/libmodbus_link.h"
 
 #include <modbus/modbus.h>
-#include "peer_process.h"
+#include "tests/support/net.h"
+#include "tests/support/peers.h"
+#include "tests/support/process.h"
+#include "tests/support/raw_tcp_server.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::controller {
 namespace {
 
 using namespace std::chrono_literals;
-using test::Peer;
+using Peer = test::Child;
 
-std::string server_script() { return std::string(AE_PEERS_DIR) + "/modbus_server.py"; }
+std::string server_script() { return test::source_path("tests/controller/peers/modbus_server.py").string(); }
 
 ModbusEndpoint tcp(int port, Millis timeout = 300ms) {
   ModbusEndpoint e;
@@ -46,14 +49,9 @@ std::unique_ptr<LibmodbusLink> connected(int port, Millis timeout = 300ms) {
   return std::move(*link);
 }
 
-#define SKIP_UNLESS_PYMODBUS()                                                                   \
-  do {                                                                                           \
-    if (!test::have_pymodbus()) GTEST_SKIP() << "python3-pymodbus is not installed";             \
-  } while (false)
-
 class PymodbusServer {
  public:
-  explicit PymodbusServer(int port) : port_{port}, peer_{{"/usr/bin/python3", server_script(), "tcp", std::to_string(port)}} {
+  explicit PymodbusServer(int port) : port_{port}, peer_{{test::kSystemPython, server_script(), "tcp", std::to_string(port)}} {
     EXPECT_TRUE(test::wait_for_port(port_)) << "pymodbus server did not start on " << port_;
   }
   void kill() { peer_.kill(); }
@@ -90,7 +88,7 @@ TEST(CtlModbusLink, NotConnectedAndRefusedNameTheDevice) {
 }
 
 TEST(CtlModbusLink, WritesAndReadsAgainstPymodbus) {
-  SKIP_UNLESS_PYMODBUS();
+  AE_REQUIRE_PYMODBUS();
   const int port = test::free_tcp_port();
   PymodbusServer server{port};
   auto link = connected(port);
@@ -110,7 +108,7 @@ TEST(CtlModbusLink, WritesAndReadsAgainstPymodbus) {
 }
 
 TEST(CtlModbusLink, ExceptionResponseIsAClearErrorAndKeepsTheLink) {
-  SKIP_UNLESS_PYMODBUS();
+  AE_REQUIRE_PYMODBUS();
   const int port = test::free_tcp_port();
   PymodbusServer server{port};
   auto link = connected(port);
@@ -205,7 +203,7 @@ Registers registers_at(int port) {
 }
 
 TEST(CtlModbusLink, WriterReconnectsWithBackoffAndReplaysStateAfterServerRestart) {
-  SKIP_UNLESS_PYMODBUS();
+  AE_REQUIRE_PYMODBUS();
   const int port = test::free_tcp_port();
   PymodbusServer server{port};
   SystemLinks links;
@@ -245,8 +243,8 @@ TEST(CtlModbusLink, WriterReconnectsWithBackoffAndReplaysStateAfterServerRestart
 }
 
 TEST(CtlModbusLink, RtuOverSocatPtyPair) {
-  SKIP_UNLESS_PYMODBUS();
-  if (!test::have_program("socat")) GTEST_SKIP() << "socat is not installed";
+  AE_REQUIRE_PYMODBUS();
+  AE_REQUIRE_PROGRAM("socat");
   ae::test::TempDir dir;
   const std::string a = (dir / "ttyV0").string();
   const std::string b = (dir / "ttyV1").string();
@@ -254,7 +252,7 @@ TEST(CtlModbusLink, RtuOverSocatPtyPair) {
   for (int i = 0; i < 200 && !(std::filesystem::exists(a) && std::filesystem::exists(b)); ++i)
     std::this_thread::sleep_for(10ms);
   ASSERT_TRUE(std::filesystem::exists(a));
-  Peer server{{"/usr/bin/python3", server_script(), "rtu", b}};
+  Peer server{{test::kSystemPython, server_script(), "rtu", b}};
   std::this_thread::sleep_for(1500ms);  // pymodbus opens the port after its imports
   ModbusEndpoint e;
   e.kind = ModbusEndpoint::Kind::rtu;

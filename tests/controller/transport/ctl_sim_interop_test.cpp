@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The real client path (registry -> map driver -> LibmodbusLink) against the project's own
-// Modbus slave, edutainer-sim (skipped when it is not built): the signature check at open, a
+// Modbus slave, edutainer-sim (skipped when it is not built, failed under CI=true): the signature check at open, a
 // colour with a device fade, and the read-back.
 #include <gtest/gtest.h>
 
@@ -9,27 +9,25 @@
 #include "controller/devices/registry.h"
 #include "controller/devices/system_links.h"
 #include "controller/devices/writer.h"
-#include "peer_process.h"
-#include "tests/support/shared_data.h"
+#include "tests/support/net.h"
+#include "tests/support/paths.h"
+#include "tests/support/peers.h"
+#include "tests/support/process.h"
 
 namespace ae::controller {
 namespace {
 
 using namespace std::chrono_literals;
 
-std::string sim_binary() {
-  const auto p = ae::test::bin_dir() / "edutainer-sim";
-  if (std::filesystem::exists(p)) return p.string();
-  return (std::filesystem::path(AE_BUILD_BIN_DIR) / "edutainer-sim").string();
-}
+std::string sim_binary() { return test::executable("edutainer-sim").string(); }
 
-std::filesystem::path devices_dir() { return std::filesystem::path(AE_REPO_DIR) / "configs" / "devices"; }
+std::filesystem::path devices_dir() { return test::source_path("configs/devices"); }
 
 TEST(CtlSimInterop, MapDriverAgainstEdutainerSim) {
   const std::string sim = sim_binary();
-  if (!std::filesystem::exists(sim)) GTEST_SKIP() << "edutainer-sim is not built (" << sim << ")";
+  AE_REQUIRE_PEER_IF(std::filesystem::exists(sim), "edutainer-sim (" + sim + ")");
   const int port = test::free_tcp_port();
-  test::Peer server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "wirenboard-mrgb",
+  test::Child server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "wirenboard-mrgb",
                      "--maps-dir", devices_dir().string(), "--log", "/dev/null"}};
   ASSERT_TRUE(test::wait_for_port(port));
   SystemLinks links;
@@ -50,9 +48,9 @@ TEST(CtlSimInterop, MapDriverAgainstEdutainerSim) {
 
 TEST(CtlSimInterop, WrongMapFailsTheSignatureCheck) {
   const std::string sim = sim_binary();
-  if (!std::filesystem::exists(sim)) GTEST_SKIP() << "edutainer-sim is not built";
+  AE_REQUIRE_PEER_IF(std::filesystem::exists(sim), "edutainer-sim (" + sim + ")");
   const int port = test::free_tcp_port();
-  test::Peer server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "ledsc-rgbw",
+  test::Child server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "ledsc-rgbw",
                      "--maps-dir", devices_dir().string(), "--log", "/dev/null"}};
   ASSERT_TRUE(test::wait_for_port(port));
   SystemLinks links;

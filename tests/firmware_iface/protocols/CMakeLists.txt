@@ -8,5 +8,3 @@ foreach(family blink1 blinkstick luxafor kuando embrava delcom udmx edutainer_la
     LABELS firmware_iface
     TIMEOUT 60)
 endforeach()
-# The config-file test reads configs/devices from $AE_SOURCE_DIR, else from this source tree.
-target_compile_definitions(fw_config_protocol_test PRIVATE AE_CONFIGURED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,19 +13,15 @@
 #include "firmware_iface/devices/config/toml_subset.h"
 #include "firmware_iface/devices/udmx/dmx_fixture.h"
 #include "firmware_iface/modbus_map.h"
+#include "tests/support/paths.h"
 
 namespace ae::fw {
 namespace {
 
 using ::testing::HasSubstr;
 
-// $AE_SOURCE_DIR, else the source tree this binary was configured from (the configs are part
-// of the repository, so a missing folder is a failure, not a skip).
-std::filesystem::path configs_dir() {
-  const char* src = std::getenv("AE_SOURCE_DIR");
-  const std::filesystem::path root = src != nullptr && *src != '\0' ? src : AE_CONFIGURED_SOURCE_DIR;
-  return root / "configs" / "devices";
-}
+// The configs are part of the repository, so a missing folder is a failure, not a skip.
+std::filesystem::path configs_dir() { return ae::test::source_path("configs/devices"); }
 
 std::string read(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

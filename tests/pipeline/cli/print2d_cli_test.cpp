@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/cli/run_command.h"
+#include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::test {
@@ -194,8 +194,7 @@ TEST_F(Print2dCli, AFailedRunKeepsThePreviousOutputs) {
 TEST(Print2dPelvis, EachStructureRevealedUnderItsIdealFilter_IoU090) {
   AE_SKIP_UNLESS_EXISTS(shared_data("spl-abdominal-atlas/Data/Model_299_Pelvis.vtk"));
   TempDir tmp;
-  const char* src = std::getenv("AE_SOURCE_DIR");
-  ASSERT_NE(src, nullptr);
+  const std::filesystem::path src = source_dir();
   const fs::path out = tmp / "pelvis";
   const auto run = run_command("AE_SHARED_DATA=" + quote(shared_data_dir().string()) + " " + edutainer() +
                                " print2d -q " + quote((fs::path(src) / "configs/examples/pelvis.toml").string()) +
@@ -230,8 +229,7 @@ TEST(Print2dHeadExample, BoneSkinAndAirwaysEachRevealed_IoU090) {
   const std::filesystem::path inv3 = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
   AE_SKIP_UNLESS_EXISTS(inv3);
   TempDir tmp;
-  const char* src = std::getenv("AE_SOURCE_DIR");
-  ASSERT_NE(src, nullptr);
+  const std::filesystem::path src = source_dir();
   const std::filesystem::path out = tmp / "head";
   const auto run = run_command(edutainer() + " print2d -q " +
                                quote((std::filesystem::path(src) / "configs/examples/head.toml").string()) +

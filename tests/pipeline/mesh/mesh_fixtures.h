@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pipeline/mesh/tri_mesh.h"
+#include "tests/support/icosphere.h"
 
 namespace ae::mesh::test {
 
@@ -55,46 +56,8 @@ inline TriMesh tetrahedron() {
   return m;
 }
 
-/// Icosphere of radius r: 20·4^level triangles, closed, outward.
-inline TriMesh icosphere(int level, float r = 10.0f) {
-  const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-  TriMesh m;
-  m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  m.triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                 {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  auto normalise = [r](Vec3f p) {
-    const float n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    return Vec3f{p[0] / n * r, p[1] / n * r, p[2] / n * r};
-  };
-  for (auto& p : m.positions) p = normalise(p);
-  for (int l = 0; l < level; ++l) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
-    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      const Vec3f& pa = m.positions[a];
-      const Vec3f& pb = m.positions[b];
-      m.positions.push_back(normalise({(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2}));
-      const auto id = static_cast<std::uint32_t>(m.positions.size() - 1);
-      mid[key] = id;
-      return id;
-    };
-    std::vector<Triangle> next;
-    for (const Triangle& f : m.triangles) {
-      const std::uint32_t a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
-      next.push_back({f[0], a, c});
-      next.push_back({f[1], b, a});
-      next.push_back({f[2], c, b});
-      next.push_back({a, b, c});
-    }
-    m.triangles = std::move(next);
-  }
-  m.source = "icosphere";
-  return m;
-}
+/// Icosphere of radius r (default 10): 20·4^level triangles, closed, outward.
+using ae::test::icosphere;
 
 inline void write_file(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream f(p, std::ios::binary);

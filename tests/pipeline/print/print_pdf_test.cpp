@@ -12,6 +12,7 @@
 #include "pdf_inspect.h"
 #include "pipeline/print/hpdf_doc.h"
 #include "pipeline/print/write_cmyk_pdf.h"
+#include "tests/support/peers.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::print {
@@ -235,7 +236,7 @@ TEST(PrintPdf, EmptyLegendDrawsNoText) {
 TEST(PrintPdf, PopplerSeesTheSizeTheImageAndTheText) {
   const auto pdfinfo = find_tool("pdfinfo");
   const auto pdfimages = find_tool("pdfimages");
-  if (!pdfinfo || !pdfimages) GTEST_SKIP() << "poppler-utils not installed";
+  AE_REQUIRE_PEER_IF(pdfinfo && pdfimages, "poppler-utils (pdfinfo, pdfimages)");
   ae::test::TempDir dir;
   const PageSpec spec{.dpi = 300, .crop_marks = true};
   auto layout = layout_page(spec);

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/paths.h"
+
 #include <cstdlib>
 
 namespace ae::recipe {
@@ -165,12 +167,11 @@ TEST(Recipe, MissingFileIsAnError) {
 }
 
 TEST(Recipe, ExampleRecipesParse) {
-  const char* src = std::getenv("AE_SOURCE_DIR");
-  ASSERT_NE(src, nullptr);
+  const std::filesystem::path src = ae::test::source_dir();
   ::setenv("AE_SHARED_DATA", "/shared", 0);
   for (const char* name : {"head.toml", "pelvis.toml"}) {
     SCOPED_TRACE(name);
-    auto r = read_recipe(std::filesystem::path(src) / "configs/examples" / name);
+    auto r = read_recipe(src / "configs/examples" / name);
     ASSERT_TRUE(r.ok()) << r.error().message();
     EXPECT_EQ(r->layers.size(), 3u);
   }

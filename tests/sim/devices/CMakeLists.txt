@@ -1,7 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # LABELS must be non-empty: with an empty value gtest_discover_tests takes ENVIRONMENT as a label.
-# The ENVIRONMENT list of ae_add_test reaches CTest split at its semicolons (only AE_SHARED_DATA
-# survives), so the paths these tests need are compiled in as well; the env vars win when set.
 ae_add_test(simdev_hid_test SOURCES simdev_hid_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 ae_add_test(simdev_udmx_test SOURCES simdev_udmx_test.cpp DEPS ae::sim_devices LABELS sim TIMEOUT 60)
 # The firmware encoders against the emulators' independent parsing.
@@ -15,8 +13,4 @@ ae_add_test(simdev_modbus_test SOURCES simdev_modbus_test.cpp DEPS ae::sim_devic
 ae_add_test(simdev_cli_test SOURCES simdev_cli_test.cpp DEPS nlohmann_json::nlohmann_json LABELS sim TIMEOUT 120)
 if(TARGET edutainer-sim)
   add_dependencies(simdev_cli_test edutainer-sim)
-  target_compile_definitions(simdev_cli_test PRIVATE "AE_SIM_EXECUTABLE=\"$<TARGET_FILE:edutainer-sim>\"")
 endif()
-foreach(t simdev_modbus_test simdev_cli_test)
-  target_compile_definitions(${t} PRIVATE "AE_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-endforeach()

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // edutainer-sim as a process, driven by third-party Modbus masters: Debian's mbpoll over TCP and
 // over RTU on a socat pty pair, and python3-pymodbus as a TCP client. The JSON-lines log shows
-// what the light did. Tests skip cleanly when a peer is not installed; every process is bounded
+// what the light did. Tests skip cleanly when a peer is not installed (fail under CI=true); every process is bounded
 // by a timeout and reaped.
 #include <gtest/gtest.h>
 
@@ -16,12 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "tests/sim/devices/child_process.h"
+#include "tests/support/net.h"
+#include "tests/support/peers.h"
+#include "tests/support/process.h"
 #include "tests/support/shared_data.h"
-
-#ifndef AE_TEST_SOURCE_DIR
-#define AE_TEST_SOURCE_DIR "."  // the source tree, compiled in by CMake
-#endif
 
 namespace ae::test {
 namespace {
@@ -72,11 +70,8 @@ std::vector<Sample> read_log(const fs::path& p) {
 class SimdevCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    sim_ = (bin_dir() / "edutainer-sim").string();
-#ifdef AE_SIM_EXECUTABLE
-    if (std::getenv("AE_BIN_DIR") == nullptr) sim_ = AE_SIM_EXECUTABLE;
-#endif
-    if (!fs::exists(sim_)) GTEST_SKIP() << "edutainer-sim not built at " << sim_;
+    sim_ = executable("edutainer-sim").string();
+    AE_REQUIRE_PEER_IF(fs::exists(sim_), "edutainer-sim (" + sim_ + ")");
     maps_ = dir_.path() / "maps";
     fs::create_directories(maps_);
     std::ofstream(maps_ / "wb.toml") << kWirenBoardMap;
@@ -156,7 +151,7 @@ TEST_F(SimdevCli, UnknownMapAndBadArgumentsFail) {
 }
 
 TEST_F(SimdevCli, MbpollWritesGreenRedBlueAndReadsBackOverTcp) {
-  if (!have_program("mbpoll")) GTEST_SKIP() << "mbpoll is not installed";
+  AE_REQUIRE_PROGRAM("mbpoll");
   const int port = start_tcp("wb", {"--set", "13=2"});  // 20 ms fade
   ASSERT_NE(port, 0) << sim_proc_->err();
   const std::string p = std::to_string(port);
@@ -190,7 +185,7 @@ TEST_F(SimdevCli, MbpollWritesGreenRedBlueAndReadsBackOverTcp) {
 }
 
 TEST_F(SimdevCli, FadeIsLoggedOverRealTime) {
-  if (!have_program("mbpoll")) GTEST_SKIP() << "mbpoll is not installed";
+  AE_REQUIRE_PROGRAM("mbpoll");
   const int port = start_tcp("wb", {"--set", "13=40", "--log-interval-ms", "20"});  // 400 ms fade
   ASSERT_NE(port, 0) << sim_proc_->err();
   auto w = mbpoll({"-m", "tcp", "-p", std::to_string(port), "-a", "1", "-r", "2", "-t", "4", "-1", "127.0.0.1", "255"});
@@ -217,9 +212,8 @@ TEST_F(SimdevCli, FadeIsLoggedOverRealTime) {
 }
 
 TEST_F(SimdevCli, LampMapFromTheSourceTreeOnAnyFreePort) {
-  if (!have_program("mbpoll")) GTEST_SKIP() << "mbpoll is not installed";
-  const char* src = std::getenv("AE_SOURCE_DIR");
-  const fs::path configs = fs::path(src != nullptr ? src : AE_TEST_SOURCE_DIR) / "configs" / "devices";
+  AE_REQUIRE_PROGRAM("mbpoll");
+  const fs::path configs = source_path("configs/devices");
   AE_SKIP_UNLESS_EXISTS(configs / "edutainer-lamp-modbus.toml");
   // Port 0: the slave binds any free port and names it on stderr.
   sim_proc_ = std::make_unique<Child>(std::vector<std::string>{sim_, "modbus", "--tcp", "127.0.0.1:0", "--map",
@@ -277,9 +271,8 @@ a.close(); b.close()
 )PY";
 
 TEST_F(SimdevCli, PymodbusClientsDriveTheLatchedDimmer) {
-  const std::string python = have_program("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  auto probe = run({python, "-c", "import pymodbus.client"}, dir_.path(), "probe", 10s);
-  if (probe.code != 0) GTEST_SKIP() << "python3-pymodbus is not installed: " << probe.err;
+  AE_REQUIRE_PYMODBUS();
+  const std::string python = kSystemPython;
   std::ofstream(dir_ / "client.py") << kPymodbusClient;
   const int port = start_tcp("ledsc");
   ASSERT_NE(port, 0) << sim_proc_->err();
@@ -304,7 +297,8 @@ TEST_F(SimdevCli, PymodbusClientsDriveTheLatchedDimmer) {
 }
 
 TEST_F(SimdevCli, MbpollRtuOverASocatPtyPair) {
-  if (!have_program("mbpoll") || !have_program("socat")) GTEST_SKIP() << "mbpoll or socat is not installed";
+  AE_REQUIRE_PROGRAM("mbpoll");
+  AE_REQUIRE_PROGRAM("socat");
   const fs::path a = dir_ / "ttyV0", b = dir_ / "ttyV1";
   Child socat{{"socat", "-d", "-d", "pty,raw,echo=0,link=" + a.string(), "pty,raw,echo=0,link=" + b.string()},
               dir_ / "socat.out", dir_ / "socat.err"};

@@ -160,11 +160,7 @@ TEST(SimdevModbusLamp, WatchdogRegistersFallBackToSafe) {
 // The configs/devices maps, parsed by the firmware parser, say what devices.md says (our
 // hand-written maps above): a cross-check between two independent readings of the reference.
 TEST(SimdevModbusMaps, ConfigFilesAgreeWithDevicesMd) {
-  const char* src = std::getenv("AE_SOURCE_DIR");
-#ifdef AE_TEST_SOURCE_DIR
-  if (src == nullptr) src = AE_TEST_SOURCE_DIR;
-#endif
-  const std::filesystem::path dir = std::filesystem::path(src != nullptr ? src : ".") / "configs" / "devices";
+  const std::filesystem::path dir = ae::test::source_path("configs/devices");
   AE_SKIP_UNLESS_EXISTS(dir / "wirenboard-mrgb.toml");
   auto wb = load_map(dir, "wirenboard-mrgb");
   ASSERT_TRUE(wb.ok()) << wb.error().message();
