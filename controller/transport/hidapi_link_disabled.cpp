@@ -42,11 +42,15 @@ HidapiLink::~HidapiLink() = default;
 Error HidapiLink::io_error(const char* operation, int /*err*/) {
   return not_built(std::string("failed to ") + operation + " " + name_);
 }
-Status HidapiLink::send_feature(std::span<const std::uint8_t> /*report*/) { return io_error("send a feature report to", 0); }
+Status HidapiLink::send_feature(std::span<const std::uint8_t> /*report*/) {
+  return io_error("send a feature report to", 0);
+}
 Result<Bytes> HidapiLink::get_feature(std::uint8_t /*id*/, std::size_t /*size*/) {
   return io_error("read a feature report from", 0);
 }
-Status HidapiLink::send_output(std::span<const std::uint8_t> /*report*/) { return io_error("send an output report to", 0); }
+Status HidapiLink::send_output(std::span<const std::uint8_t> /*report*/) {
+  return io_error("send an output report to", 0);
+}
 Result<Bytes> HidapiLink::read_input(std::size_t /*size*/, std::chrono::milliseconds /*timeout*/) {
   return io_error("read an input report from", 0);
 }

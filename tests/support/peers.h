@@ -33,14 +33,14 @@ inline bool have_pymodbus() {
 
 /// Skip the current test (FAIL it under CI=true) unless `available`; `what` names the peer.
 /// Use in a TEST body or SetUp(): like GTEST_SKIP it returns from the function.
-#define AE_REQUIRE_PEER_IF(available, what)                                                        \
-  do {                                                                                             \
-    if (!(available)) {                                                                            \
-      if (::ae::test::in_ci())                                                                     \
+#define AE_REQUIRE_PEER_IF(available, what)                                                       \
+  do {                                                                                            \
+    if (!(available)) {                                                                           \
+      if (::ae::test::in_ci())                                                                    \
         FAIL() << (what) << " is missing; under CI=true a missing peer fails (scripts/setup.sh)"; \
-      else                                                                                         \
-        GTEST_SKIP() << (what) << " is not installed (scripts/setup.sh installs it)";              \
-    }                                                                                              \
+      else                                                                                        \
+        GTEST_SKIP() << (what) << " is not installed (scripts/setup.sh installs it)";             \
+    }                                                                                             \
   } while (false)
 
 /// AE_REQUIRE_PEER_IF for a program on PATH, e.g. AE_REQUIRE_PROGRAM("mbpoll").

@@ -75,7 +75,8 @@ class Child {
   /// Exit code, 128 + signal for a signal death, or nullopt if still running after `timeout`.
   std::optional<int> wait(std::chrono::milliseconds timeout) {
     const auto end = std::chrono::steady_clock::now() + timeout;
-    while (running() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds{10});
+    while (running() && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds{10});
     if (!status_) return std::nullopt;
     if (WIFEXITED(*status_)) return WEXITSTATUS(*status_);
     return 128 + WTERMSIG(*status_);

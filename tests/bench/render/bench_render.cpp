@@ -19,12 +19,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/camera/camera.h"
 #include "pipeline/mesh/layer_files.h"
 #include "pipeline/mesh/load_meshes.h"
 #include "pipeline/render/brighten.h"
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
-#include "pipeline/camera/camera.h"
 #include "tests/support/paths.h"
 
 namespace {

@@ -51,7 +51,8 @@ std::unique_ptr<LibmodbusLink> connected(int port, Millis timeout = 300ms) {
 
 class PymodbusServer {
  public:
-  explicit PymodbusServer(int port) : port_{port}, peer_{{test::kSystemPython, server_script(), "tcp", std::to_string(port)}} {
+  explicit PymodbusServer(int port)
+      : port_{port}, peer_{{test::kSystemPython, server_script(), "tcp", std::to_string(port)}} {
     EXPECT_TRUE(test::wait_for_port(port_)) << "pymodbus server did not start on " << port_;
   }
   void kill() { peer_.kill(); }

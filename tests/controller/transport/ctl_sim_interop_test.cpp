@@ -28,7 +28,7 @@ TEST(CtlSimInterop, MapDriverAgainstEdutainerSim) {
   AE_REQUIRE_PEER_IF(std::filesystem::exists(sim), "edutainer-sim (" + sim + ")");
   const int port = test::free_tcp_port();
   test::Child server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "wirenboard-mrgb",
-                     "--maps-dir", devices_dir().string(), "--log", "/dev/null"}};
+                      "--maps-dir", devices_dir().string(), "--log", "/dev/null"}};
   ASSERT_TRUE(test::wait_for_port(port));
   SystemLinks links;
   Catalogue cat;
@@ -50,8 +50,8 @@ TEST(CtlSimInterop, WrongMapFailsTheSignatureCheck) {
   const std::string sim = sim_binary();
   AE_REQUIRE_PEER_IF(std::filesystem::exists(sim), "edutainer-sim (" + sim + ")");
   const int port = test::free_tcp_port();
-  test::Child server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "ledsc-rgbw",
-                     "--maps-dir", devices_dir().string(), "--log", "/dev/null"}};
+  test::Child server{{sim, "modbus", "--tcp", "127.0.0.1:" + std::to_string(port), "--map", "ledsc-rgbw", "--maps-dir",
+                      devices_dir().string(), "--log", "/dev/null"}};
   ASSERT_TRUE(test::wait_for_port(port));
   SystemLinks links;
   Catalogue cat;
