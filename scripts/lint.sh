@@ -37,8 +37,13 @@ if [[ -z $base ]]; then
     fi
   done
   [[ -n $base ]] || base=HEAD~1
+  # A shallow clone of one commit has no HEAD~1: nothing to compare with, only the include rules run.
+  git rev-parse -q --verify "$base^{commit}" > /dev/null || base=""
+  [[ -n $base ]] || echo "lint: no base commit (a shallow clone?): layout and clang-tidy checks left out"
+elif ! git rev-parse -q --verify "$base^{commit}" > /dev/null; then
+  echo "lint: failed to resolve base '$base'" >&2
+  exit 2
 fi
-git rev-parse -q --verify "$base^{commit}" > /dev/null || { echo "lint: failed to resolve base '$base'" >&2; exit 2; }
 
 tool() {  # the first of the names that is installed
   local t
@@ -46,8 +51,11 @@ tool() {  # the first of the names that is installed
   return 1
 }
 failed=()
-mapfile -t changed < <(git diff --name-only -M --diff-filter=ACMR "$base" -- '*.cpp' '*.h' '*.hpp' '*.cc' | sort -u)
-echo "lint: ${#changed[@]} changed C++ files since $(git rev-parse --short "$base")"
+changed=()
+if [[ -n $base ]]; then
+  mapfile -t changed < <(git diff --name-only -M --diff-filter=ACMR "$base" -- '*.cpp' '*.h' '*.hpp' '*.cc' | sort -u)
+  echo "lint: ${#changed[@]} changed C++ files since $(git rev-parse --short "$base")"
+fi
 
 # 1. clang-format on the changed lines. Renames are followed (git diff -M), so a moved file is
 #    checked only where its content changed.
