@@ -24,17 +24,24 @@
 
 namespace ae::test {
 
-/// Is `exe` on PATH (or, with a slash, an executable file)?
-inline bool have_program(const std::string& exe) {
-  if (exe.empty()) return false;
-  if (exe.find('/') != std::string::npos) return ::access(exe.c_str(), X_OK) == 0;
+/// Where `exe` is: the first executable of that name on PATH, or `exe` itself when it has a
+/// slash and is executable; nullopt when there is none.
+inline std::optional<std::filesystem::path> find_program(const std::string& exe) {
+  if (exe.empty()) return std::nullopt;
+  if (exe.find('/') != std::string::npos) {
+    if (::access(exe.c_str(), X_OK) == 0) return exe;
+    return std::nullopt;
+  }
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
   std::string dir;
   while (std::getline(dirs, dir, ':'))
-    if (!dir.empty() && ::access((dir + "/" + exe).c_str(), X_OK) == 0) return true;
-  return false;
+    if (!dir.empty() && ::access((dir + "/" + exe).c_str(), X_OK) == 0) return std::filesystem::path(dir) / exe;
+  return std::nullopt;
 }
+
+/// Is `exe` on PATH (or, with a slash, an executable file)?
+inline bool have_program(const std::string& exe) { return find_program(exe).has_value(); }
 
 /// The whole text of a file ("" when it cannot be read).
 inline std::string read_text(const std::filesystem::path& p) {
@@ -145,13 +152,17 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-/// `command` is run by /bin/sh; stderr is merged into the captured output.
-inline CommandResult run_command(const std::string& command) {
+enum class Stderr { merge, discard };
+
+/// `command` is run by /bin/sh; its stderr is merged into the captured output (or discarded).
+inline CommandResult run_command(const std::string& command, Stderr err = Stderr::merge) {
   CommandResult result;
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  const std::string redirect = err == Stderr::merge ? " 2>&1" : " 2>/dev/null";
+  std::FILE* pipe = ::popen(("{ " + command + "\n}" + redirect).c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) result.output += buffer.data();
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;

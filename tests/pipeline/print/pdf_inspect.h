@@ -15,6 +15,8 @@
 
 #include <zlib.h>
 
+#include "tests/support/process.h"
+
 namespace ae::print::test {
 
 inline std::string read_bytes(const std::filesystem::path& file) {
@@ -139,24 +141,11 @@ inline std::vector<PdfStream> streams(const std::string& pdf) {
 }
 
 /// The path of a command-line tool, if installed.
-inline std::optional<std::filesystem::path> find_tool(const std::string& name) {
-  for (const char* dir : {"/usr/bin", "/usr/local/bin", "/bin"}) {
-    const std::filesystem::path p = std::filesystem::path(dir) / name;
-    if (std::filesystem::exists(p)) return p;
-  }
-  return std::nullopt;
-}
+inline std::optional<std::filesystem::path> find_tool(const std::string& name) { return ae::test::find_program(name); }
 
 /// Run a shell command and return its standard output.
 inline std::string run(const std::string& command) {
-  std::string out;
-  if (FILE* pipe = ::popen(command.c_str(), "r")) {
-    std::array<char, 4096> buf{};
-    std::size_t n = 0;
-    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-    ::pclose(pipe);
-  }
-  return out;
+  return ae::test::run_command(command, ae::test::Stderr::discard).output;
 }
 
 }  // namespace ae::print::test
