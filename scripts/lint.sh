@@ -52,8 +52,12 @@ tool() {  # the first of the names that is installed
 }
 failed=()
 changed=()
+untracked=()
 if [[ -n $base ]]; then
-  mapfile -t changed < <(git diff --name-only -M --diff-filter=ACMR "$base" -- '*.cpp' '*.h' '*.hpp' '*.cc' | sort -u)
+  # Changed since BASE, plus new files git does not track yet (checked whole).
+  mapfile -t untracked < <(git ls-files --others --exclude-standard -- '*.cpp' '*.h' '*.hpp' '*.cc')
+  mapfile -t changed < <({ git diff --name-only -M --diff-filter=ACMR "$base" -- '*.cpp' '*.h' '*.hpp' '*.cc'
+                           printf '%s\n' "${untracked[@]}"; } | grep -v '^$' | sort -u)
   echo "lint: ${#changed[@]} changed C++ files since $(git rev-parse --short "$base")"
 fi
 
@@ -70,6 +74,7 @@ if ((${#changed[@]})); then
       split($3, a, ","); start = substr(a[1], 2) + 0; count = (a[2] == "") ? 1 : a[2] + 0
       if (count > 0) print file, start ":" (start + count - 1)
     }')
+  for file in "${untracked[@]}"; do ranges[$file]=" "; done  # no --lines: the whole file
   format_failed=0
   for file in "${!ranges[@]}"; do
     [[ -f $file ]] || continue
