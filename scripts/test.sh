@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # The test command (README, .ci/run): installs what is missing, builds with warnings as errors,
 # checks that every third-party test peer works, runs every test, lints the change, configures
-# and builds each supported build option once, then builds the unit tests again with address +
+# each supported build option once and builds what it changes, then builds the unit tests again with address +
 # undefined behaviour sanitizers and runs them, then gives each fuzz target a short bounded run.
 # Environment: AE_SHARED_DATA (default ../shared/data beside the checkout); AE_SKIP_OPTIONS=1,
 # AE_SKIP_SANITIZE=1, AE_SKIP_FUZZ=1 to leave out the slower stages locally. Under CI=true a test
@@ -38,14 +38,23 @@ stage "lint (changed files, include rules)"
 "$here/scripts/lint.sh" --build-dir "$here/build"
 
 if [[ ${AE_SKIP_OPTIONS:-0} != 1 ]]; then
-  # Each supported option once, off from the default: configure and build the libraries and
-  # executables (no tests, no benchmarks), with warnings as errors, each into build-opt-NAME.
+  # Each supported option once, off from the default, each into build-opt-NAME: configure the
+  # whole tree (no tests, no benchmarks) and build, with warnings as errors, the targets whose
+  # code the option changes (the rest compiles the same as in build/), so this stays cheap.
+  declare -A option_targets=(
+    [AE_WITH_HIDAPI]="edutainerctl"
+    [AE_WITH_LIBUSB]="edutainerctl"
+    [AE_WITH_MODBUS]="edutainerctl ae_sim_devices"
+    [AE_WITH_OSMESA]="ae_render"
+    [AE_BUILD_SIM]="edutainerctl"
+  )
   for option in AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OSMESA AE_BUILD_SIM; do
     name=$(tr '[:upper:]_' '[:lower:]-' <<< "${option#AE_}")
-    stage "build option $option=OFF (build-opt-$name)"
+    stage "build option $option=OFF (build-opt-$name: ${option_targets[$option]})"
     cmake -S "$here" -B "$here/build-opt-$name" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -D"$option"=OFF \
           -DAE_BUILD_TESTS=OFF -DAE_BUILD_BENCH=OFF -DAE_WARNINGS_AS_ERRORS=ON > /dev/null
-    cmake --build "$here/build-opt-$name" -j "$jobs"
+    # shellcheck disable=SC2086  # the target list is words
+    cmake --build "$here/build-opt-$name" -j "$jobs" --target ${option_targets[$option]}
   done
 fi
 
