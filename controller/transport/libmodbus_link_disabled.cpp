@@ -29,7 +29,9 @@ Result<std::unique_ptr<LibmodbusLink>> LibmodbusLink::create(const ModbusEndpoin
 }
 LibmodbusLink::LibmodbusLink(_modbus* ctx, ModbusEndpoint endpoint, std::string name)
     : ctx_{ctx}, endpoint_{std::move(endpoint)}, name_{std::move(name)} {}
-LibmodbusLink::~LibmodbusLink() = default;
+LibmodbusLink::~LibmodbusLink() {
+  static_cast<void>(ctx_);  // nothing was created; named for clang's -Wunused-private-field
+}
 Status LibmodbusLink::connect() { return not_built("failed to connect to " + name_); }
 void LibmodbusLink::close() { connected_ = false; }
 Error LibmodbusLink::call_error(const std::string& what, int /*err*/) { return not_built(what); }

@@ -35,7 +35,11 @@ Result<std::unique_ptr<LibusbLink>> LibusbLink::open(std::shared_ptr<UsbContext>
 LibusbLink::LibusbLink(std::shared_ptr<UsbContext> context, libusb_device_handle* handle, std::optional<int> claimed,
                        std::chrono::milliseconds timeout, std::string name)
     : context_{std::move(context)}, handle_{handle}, claimed_{claimed}, timeout_{timeout}, name_{std::move(name)} {}
-LibusbLink::~LibusbLink() = default;
+LibusbLink::~LibusbLink() {
+  // Nothing was opened; named so that clang's -Wunused-private-field sees the real link's fields.
+  static_cast<void>(handle_);
+  static_cast<void>(timeout_);
+}
 Error LibusbLink::transfer_error(const char* operation, int /*rc*/) {
   return not_built(std::string("failed to ") + operation + " " + name_);
 }
