@@ -17,13 +17,14 @@
 #include "sim/devices/map_library.h"
 #include "sim/devices/modbus_dimmer_emulator.h"
 #include "sim/server/modbus_sim.h"
+#include "tests/support/paths.h"
 
 namespace ae::sim {
 namespace {
 
 using namespace std::chrono_literals;
 
-std::filesystem::path maps_dir() { return std::filesystem::path(AE_TEST_SOURCE_DIR) / "configs" / "devices"; }
+std::filesystem::path maps_dir() { return ae::test::source_dir() / "configs" / "devices"; }
 
 cli::ModbusArgs wb_args() {
   cli::ModbusArgs a;

@@ -20,13 +20,14 @@
 #include "sim/devices/modbus_dimmer_emulator.h"
 #include "sim/devices/udmx_emulator.h"
 #include "sim/links/emulator_links.h"
+#include "tests/support/paths.h"
 
 namespace ae::sim {
 namespace {
 
 using namespace std::chrono_literals;
 
-std::filesystem::path devices_dir() { return std::filesystem::path(AE_TEST_SOURCE_DIR) / "configs" / "devices"; }
+std::filesystem::path devices_dir() { return ae::test::source_dir() / "configs" / "devices"; }
 
 const fw::Rgbw16 kRed{65535, 0, 0, 0};
 const fw::Rgbw16 kBlue{0, 0, 65535, 0};

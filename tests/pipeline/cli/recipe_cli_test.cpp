@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "tests/cli/run_command.h"
+#include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::test {
