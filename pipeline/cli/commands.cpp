@@ -160,12 +160,16 @@ int run_print2d_command(const Print2dFlags& flags, app::Progress& progress, std:
     err << "edutainer print2d: " << result.error().message() << "\n";
     return exit_code_for(result.error());
   }
-  const std::filesystem::path dir = std::filesystem::absolute(result->out_dir);
-  out << fmt::format("wrote {} files in {:.2f} s to {}\n", result->files.size(), result->seconds, dir.string());
-  for (const std::string& file : result->files) out << "  " << (dir / file).string() << "\n";
-  print_verdict(out, result->verdict, model_name(recipe->verify.model));
+  // -q: nothing on stdout; a failed reveal check is still said, on stderr.
+  if (!flags.quiet) {
+    const std::filesystem::path dir = std::filesystem::absolute(result->out_dir);
+    out << fmt::format("wrote {} files in {:.2f} s to {}\n", result->files.size(), result->seconds, dir.string());
+    for (const std::string& file : result->files) out << "  " << (dir / file).string() << "\n";
+    print_verdict(out, result->verdict, model_name(recipe->verify.model));
+  }
   if (!result->verdict.pass) {
-    out << "warning: the print does not pass its reveal check (see above and report.json)\n";
+    err << "warning: the print does not pass its reveal check (" << (flags.quiet ? "" : "see above and ")
+        << "report.json)\n";
     if (flags.strict) return kExitCheckFailed;
   }
   return kExitOk;

@@ -84,6 +84,16 @@ TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
   EXPECT_THAT(verify.output, HasSubstr("passes"));
 }
 
+// -q printed the reveal table and the list of written files (10 lines): quiet means nothing at all
+// on a run that passes.
+TEST_F(Print2dCli, QuietPrintsNothingOnASuccessfulRun) {
+  const fs::path out = tmp / "out";
+  const auto run = run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output, "");
+  EXPECT_TRUE(fs::exists(out / "print.pdf"));
+}
+
 TEST_F(Print2dCli, VerifyFailsAndNamesTheLayerWhenAMaskDoesNotMatch) {
   const fs::path out = tmp / "out";
   ASSERT_EQ(run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string())).exit_code, 0);
