@@ -12,4 +12,4 @@ ae_add_module(optics
     ink_model.cpp
     verify.cpp
     verify_json.cpp
-  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface fmt::fmt)
+  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files fmt::fmt)

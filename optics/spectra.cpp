@@ -4,12 +4,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include "common/files/read_file.h"
 #include "optics/cie_tables.h"
 
 namespace ae::optics {
@@ -107,12 +106,10 @@ Result<SpectraTable> parse_spectra_csv(std::string_view text, const std::string&
 }
 
 Result<SpectraTable> load_spectra_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail("failed to open " + path.string());
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return fail("failed to read " + path.string());
-  return parse_spectra_csv(buffer.str(), path.string());
+  constexpr std::uintmax_t kMaxSpectraBytes = 16U << 20U;  // a measured table is a few kB
+  auto text = files::read_file(path, kMaxSpectraBytes);
+  if (!text) return text.error();
+  return parse_spectra_csv(*text, path.string());
 }
 
 Result<InkSpectra> ink_spectra_from(const SpectraTable& table) {

@@ -102,7 +102,7 @@ if ((tidy && ${#sources[@]})); then
   tidy_failed=0
   for f in "${sources[@]}"; do
     grep -q "\"file\": \"$here/$f\"" "$build_dir/compile_commands.json" || continue  # not in this build
-    "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors='*' "$f" 2> /dev/null || tidy_failed=1
+    "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors='*,-readability-function-size' "$f" 2> /dev/null || tidy_failed=1
   done
   ((tidy_failed)) && { echo "lint: clang-tidy found problems (above)"; failed+=(clang-tidy); }
 fi

@@ -4,6 +4,6 @@ ae_add_module(common_config
   SOURCES
     config.cpp
     config_dir.cpp
-  DEPS ae::firmware_iface tomlplusplus::tomlplusplus fmt::fmt)
+  DEPS ae::firmware_iface ae::common_files tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_definitions(ae_common_config PRIVATE AE_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_subdirectory(devices)

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "common/config/config.h"
 
+#include "common/files/read_file.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 namespace ae::config {
@@ -29,30 +29,10 @@ Result<Document> parse(std::string_view text, const std::string& source) {
   }
 }
 
-// TODO(lead): read through common/files' whole-file reader once the "parsers" branch is merged;
-// this is the minimal local read (same checks: missing, folder, FIFO, loop, size).
 Result<Document> read_file(const fs::path& file) {
-  const std::string name = file.string();
-  std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if (ec || !fs::exists(st)) {
-    if (ec && ec != std::errc::no_such_file_or_directory)
-      return invalid(fmt::format("failed to read {}: {}", name, ec.message()));
-    return fail(ErrorKind::not_found, fmt::format("failed to read {}: no such file", name));
-  }
-  if (fs::is_directory(st)) return invalid(fmt::format("failed to read {}: it is a folder, not a file", name));
-  if (!fs::is_regular_file(st)) return invalid(fmt::format("failed to read {}: not a regular file", name));
-  const std::uintmax_t size = fs::file_size(file, ec);
-  if (ec) return invalid(fmt::format("failed to read {}: {}", name, ec.message()));
-  if (size > kMaxConfigBytes)
-    return invalid(fmt::format("failed to read {}: {} bytes is too big for a config file (limit {})", name, size,
-                               kMaxConfigBytes));
-  std::ifstream in{file, std::ios::binary};
-  if (!in) return fail(ErrorKind::io, fmt::format("failed to read {}: cannot open it", name));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return fail(ErrorKind::io, fmt::format("failed to read {}: read error", name));
-  return parse(text.str(), name);
+  auto text = files::read_file(file, kMaxConfigBytes);
+  if (!text) return text.error();
+  return parse(*text, file.string());
 }
 
 Table::Table(const toml::table& table, std::string source, std::string path)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/exit_codes.h"
+#include "common/files/read_file.h"
 #include "controller/devices/recording_links.h"
 #include "controller/devices/registry.h"
 #include "controller/devices/system_links.h"
@@ -216,7 +217,7 @@ int run_udev_rules(const Common& common, const UdevArgs& args, std::ostream& out
   if (!generated) return report(err, generated.error());
   const std::string& rules = *generated;
   if (args.check) {
-    auto text = read_text_file(*args.check);
+    auto text = files::read_file(*args.check);
     if (!text) return report(err, text.error());
     if (*text != rules) {
       err << "edutainerctl: " << args.check->string() << " is out of date with " << cat->source.string()

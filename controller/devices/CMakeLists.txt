@@ -22,5 +22,5 @@ ae_add_module(devices
     udev_rules.cpp
     writer.cpp
     writer_thread.cpp
-  DEPS ae::transport ae::firmware_iface ae::common_clock ae::device_configs Threads::Threads)
+  DEPS ae::transport ae::firmware_iface ae::common_clock ae::common_files ae::device_configs Threads::Threads)
 target_compile_definitions(ae_devices PRIVATE AE_SOURCE_DEVICES_DIR="${PROJECT_SOURCE_DIR}/configs/devices")

@@ -2,10 +2,6 @@
 #include "controller/devices/catalogue.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "common/config/config.h"
 #include "common/config/config_dir.h"
@@ -43,15 +39,6 @@ std::filesystem::path default_devices_dir() {
   if (dir) return *dir;
   // Nothing found: name the system folder, so loading from it says which file is missing.
   return std::filesystem::path{config::kSystemConfigDir} / "devices";
-}
-
-Result<std::string> read_text_file(const std::filesystem::path& path) {
-  std::ifstream in{path, std::ios::binary};
-  if (!in) return fail("failed to read " + path.string() + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return fail("failed to read " + path.string() + ": read error");
-  return text.str();
 }
 
 Result<Catalogue> load_catalogue(const std::filesystem::path& dir) {

@@ -36,7 +36,5 @@ struct Catalogue {
 /// Read and parse `dir`/catalogue.toml. Errors name the file (and line, from the parser).
 [[nodiscard]] Result<Catalogue> load_catalogue(const std::filesystem::path& dir);
 
-/// Read a whole text file; "failed to read PATH: REASON".
-[[nodiscard]] Result<std::string> read_text_file(const std::filesystem::path& path);
 
 }  // namespace ae::controller

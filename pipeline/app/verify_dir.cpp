@@ -6,18 +6,18 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "common/files/read_file.h"
+#include "optics/light.h"
 #include "pipeline/app/print_outputs.h"
 #include "pipeline/app/verification.h"
 #include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/read_png.h"
 #include "pipeline/render/composite.h"
-#include "optics/light.h"
 
 namespace ae::app {
 namespace {
@@ -57,11 +57,9 @@ Result<fs::path> inside(const fs::path& dir, const std::string& name) {
 Result<nlohmann::json> read_report(const fs::path& dir) {
   auto file = inside(dir, "report.json");
   if (!file) return fail(file.error().kind(), file.error().context("not a print folder").message());
-  std::error_code ec;
-  if (fs::file_size(*file, ec) > kMaxReportBytes || ec)
-    return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": larger than any report", file->string()));
-  std::ifstream in(*file);
-  nlohmann::json report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  auto text = files::read_file(*file, kMaxReportBytes);
+  if (!text) return text.error();
+  nlohmann::json report = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (report.is_discarded())
     return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": not valid JSON", file->string()));
   if (!report.is_object() || !report.contains("layers") || !report["layers"].is_array())

@@ -160,7 +160,7 @@ int run_print2d_command(const Print2dFlags& flags, app::Progress& progress, std:
     err << "edutainer print2d: " << result.error().message() << "\n";
     return exit_code_for(result.error());
   }
-  // -q: nothing on stdout; a failed reveal check is still said, on stderr.
+  // -q: nothing on stdout; a failed reveal check is still said, with its table, on stderr.
   if (!flags.quiet) {
     const std::filesystem::path dir = std::filesystem::absolute(result->out_dir);
     out << fmt::format("wrote {} files in {:.2f} s to {}\n", result->files.size(), result->seconds, dir.string());
@@ -168,8 +168,8 @@ int run_print2d_command(const Print2dFlags& flags, app::Progress& progress, std:
     print_verdict(out, result->verdict, model_name(recipe->verify.model));
   }
   if (!result->verdict.pass) {
-    err << "warning: the print does not pass its reveal check (" << (flags.quiet ? "" : "see above and ")
-        << "report.json)\n";
+    if (flags.quiet) print_verdict(err, result->verdict, model_name(recipe->verify.model));  // why, even when quiet
+    err << "warning: the print does not pass its reveal check (see above and report.json)\n";
     if (flags.strict) return kExitCheckFailed;
   }
   return kExitOk;

@@ -4,17 +4,20 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <fstream>
 #include <set>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <csignal>
 
 #include <fmt/format.h>
+
+#include "common/files/read_file.h"
+#include "common/files/unique_fd.h"
 
 namespace ae::print {
 
@@ -39,28 +42,8 @@ bool is_plain_name(const std::string& name) {
          name.find('\0') == std::string::npos;
 }
 
-class Fd {
- public:
-  explicit Fd(int fd) : fd_{fd} {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  [[nodiscard]] int get() const { return fd_; }
-  /// Close now and report the error (close can report a deferred write error on NFS).
-  [[nodiscard]] int close_checked() {
-    const int rc = ::close(fd_);
-    fd_ = -1;
-    return rc;
-  }
-
- private:
-  int fd_;
-};
-
 Status fsync_file(const fs::path& file) {
-  Fd fd{::open(file.c_str(), O_RDONLY | O_CLOEXEC)};
+  files::UniqueFd fd{::open(file.c_str(), O_RDONLY | O_CLOEXEC)};
   if (fd.get() < 0) return fail(fmt::format("failed to open {}: {}", file.string(), errno_text(errno)));
   if (::fsync(fd.get()) != 0) return fail(fmt::format("failed to fsync {}: {}", file.string(), errno_text(errno)));
   return ok();
@@ -70,7 +53,7 @@ Status fsync_file(const fs::path& file) {
 // an error for our purpose.
 Status fsync_dir(const fs::path& dir) {
   const fs::path d = dir.empty() ? fs::path(".") : dir;
-  Fd fd{::open(d.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)};
+  files::UniqueFd fd{::open(d.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)};
   if (fd.get() < 0) return fail(fmt::format("failed to open folder {}: {}", d.string(), errno_text(errno)));
   if (::fsync(fd.get()) != 0 && errno != EINVAL)
     return fail(fmt::format("failed to fsync folder {}: {}", d.string(), errno_text(errno)));
@@ -78,7 +61,7 @@ Status fsync_dir(const fs::path& dir) {
 }
 
 Status write_all(const fs::path& file, std::string_view bytes) {
-  Fd fd{::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)};
+  files::UniqueFd fd{::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)};
   if (fd.get() < 0) return fail(fmt::format("failed to create {}: {}", file.string(), errno_text(errno)));
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -131,7 +114,9 @@ std::vector<std::string> read_manifest(const fs::path& dir) {
   const fs::path file = dir / kOutputManifest;
   struct stat info {};
   if (::lstat(file.c_str(), &info) != 0 || !S_ISREG(info.st_mode) || info.st_size > (1 << 20)) return names;
-  std::ifstream in(file);
+  auto text = files::read_file(file, 1 << 20);
+  if (!text) return names;
+  std::istringstream in(*text);
   for (std::string line; std::getline(in, line);)
     if (is_plain_name(line) && line != kOutputManifest) names.push_back(line);
   return names;

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "pipeline/print/read_cmyk_pdf.h"
+#include "common/files/read_file.h"
 
 #include <charconv>
 #include <cstdint>
-#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -140,24 +140,10 @@ Result<cv::Mat> parse_cmyk_pdf_image(std::string_view pdf) {
 }
 
 Result<cv::Mat> read_cmyk_pdf_image(const std::filesystem::path& file) {
-  // Checked before opening: opening a FIFO would wait for a writer.
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status))
-    return fail(ErrorKind::not_found, fmt::format("failed to open \"{}\": {}", file.string(),
-                                                  ec ? ec.message() : std::string("no such file")));
-  if (!std::filesystem::is_regular_file(status))
-    return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": not a regular file", file.string()));
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return fail(ErrorKind::not_found, fmt::format("failed to open \"{}\"", file.string()));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": not a regular file", file.string()));
-  if (static_cast<std::uintmax_t>(size) > kMaxPdfBytes)
-    return fail(ErrorKind::invalid_input, fmt::format("failed to read \"{}\": {} bytes is larger than any print", file.string(), size));
-  in.seekg(0);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (!in.read(bytes.data(), size)) return fail(ErrorKind::io, fmt::format("failed to read \"{}\"", file.string()));
+  // read_file names a FIFO or a folder without opening it (opening a FIFO would wait for a writer).
+  auto read = files::read_file(file, kMaxPdfBytes);
+  if (!read) return read.error();
+  const std::string& bytes = *read;
   auto image = parse_cmyk_pdf_image(bytes);
   if (!image) return image.error().context(fmt::format("failed to read \"{}\"", file.string()));
   return image;

@@ -88,10 +88,11 @@ TEST(OpticsSpectra, MissingFileNamesPath) {
   ae::test::TempDir dir;
   auto t = load_spectra_csv(dir / "nothing.csv");
   ASSERT_FALSE(t.ok());
-  EXPECT_EQ(t.error().message(), "failed to open " + (dir / "nothing.csv").string());
+  EXPECT_EQ(t.error().message(), "failed to read \"" + (dir / "nothing.csv").string() + "\": no such file");
+  EXPECT_EQ(t.error().kind(), ErrorKind::not_found);
   auto all = load_spectral_data(dir.path());
   ASSERT_FALSE(all.ok());
-  EXPECT_NE(all.error().message().find("failed to load spectral data: failed to open"), std::string::npos);
+  EXPECT_NE(all.error().message().find("failed to load spectral data: failed to read"), std::string::npos);
 }
 
 TEST(OpticsSpectra, LoadsFileWrittenByTest) {

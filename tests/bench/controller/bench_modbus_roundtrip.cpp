@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/config/devices/device_configs.h"
+#include "common/files/read_file.h"
 #include "controller/devices/catalogue.h"
 #include "controller/devices/drivers.h"
 #include "controller/devices/system_links.h"
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto dir = default_devices_dir();
-  auto text = read_text_file(dir / (map_name + ".toml"));
+  auto text = files::read_file(dir / (map_name + ".toml"));
   if (!text) {
     std::fprintf(stderr, "%s\n", text.error().message().c_str());
     return 1;

@@ -162,19 +162,20 @@ TEST(ConfigReadFile, HostilePathsNameTheFile) {
   auto missing = read_file(dir / "nope.toml");
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().kind(), ErrorKind::not_found);
-  EXPECT_THAT(missing.error().message(), HasSubstr("failed to read " + (dir / "nope.toml").string() + ": no such file"));
+  EXPECT_THAT(missing.error().message(),
+              HasSubstr("failed to read \"" + (dir / "nope.toml").string() + "\": no such file"));
 
   auto folder = read_file(dir.path());
   ASSERT_FALSE(folder.ok());
   EXPECT_EQ(folder.error().kind(), ErrorKind::invalid_input);
-  EXPECT_THAT(folder.error().message(), HasSubstr("it is a folder"));
+  EXPECT_THAT(folder.error().message(), HasSubstr("is a folder, not a regular file"));
 
   const auto fifo = dir / "fifo.toml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto f = read_file(fifo);  // must not block
   ASSERT_FALSE(f.ok());
   EXPECT_EQ(f.error().kind(), ErrorKind::invalid_input);
-  EXPECT_THAT(f.error().message(), HasSubstr(fifo.string() + ": not a regular file"));
+  EXPECT_THAT(f.error().message(), HasSubstr(fifo.string() + "\": is a FIFO, not a regular file"));
 
   std::filesystem::create_symlink(dir / "loop-b", dir / "loop-a");
   std::filesystem::create_symlink(dir / "loop-a", dir / "loop-b");

@@ -20,13 +20,13 @@ TEST(CtlCatalogue, HostileFoldersAndFilesNameTheFile) {
   auto missing = load_catalogue(dir.path());
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().kind(), ErrorKind::not_found);
-  EXPECT_THAT(missing.error().message(), HasSubstr((dir / "catalogue.toml").string() + ": no such file"));
+  EXPECT_THAT(missing.error().message(), HasSubstr((dir / "catalogue.toml").string() + "\": no such file"));
 
   std::filesystem::create_directory(dir / "catalogue.toml");
   auto folder = load_catalogue(dir.path());
   ASSERT_FALSE(folder.ok());
   EXPECT_EQ(folder.error().kind(), ErrorKind::invalid_input);
-  EXPECT_THAT(folder.error().message(), HasSubstr("it is a folder"));
+  EXPECT_THAT(folder.error().message(), HasSubstr("is a folder, not a regular file"));
   std::filesystem::remove(dir / "catalogue.toml");
 
   {

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "common/config/devices/device_configs.h"
+#include "common/files/read_file.h"
 #include "controller/devices/catalogue.h"
 #include "controller/devices/recording_links.h"
 #include "controller/devices/registry.h"
@@ -111,7 +112,7 @@ TEST(CtlDrivers, EdutainerLampOverHidAndModbus) {
 TEST(CtlDrivers, ModbusMapDriverWritesTheMapsRegisterWrites) {
   Rig rig{"modbus-tcp://127.0.0.1:1502/1?map=wirenboard-mrgb"};
   ASSERT_TRUE(rig.driver->write({kOrange, 1000ms}).ok());
-  auto text = read_text_file(devices_dir() / "wirenboard-mrgb.toml");
+  auto text = files::read_file(devices_dir() / "wirenboard-mrgb.toml");
   ASSERT_TRUE(text.ok());
   auto map = config::parse_modbus_map(*text, "wirenboard-mrgb.toml");
   ASSERT_TRUE(map.ok());
@@ -226,7 +227,7 @@ TEST(CtlCatalogue, EveryDeviceConfigIsToml10) {
 TEST(CtlUdevRules, CommittedFileIsUpToDate) {
   auto cat = load_catalogue(devices_dir());
   ASSERT_TRUE(cat.ok());
-  auto committed = read_text_file(ae::test::source_path("configs/udev") / kUdevRulesFile);
+  auto committed = files::read_file(ae::test::source_path("configs/udev") / kUdevRulesFile);
   ASSERT_TRUE(committed.ok());
   auto generated = generate_udev_rules(*cat, kDefaultLightsGroup);
   ASSERT_TRUE(generated.ok()) << generated.error().message();
