@@ -105,3 +105,4 @@ ae_add_fuzz_targets(GROUP pipeline SOURCES pipeline_targets.cpp MODULES mesh vol
   mesh_vtk_legacy mesh_vtp mesh_header_counts volume_plist volume_tar volume_gunzip volume_inv3)
 ae_add_fuzz_targets(GROUP config SOURCES config_targets.cpp MODULES common_config device_configs recipe TARGETS
   config_parse modbus_map_parse catalogue_parse dmx_fixture_profiles recipe_parse)
+ae_add_fuzz_targets(GROUP print SOURCES print_targets.cpp MODULES print TARGETS print_cmyk_pdf)

@@ -18,6 +18,16 @@
 namespace ae::test {
 namespace {
 
+/// report.json's ideal verification: three layers, each revealed (IoU >= 0.9).
+void expect_three_layers_revealed_ideally(const nlohmann::json& report) {
+  const auto& ideal = report["verification"]["ideal"]["layers"];
+  ASSERT_EQ(ideal.size(), 3u);
+  for (const auto& layer : ideal) {
+    SCOPED_TRACE(layer["layer"].get<std::string>());
+    EXPECT_GE(layer["iou"].get<double>(), 0.9);
+  }
+}
+
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
@@ -402,12 +412,7 @@ TEST(Print2dPelvis, EachStructureRevealedUnderItsIdealFilter_IoU090) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream report_file(out / "report.json");
   const auto report = nlohmann::json::parse(report_file);
-  const auto& ideal = report["verification"]["ideal"]["layers"];
-  ASSERT_EQ(ideal.size(), 3u);
-  for (const auto& layer : ideal) {
-    SCOPED_TRACE(layer["layer"].get<std::string>());
-    EXPECT_GE(layer["iou"].get<double>(), 0.9);
-  }
+  expect_three_layers_revealed_ideally(report);
   const auto& measured = report["verification"]["measured"]["layers"];
   ASSERT_EQ(measured.size(), 3u);
   bool some_leak_reported = false;
@@ -437,12 +442,7 @@ TEST(Print2dHeadExample, BoneSkinAndAirwaysEachRevealed_IoU090) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream report_file(out / "report.json");
   const auto report = nlohmann::json::parse(report_file);
-  const auto& ideal = report["verification"]["ideal"]["layers"];
-  ASSERT_EQ(ideal.size(), 3u);
-  for (const auto& layer : ideal) {
-    SCOPED_TRACE(layer["layer"].get<std::string>());
-    EXPECT_GE(layer["iou"].get<double>(), 0.9);
-  }
+  expect_three_layers_revealed_ideally(report);
   EXPECT_GT(report["layers"][2]["triangles"].get<int>(), 1000) << "the airways were extracted";
 }
 
