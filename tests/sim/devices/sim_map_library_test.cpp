@@ -56,11 +56,11 @@ TEST(SimMapLibrary, LoadNamesTheFileAndTheKnownMaps) {
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().kind(), ErrorKind::not_found);
   EXPECT_THAT(missing.error().message(), HasSubstr("(known: plain)"));
-  EXPECT_THAT(missing.error().message(), HasSubstr("nope.toml: no such file"));
+  EXPECT_THAT(missing.error().message(), HasSubstr("nope.toml\": no such file"));
   std::filesystem::create_directory(dir / "folder.toml");
   auto folder = load_map(dir.path(), (dir / "folder.toml").string());
   ASSERT_FALSE(folder.ok());
-  EXPECT_THAT(folder.error().message(), HasSubstr("it is a folder"));
+  EXPECT_THAT(folder.error().message(), HasSubstr("is a folder, not a regular file"));
 }
 
 TEST(SimMapLibrary, MapsFolder) {
