@@ -59,6 +59,7 @@ Result<fw::Rgbw16> parse_colour(const ColourArgs& a) {
 }
 
 struct Built {
+  DeviceAddress address;
   Catalogue catalogue;
   std::unique_ptr<Driver> driver;
 };
@@ -68,6 +69,7 @@ Result<Built> build(const Common& common, const std::string& address_text, LinkP
   auto address = parse_address(address_text);
   if (!address) return address.error();
   Built b;
+  b.address = *address;
   if (address->kind == DeviceAddress::Kind::hid_family || address->kind == DeviceAddress::Kind::udmx ||
       address->kind == DeviceAddress::Kind::hid_lamp) {
     auto cat = load_catalogue(common.devices_dir);
@@ -102,9 +104,7 @@ int run_devices(const Common& common, std::ostream& out, std::ostream& err) {
     const auto* entry = cat->match({d.id.vid, d.id.pid, d.usage_page, d.product, d.manufacturer});
     if (entry == nullptr || entry->transport == fw::UsbTransport::usb_control) continue;
     ++found;
-    const std::string family(family_of_driver(entry->driver));
-    const std::string address = entry->driver == "edutainer_lamp" ? "hid:" + to_string(d.id) : family;
-    out << address << (d.serial.empty() ? "" : ":" + d.serial) << "  " << entry->name << "  " << to_string(d.id)
+    out << entry->family << (d.serial.empty() ? "" : ":" + d.serial) << "  " << entry->name << "  " << to_string(d.id)
         << "  " << d.path << "  " << (d.accessible ? "ok" : "permission denied") << "\n";
     if (!d.accessible) ++denied;
   }
@@ -125,7 +125,7 @@ int run_devices(const Common& common, std::ostream& out, std::ostream& err) {
     }
   }
   if (found == 0) {
-    out << "no lights from " << cat->source.string() << " are connected.\n"
+    out << "no lights from " << cat->source.string() << " are connected (HID families: " << cat->family_list() << ").\n"
         << "If one is plugged in: " << kFixHint << ".\n";
     return kExitOk;
   }
@@ -197,7 +197,8 @@ int run_encode(const Common& common, const EncodeArgs& args, std::ostream& out, 
   options.modbus_check_signature = false;
   auto built = build(common, kind, links, options);
   if (!built) return report(err, built.error());
-  if (args.version && driver_for(*parse_address(kind)) != "blink1")
+  const auto driver = driver_for(built->address, built->catalogue);
+  if (args.version && (!driver || *driver != "blink1"))
     return report(err, fail(ErrorKind::invalid_input, "failed to encode --version: it is a blink1 command"));
   Driver& d = *built->driver;
   Status s = d.open();

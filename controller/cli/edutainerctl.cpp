@@ -11,6 +11,8 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
+#include <string_view>
 
 #include "common/exit_codes.h"
 #include "controller/cli/commands.h"
@@ -26,6 +28,20 @@ std::string fade_help() {
   return "transition time in ms, 0-" + std::to_string(ae::controller::cli::kMaxFadeMs) +
          "; run in the device, refused when longer than the device can run; a light without fades of "
          "its own shows the colour at once (`set` says so)";
+}
+
+/// The address forms for help, with the HID families of the catalogue the run will read
+/// (--devices-dir if given, else the default folder); the bare forms when it does not load.
+std::string device_help(int argc, char** argv, const std::string& devices_dir) {
+  std::string dir = devices_dir;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--devices-dir" && i + 1 < argc) dir = argv[i + 1];
+    if (arg.starts_with("--devices-dir=")) dir = std::string(arg.substr(14));
+  }
+  const auto catalogue = ae::controller::load_catalogue(dir);
+  if (!catalogue) return ae::controller::address_forms();
+  return ae::controller::address_forms(catalogue->families());
 }
 
 }  // namespace
@@ -44,7 +60,7 @@ int main(int argc, char** argv) {
   std::string set_device;
   cli::ColourArgs set_colour;
   auto* set = app.add_subcommand("set", "show a colour on a light");
-  set->add_option("DEVICE", set_device, address_forms())->required();
+  set->add_option("DEVICE", set_device, device_help(argc, argv, devices_dir))->required();
   set->add_option("--rgb", set_colour.rgb, "R,G,B, 0-255 each")->required();
   set->add_option("--white", set_colour.white, kWhiteHelp);
   set->add_option("--fade", set_colour.fade_ms, fade_help());

@@ -5,19 +5,13 @@
 #include <charconv>
 #include <map>
 
+#include "firmware_iface/devices/config/catalogue.h"
+
 namespace ae::controller {
 
 namespace {
 
-// The one table of HID families: the name an address uses and the catalogue driver it means.
-constexpr std::array<HidFamily, 6> kHidFamilies{{{"blink1", "blink1"},
-                                                 {"blinkstick", "blinkstick"},
-                                                 {"luxafor", "luxafor"},
-                                                 {"kuando", "kuando"},
-                                                 {"blynclight", "embrava"},
-                                                 {"delcom", "delcom"}}};
-
-// Every form but the first (the HID families, listed from kHidFamilies).
+// Every form but the first (FAMILY[:SERIAL], whose names are the catalogue's).
 constexpr std::array<std::string_view, 5> kOtherForms{
     "hid:VID:PID[:SERIAL]", "udmx[:SERIAL]/CHANNEL", "modbus-tcp://HOST:PORT/UNIT?map=NAME",
     "modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME", "sim:NAME"};
@@ -230,7 +224,8 @@ Result<DeviceAddress> parse_inner(std::string_view text) {
   }
   const auto colon = text.find(':');
   const std::string_view family = text.substr(0, colon);
-  if (!is_hid_family(family)) return fail("unknown device kind \"" + std::string(family) + "\" (" + expected_forms() + ")");
+  if (!fw::valid_family_name(family))
+    return fail("unknown device kind \"" + std::string(family) + "\" (" + expected_forms() + ")");
   a.kind = DeviceAddress::Kind::hid_family;
   a.family = std::string(family);
   if (colon != std::string_view::npos) {
@@ -243,30 +238,10 @@ Result<DeviceAddress> parse_inner(std::string_view text) {
 
 }  // namespace
 
-std::span<const HidFamily> hid_families() { return kHidFamilies; }
-
-bool is_hid_family(std::string_view family) {
-  for (const auto& f : kHidFamilies)
-    if (f.family == family) return true;
-  return false;
-}
-
-std::string_view family_of_driver(std::string_view driver) {
-  for (const auto& f : kHidFamilies)
-    if (f.driver == driver) return f.family;
-  return driver;
-}
-
-std::string_view driver_of_family(std::string_view family) {
-  for (const auto& f : kHidFamilies)
-    if (f.family == family) return f.driver;
-  return family;
-}
-
-std::string address_forms() {
-  std::string out = "FAMILY[:SERIAL] (";
-  for (std::size_t i = 0; i < kHidFamilies.size(); ++i) out += (i ? ", " : "") + std::string(kHidFamilies[i].family);
-  out += ")";
+std::string address_forms(std::span<const std::string> families) {
+  std::string out = "FAMILY[:SERIAL]";
+  for (std::size_t i = 0; i < families.size(); ++i) out += (i ? ", " : " (") + families[i];
+  if (!families.empty()) out += ")";
   for (const auto form : kOtherForms) out += ", " + std::string(form);
   return out;
 }

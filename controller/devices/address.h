@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Device addresses as users write them (CLI, show files):
-//   blink1[:SERIAL]  blinkstick[:SERIAL]  luxafor[:SERIAL]  kuando[:SERIAL]  blynclight[:SERIAL]
-//   delcom[:SERIAL]  hid:VID:PID[:SERIAL] (an Edutainer lamp)  udmx[:SERIAL]/CHANNEL
+//   FAMILY[:SERIAL] (a HID family of the catalogue: blink1, blynclight, ...)
+//   hid:VID:PID[:SERIAL] (an Edutainer lamp)  udmx[:SERIAL]/CHANNEL
 //   modbus-tcp://HOST:PORT/UNIT?map=NAME
 //   modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME   (also data=8&stop=1)
 //   sim:NAME
-// Devices are matched by serial, never by a /dev path (which changes on replug).
+// Devices are matched by serial, never by a /dev path (which changes on replug). Parsing is pure:
+// any well-formed FAMILY is accepted here; the registry resolves it against the catalogue.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +24,7 @@ namespace ae::controller {
 struct DeviceAddress {
   enum class Kind { hid_family, hid_lamp, udmx, modbus_tcp, modbus_rtu, sim };
   Kind kind = Kind::hid_family;
-  std::string family;                  // "blink1", ... for hid_family; "edutainer_lamp", "udmx", "modbus", "sim"
+  std::string family;  // hid_family: the name as written ("blynclight"); else "edutainer_lamp", "udmx", "modbus", "sim"
   std::optional<std::string> serial;   // hid_family, hid_lamp, udmx
   std::optional<UsbId> usb_id;         // hid_lamp
   int channel = 0;                     // udmx: first DMX channel 1..510 (R, G, B follow)
@@ -33,25 +34,10 @@ struct DeviceAddress {
   std::string text;                    // the address as given, trimmed
 };
 
-/// A HID family as an address names it ("blynclight") and the catalogue driver that serves it
-/// ("embrava"); the catalogue holds their USB ids.
-struct HidFamily {
-  std::string_view family;
-  std::string_view driver;
-};
-
-/// The HID families an address may name, in help order: the one list help, errors and the
-/// driver look-up use.
-[[nodiscard]] std::span<const HidFamily> hid_families();
-[[nodiscard]] bool is_hid_family(std::string_view family);
-/// The address family of a catalogue driver ("embrava" -> "blynclight"; others unchanged).
-[[nodiscard]] std::string_view family_of_driver(std::string_view driver);
-/// The catalogue driver of an address family ("blynclight" -> "embrava"; others unchanged).
-[[nodiscard]] std::string_view driver_of_family(std::string_view family);
-
 /// Every accepted address form, for help texts and errors (the one list both use):
-/// "FAMILY[:SERIAL] (blink1, ...), hid:VID:PID[:SERIAL], udmx[:SERIAL]/CHANNEL, ...".
-[[nodiscard]] std::string address_forms();
+/// "FAMILY[:SERIAL], hid:VID:PID[:SERIAL], udmx[:SERIAL]/CHANNEL, ...". With the catalogue's
+/// families (Catalogue::families()) the first form lists them: "FAMILY[:SERIAL] (blink1, ...)".
+[[nodiscard]] std::string address_forms(std::span<const std::string> families = {});
 
 /// Parse an address. Errors (ErrorKind::invalid_input) say what is wrong and show the expected form, e.g.
 /// "failed to parse device address "udmx:1234": missing /CHANNEL (udmx[:SERIAL]/CHANNEL)".

@@ -10,32 +10,37 @@ namespace ae::controller {
 
 namespace {
 
+// What to open: a family address takes its family's ids and usage page from the catalogue;
+// hid:VID:PID takes its own id and the usage page of `driver`'s first entry.
 Result<HidDriverSpec> hid_spec(const DeviceAddress& a, const DriverContext& ctx, std::string_view driver) {
   HidDriverSpec spec;
   spec.name = display_name(a);
   spec.target.serial = a.serial;
+  const fw::CatalogueEntry* first = nullptr;
   if (a.usb_id) {
     spec.target.ids = {*a.usb_id};
+    first = ctx.catalogue.first_of(driver);
   } else {
-    spec.target.ids = ctx.catalogue.ids_for(driver);
+    spec.target.ids = ctx.catalogue.ids_of_family(a.family);
+    first = ctx.catalogue.first_of_family(a.family);
     if (spec.target.ids.empty())
-      return fail("failed to set up " + spec.name + ": " + ctx.catalogue.source.string() + " lists no device for driver " +
-                  std::string(driver));
+      return fail(ErrorKind::not_found, "failed to set up " + spec.name + ": " + ctx.catalogue.source.string() +
+                                            " lists no device of family " + a.family);
   }
-  if (const auto* e = ctx.catalogue.first_of(driver)) spec.target.usage_page = e->usage_page;
+  if (first != nullptr) spec.target.usage_page = first->usage_page;
   return spec;
 }
 
 template <auto Make>
 Result<std::unique_ptr<Driver>> hid_with_options(const DeviceAddress& a, const DriverContext& ctx) {
-  auto spec = hid_spec(a, ctx, driver_for(a));
+  auto spec = hid_spec(a, ctx, {});
   if (!spec) return spec.error();
   return Make(ctx.links, std::move(*spec), ctx.options);
 }
 
 template <auto Make>
 Result<std::unique_ptr<Driver>> hid_plain(const DeviceAddress& a, const DriverContext& ctx) {
-  auto spec = hid_spec(a, ctx, driver_for(a));
+  auto spec = hid_spec(a, ctx, {});
   if (!spec) return spec.error();
   return Make(ctx.links, std::move(*spec));
 }
@@ -93,24 +98,31 @@ constexpr std::array kRegistry{
 
 std::span<const RegistryEntry> default_registry() { return kRegistry; }
 
-std::string_view driver_for(const DeviceAddress& a) {
+Result<std::string> driver_for(const DeviceAddress& a, const Catalogue& catalogue) {
   switch (a.kind) {
-    case DeviceAddress::Kind::hid_family: return driver_of_family(a.family);
-    case DeviceAddress::Kind::hid_lamp: return "edutainer_lamp";
-    case DeviceAddress::Kind::udmx: return "udmx";
+    case DeviceAddress::Kind::hid_family: {
+      if (const auto* e = catalogue.first_of_family(a.family)) return e->driver;
+      const std::string source = catalogue.source.empty() ? "the catalogue" : catalogue.source.string();
+      return fail(ErrorKind::not_found, "failed to set up " + display_name(a) + ": unknown device family \"" +
+                                            a.family + "\" (" + source + " lists " + catalogue.family_list() + ")");
+    }
+    case DeviceAddress::Kind::hid_lamp: return std::string("edutainer_lamp");
+    case DeviceAddress::Kind::udmx: return std::string("udmx");
     case DeviceAddress::Kind::modbus_tcp:
-    case DeviceAddress::Kind::modbus_rtu: return a.map == kLampMapName ? "edutainer_lamp_modbus" : "modbus_map";
-    case DeviceAddress::Kind::sim: return "sim";
+    case DeviceAddress::Kind::modbus_rtu:
+      return std::string(a.map == kLampMapName ? "edutainer_lamp_modbus" : "modbus_map");
+    case DeviceAddress::Kind::sim: return std::string("sim");
   }
-  return "";
+  return std::string();
 }
 
 Result<std::unique_ptr<Driver>> make_driver(std::span<const RegistryEntry> registry, const DeviceAddress& address,
                                             const DriverContext& context) {
-  const std::string_view driver = driver_for(address);
+  auto driver = driver_for(address, context.catalogue);
+  if (!driver) return driver.error();
   for (const auto& entry : registry)
-    if (entry.driver == driver) return entry.make(address, context);
-  return fail("failed to set up " + display_name(address) + ": no driver \"" + std::string(driver) + "\" registered");
+    if (entry.driver == *driver) return entry.make(address, context);
+  return fail("failed to set up " + display_name(address) + ": no driver \"" + *driver + "\" registered");
 }
 
 }  // namespace ae::controller

@@ -30,9 +30,11 @@ struct RegistryEntry {
 /// Every driver we ship.
 [[nodiscard]] std::span<const RegistryEntry> default_registry();
 
-/// Which registry entry an address needs ("blynclight" -> "embrava", hid:... -> "edutainer_lamp",
-/// modbus with map=edutainer-lamp -> "edutainer_lamp_modbus", other maps -> "modbus_map").
-[[nodiscard]] std::string_view driver_for(const DeviceAddress& address);
+/// Which registry entry an address needs: a HID family's driver from the catalogue ("blynclight"
+/// -> "embrava"), hid:... -> "edutainer_lamp", modbus with map=edutainer-lamp ->
+/// "edutainer_lamp_modbus", other maps -> "modbus_map". A family the catalogue does not list is
+/// ErrorKind::not_found, naming the catalogue and its families.
+[[nodiscard]] Result<std::string> driver_for(const DeviceAddress& address, const Catalogue& catalogue);
 
 /// Build the driver for an address (nothing is opened).
 [[nodiscard]] Result<std::unique_ptr<Driver>> make_driver(std::span<const RegistryEntry> registry,

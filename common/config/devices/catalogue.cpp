@@ -49,6 +49,17 @@ Result<fw::CatalogueEntry> parse_entry(Table& t) {
   auto test_id = t.boolean("test_id", false);
   if (!test_id) return test_id.error();
   e.test_id = *test_id;
+  auto family = t.optional_string("family");
+  if (!family) return family.error();
+  if (family->has_value()) {
+    if (e.transport == fw::UsbTransport::usb_control)
+      return t.error_at("family", "family given for a usb_control device (only HID lights are addressed by family)");
+    if (!fw::valid_family_name(**family))
+      return t.error_at("family", "family \"" + **family + "\" must be a lowercase identifier ([a-z][a-z0-9_]*)");
+    e.family = **family;
+  } else if (e.transport != fw::UsbTransport::usb_control) {
+    e.family = e.driver;
+  }
   if (auto st = t.finish(); !st) return st.error();
   return e;
 }
@@ -69,11 +80,18 @@ Result<std::vector<fw::CatalogueEntry>> parse_catalogue(const Document& doc) {
   for (Table& t : *devices) {
     auto e = parse_entry(t);
     if (!e) return e.error().context(what);
-    for (const fw::CatalogueEntry& o : out)
+    for (const fw::CatalogueEntry& o : out) {
+      // One family, one driver: an address names the family, the driver serves it.
+      if (!e->family.empty() && o.family == e->family && o.driver != e->driver)
+        return t
+            .error_at("family", "family \"" + e->family + "\" is served by driver \"" + o.driver + "\" (line " +
+                                    std::to_string(o.line) + "), not \"" + e->driver + "\"")
+            .context(what);
       if (key(o) == key(*e))
         return t.error_here("device \"" + e->name + "\" has the same match as \"" + o.name + "\" (line " +
                             std::to_string(o.line) + ")")
             .context(what);
+    }
     out.push_back(std::move(*e));
   }
   return out;

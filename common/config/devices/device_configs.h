@@ -25,8 +25,10 @@ namespace ae::config {
 [[nodiscard]] Result<fw::modbus::ModbusMap> parse_modbus_map(std::string_view toml_text, const std::string& source);
 
 /// `[[device]]` tables: driver, name, vendor_id, product_id, transport ("hid_feature",
-/// "hid_output", "usb_control"), optional usage_page, product, manufacturer, test_id.
-/// Duplicate (VID, PID, usage page, product, manufacturer) keys are errors.
+/// "hid_output", "usb_control"), optional usage_page, product, manufacturer, test_id and family
+/// (the name a HID address uses, a lowercase identifier; default: the driver). Duplicate (VID,
+/// PID, usage page, product, manufacturer) keys, a family served by two drivers and a family on a
+/// usb_control device are errors.
 [[nodiscard]] Result<std::vector<fw::CatalogueEntry>> parse_catalogue(const Document& doc);
 [[nodiscard]] Result<std::vector<fw::CatalogueEntry>> parse_catalogue(std::string_view toml_text,
                                                                       const std::string& source);

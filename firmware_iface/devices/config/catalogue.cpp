@@ -21,6 +21,12 @@ bool claims(const CatalogueEntry& e, const UsbIdentity& id) {
 
 }  // namespace
 
+bool valid_family_name(std::string_view name) {
+  if (name.empty() || name.front() < 'a' || name.front() > 'z') return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+}
+
 std::string_view to_string(UsbTransport t) {
   switch (t) {
     case UsbTransport::hid_feature: return "hid_feature";

@@ -23,6 +23,8 @@ enum class UsbTransport : std::uint8_t {
 
 struct CatalogueEntry {
   std::string driver;   ///< "blink1", "blinkstick", "luxafor", "kuando", "embrava", "delcom", "udmx", "edutainer_lamp"
+  std::string family;   ///< the name a HID address uses (FAMILY[:SERIAL]): the `family` key, else the
+                        ///< driver; empty for usb_control devices (addressed by their driver's own form)
   std::string name;     ///< human name for lists and messages
   std::uint16_t vendor_id = 0;
   std::uint16_t product_id = 0;
@@ -48,5 +50,9 @@ struct UsbIdentity {
 [[nodiscard]] const CatalogueEntry* match(const std::vector<CatalogueEntry>& catalogue, const UsbIdentity& id);
 
 [[nodiscard]] std::string_view to_string(UsbTransport t);
+
+/// A family name as the catalogue and addresses write it: a lowercase identifier
+/// (`[a-z][a-z0-9_]*`, "blynclight", "edutainer_lamp").
+[[nodiscard]] bool valid_family_name(std::string_view name);
 
 }  // namespace ae::fw

@@ -104,6 +104,46 @@ TEST(Catalogue, RejectsDuplicatesAndBadFields) {
   EXPECT_THAT(vid.error().message(), HasSubstr("cat.toml:4:13: device[1].vendor_id: 65536 is out of range: must be between 0 and 65535"));
 }
 
+TEST(Catalogue, FamilyDefaultsToTheDriverAndIsChecked) {
+  auto cat = parse_catalogue(std::string(kCatalogue) +
+                                 "[[device]]\ndriver = \"embrava\"\nname = \"Blynclight\"\nvendor_id = 0x2C0D\n"
+                                 "product_id = 1\ntransport = \"hid_output\"\nfamily = \"blynclight\"\n",
+                             "cat.toml");
+  ASSERT_TRUE(cat.ok()) << cat.error().message();
+  EXPECT_EQ(cat->at(0).family, "");  // usb_control: addressed by its driver's own form
+  EXPECT_EQ(cat->at(2).family, "blink1");
+  EXPECT_EQ(cat->at(3).family, "blynclight");
+  EXPECT_EQ(cat->at(3).driver, "embrava");
+
+  const std::string head =
+      "[[device]]\ndriver = \"x\"\nname = \"y\"\nvendor_id = 1\nproduct_id = 2\ntransport = \"hid_output\"\n";
+  for (const char* bad : {"Blync", "blync-light", "9lives", "", "a b"}) {
+    auto r = parse_catalogue(head + "family = \"" + bad + "\"\n", "cat.toml");
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+    EXPECT_THAT(r.error().message(), HasSubstr("cat.toml:7:10: device[1].family: family \"" + std::string(bad) +
+                                               "\" must be a lowercase identifier"));
+  }
+  auto number = parse_catalogue(head + "family = 3\n", "cat.toml");
+  ASSERT_FALSE(number.ok());
+  EXPECT_THAT(number.error().message(), HasSubstr("cat.toml:7:10: device[1].family: expected a string"));
+  auto two = parse_catalogue(head +
+                                 "family = \"lamp\"\n[[device]]\ndriver = \"z\"\nname = \"w\"\nvendor_id = 1\n"
+                                 "product_id = 3\ntransport = \"hid_output\"\nfamily = \"lamp\"\n",
+                             "cat.toml");
+  ASSERT_FALSE(two.ok());
+  EXPECT_THAT(
+      two.error().message(),
+      HasSubstr("cat.toml:14:10: device[2].family: family \"lamp\" is served by driver \"x\" (line 1), not \"z\""));
+  auto usb = parse_catalogue(
+      "[[device]]\ndriver = \"udmx\"\nname = \"u\"\nvendor_id = 1\nproduct_id = 2\n"
+      "transport = \"usb_control\"\nfamily = \"dmx\"\n",
+      "cat.toml");
+  ASSERT_FALSE(usb.ok());
+  EXPECT_THAT(usb.error().message(),
+              HasSubstr("cat.toml:7:10: device[1].family: family given for a usb_control device"));
+}
+
 // Every file in configs/devices parses with the loader for its kind: the catalogue, the DMX
 // fixture list, or (every other file) a Modbus register map.
 TEST(DeviceConfigFiles, EveryFileParses) {

@@ -61,7 +61,10 @@ TEST(CtlCli, EncodeUdmxAndLamp) {
 TEST(CtlCli, ErrorsExitNonZeroAndNameTheDevice) {
   const CliRun bad = run("encode blinky --rgb 1,2,3");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.out.find("failed to parse device address \"blinky\""), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("failed to set up blinky: unknown device family \"blinky\""), std::string::npos) << bad.out;
+  const CliRun malformed = run("encode bl/inky --rgb 1,2,3");
+  EXPECT_EQ(malformed.code, 2);
+  EXPECT_NE(malformed.out.find("failed to parse device address \"bl/inky\""), std::string::npos) << malformed.out;
   const CliRun rgb = run("encode blink1 --rgb 1,2");
   EXPECT_NE(rgb.code, 0);
   EXPECT_NE(rgb.out.find("expected three values"), std::string::npos);
@@ -83,13 +86,19 @@ TEST(CtlCli, ArgumentErrorsExitTwo) {
 
 TEST(CtlCli, HelpListsTheAcceptedValuesOnce) {
   const CliRun r = run("set --help");
-  // The address forms come from address_forms(), the same list the parse errors show.
-  EXPECT_NE(r.out.find("FAMILY[:SERIAL] (blink1, blinkstick, luxafor, kuando, blynclight, delcom)"), std::string::npos)
-      << r.out;
+  // The address forms come from address_forms(), with the families of the catalogue.
+  const std::string families = "blink1, blinkstick, luxafor, kuando, blynclight, delcom, edutainer_lamp";
+  EXPECT_NE(r.out.find("FAMILY[:SERIAL] (" + families + ")"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("added into R, G and B"), std::string::npos) << r.out;
+  // An unknown family is a usage error listing the same families.
   const CliRun bad = run("encode blinky --rgb 1,2,3");
-  EXPECT_NE(bad.out.find("FAMILY[:SERIAL] (blink1, blinkstick, luxafor, kuando, blynclight, delcom)"), std::string::npos)
-      << bad.out;
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("unknown device family \"blinky\""), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find(" lists " + families + ")"), std::string::npos) << bad.out;
+  // A malformed one is refused by the parser, with the forms.
+  const CliRun malformed = run("encode Blinky --rgb 1,2,3");
+  EXPECT_EQ(malformed.code, 2);
+  EXPECT_NE(malformed.out.find("FAMILY[:SERIAL], hid:VID:PID[:SERIAL]"), std::string::npos) << malformed.out;
 }
 
 TEST(CtlCli, HelpOnEachCommand) {

@@ -3,6 +3,9 @@
 
 #include "controller/devices/address.h"
 
+#include <string>
+#include <vector>
+
 namespace ae::controller {
 namespace {
 
@@ -105,8 +108,8 @@ TEST(CtlAddress, Sim) {
 }
 
 TEST(CtlAddress, ErrorsNameTheAddressAndTheForms) {
-  const std::string e = error_of("blinky:12");
-  EXPECT_EQ(e.rfind("failed to parse device address \"blinky:12\": unknown device kind \"blinky\"", 0), 0u) << e;
+  const std::string e = error_of("Blinky:12");
+  EXPECT_EQ(e.rfind("failed to parse device address \"Blinky:12\": unknown device kind \"Blinky\"", 0), 0u) << e;
   EXPECT_NE(e.find("modbus-tcp://HOST:PORT/UNIT?map=NAME"), std::string::npos);
   EXPECT_NE(error_of("").find("empty"), std::string::npos);
   EXPECT_NE(error_of("blink1:").find("bad serial"), std::string::npos);
@@ -114,20 +117,24 @@ TEST(CtlAddress, ErrorsNameTheAddressAndTheForms) {
   EXPECT_EQ(must("  kuando:ABC \n").serial, "ABC");
 }
 
-// One table names the families: address parsing, help, errors and the driver look-up agree.
-TEST(CtlAddress, FamiliesAreOneTable) {
-  for (const HidFamily& f : hid_families()) {
-    EXPECT_TRUE(is_hid_family(f.family));
-    EXPECT_EQ(driver_of_family(f.family), f.driver);
-    EXPECT_EQ(family_of_driver(f.driver), f.family);
-    EXPECT_TRUE(parse_address(f.family).ok()) << f.family;
-    EXPECT_NE(address_forms().find(std::string(f.family)), std::string::npos) << f.family;
+// Parsing is pure: any well-formed family is an address; the catalogue says which exist
+// (CtlDrivers.FamiliesComeFromTheCatalogue).
+TEST(CtlAddress, AnyWellFormedFamilyParses) {
+  for (const char* f : {"blinky", "new_light2", "edutainer_lamp"}) {
+    const auto a = must(f);
+    EXPECT_EQ(a.kind, DeviceAddress::Kind::hid_family);
+    EXPECT_EQ(a.family, f);
   }
-  EXPECT_EQ(driver_of_family("blynclight"), "embrava");
-  auto bad = parse_address("blinky");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().kind(), ErrorKind::invalid_input);
-  EXPECT_NE(bad.error().message().find(address_forms()), std::string::npos) << bad.error().message();
+  for (const char* bad : {"Blinky", "2light", "_x", "bl-ink", "bl.ink:12"}) {
+    auto r = parse_address(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(r.error().message().find(address_forms()), std::string::npos) << r.error().message();
+  }
+  const std::vector<std::string> families{"blink1", "blynclight"};
+  EXPECT_EQ(address_forms(families).rfind("FAMILY[:SERIAL] (blink1, blynclight), hid:VID:PID[:SERIAL]", 0), 0u)
+      << address_forms(families);
+  EXPECT_EQ(address_forms().rfind("FAMILY[:SERIAL], hid:VID:PID[:SERIAL]", 0), 0u) << address_forms();
 }
 
 }  // namespace

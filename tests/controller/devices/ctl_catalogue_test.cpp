@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "tests/support/shared_data.h"
 
@@ -14,6 +16,17 @@ namespace ae::controller {
 namespace {
 
 using ::testing::HasSubstr;
+
+// Load a catalogue of one blink(1) entry with `last_line` as its seventh line.
+Result<Catalogue> load_blink1_with(const ae::test::TempDir& dir, const std::string& last_line) {
+  {
+    std::ofstream out(dir / "catalogue.toml");
+    out << "[[device]]\ndriver = \"blink1\"\nname = \"b\"\nvendor_id = 0x27B8\nproduct_id = 0x01ED\n"
+           "transport = \"hid_feature\"\n"
+        << last_line << "\n";
+  }
+  return load_catalogue(dir.path());
+}
 
 TEST(CtlCatalogue, HostileFoldersAndFilesNameTheFile) {
   ae::test::TempDir dir;
@@ -29,15 +42,24 @@ TEST(CtlCatalogue, HostileFoldersAndFilesNameTheFile) {
   EXPECT_THAT(folder.error().message(), HasSubstr("is a folder, not a regular file"));
   std::filesystem::remove(dir / "catalogue.toml");
 
-  {
-    std::ofstream out(dir / "catalogue.toml");
-    out << "[[device]]\ndriver = \"blink1\"\nname = \"b\"\nvendor_id = 0x27B8\nproduct_id = 0x01ED\n"
-           "transport = \"hid_feature\"\nusage_page = -1\n";
-  }
-  auto bad = load_catalogue(dir.path());
+  auto bad = load_blink1_with(dir, "usage_page = -1");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().kind(), ErrorKind::invalid_input);
   EXPECT_THAT(bad.error().message(), HasSubstr("catalogue.toml:7:14: device[1].usage_page: -1 is out of range"));
+}
+
+// A family an address would read as another form cannot be addressed: refused at load.
+TEST(CtlCatalogue, FamiliesMustReadAsAddresses) {
+  ae::test::TempDir dir;
+  for (const std::string family : {"udmx_light", "modbus_lamp"}) {
+    auto bad = load_blink1_with(dir, "family = \"" + family + "\"");
+    ASSERT_FALSE(bad.ok()) << family;
+    EXPECT_EQ(bad.error().kind(), ErrorKind::invalid_input);
+    EXPECT_THAT(bad.error().message(), HasSubstr("catalogue.toml:1: family \"" + family + "\" cannot be an address"));
+  }
+  auto good = load_blink1_with(dir, "family = \"simlight\"");
+  ASSERT_TRUE(good.ok()) << good.error().message();
+  EXPECT_EQ(good->families(), std::vector<std::string>{"simlight"});
 }
 
 TEST(CtlCatalogue, DefaultFolderIsTheOneSearch) {

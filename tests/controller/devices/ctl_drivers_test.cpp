@@ -200,6 +200,43 @@ TEST(CtlDrivers, RegistryWithOneDriver) {
   EXPECT_FALSE(make_driver(only, *parse_address("blink1"), DriverContext{links, cat, devices_dir(), {}}).ok());
 }
 
+// Family names are catalogue data: the address names the family, the catalogue its driver.
+TEST(CtlDrivers, FamiliesComeFromTheCatalogue) {
+  auto cat = load_catalogue(devices_dir());
+  ASSERT_TRUE(cat.ok()) << cat.error().message();
+  EXPECT_EQ(cat->families(), (std::vector<std::string>{"blink1", "blinkstick", "luxafor", "kuando", "blynclight",
+                                                       "delcom", "edutainer_lamp"}));
+  for (const auto& family : cat->families()) {
+    auto a = parse_address(family);
+    ASSERT_TRUE(a.ok()) << family;
+    auto driver = driver_for(*a, *cat);
+    ASSERT_TRUE(driver.ok()) << driver.error().message();
+    EXPECT_EQ(*driver, cat->first_of_family(family)->driver);
+  }
+  EXPECT_EQ(*driver_for(*parse_address("blynclight"), *cat), "embrava");
+  EXPECT_EQ(cat->ids_of_family("blynclight"), cat->ids_for("embrava"));
+  EXPECT_TRUE(cat->ids_of_family("embrava").empty());  // the driver name is not an address
+
+  RecordingLinks links;
+  auto blync =
+      make_driver(default_registry(), *parse_address("blynclight:B1"), DriverContext{links, *cat, devices_dir(), {}});
+  ASSERT_TRUE(blync.ok()) << blync.error().message();
+  EXPECT_EQ((*blync)->name(), "blynclight B1");
+
+  auto unknown =
+      make_driver(default_registry(), *parse_address("blinky:12"), DriverContext{links, *cat, devices_dir(), {}});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().kind(), ErrorKind::not_found);
+  EXPECT_NE(unknown.error().message().find(
+                "failed to set up blinky 12: unknown device family \"blinky\" (" + cat->source.string() +
+                " lists blink1, blinkstick, luxafor, kuando, blynclight, delcom, edutainer_lamp)"),
+            std::string::npos)
+      << unknown.error().message();
+  // The embrava driver serves the family, not its own name.
+  EXPECT_FALSE(
+      make_driver(default_registry(), *parse_address("embrava"), DriverContext{links, *cat, devices_dir(), {}}).ok());
+}
+
 TEST(CtlCatalogue, LoadsAndMatches) {
   auto cat = load_catalogue(devices_dir());
   ASSERT_TRUE(cat.ok()) << cat.error().message();
