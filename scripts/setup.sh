@@ -14,6 +14,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # scripts/lint.sh: layout and static checks of changed files
   clang-format clang-tidy
+  ccache  # scripts/test.sh: the option builds reuse the main build's objects
   # pipeline: meshes, offscreen GL, images, PDF, recipes, CLI
   libopenmesh-dev libosmesa6-dev libopencv-dev libhpdf-dev zlib1g-dev libpng-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libeigen3-dev

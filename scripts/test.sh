@@ -15,8 +15,14 @@ jobs=$(nproc)
 started=$(date +%s)
 stage() { printf '\n== %s (%ds)\n' "$*" $(( $(date +%s) - started )); }
 
+# A compiler cache inside build/: the option builds below compile most files exactly as build/
+# did (paths made relative to the checkout), so they take seconds instead of minutes.
+export CCACHE_BASEDIR="$here" CCACHE_DIR="$here/build/.ccache" CCACHE_MAXSIZE=5G
+# (setup.sh installs ccache before it configures.)
+launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
 stage "set-up and build (warnings are errors)"
-"$here/scripts/setup.sh" "$here/build" -DAE_SHARED_DATA="$AE_SHARED_DATA" -DAE_WARNINGS_AS_ERRORS=ON
+"$here/scripts/setup.sh" "$here/build" -DAE_SHARED_DATA="$AE_SHARED_DATA" -DAE_WARNINGS_AS_ERRORS=ON "${launcher[@]}"
 
 stage "third-party test peers"
 peers_ok=1
@@ -52,7 +58,7 @@ if [[ ${AE_SKIP_OPTIONS:-0} != 1 ]]; then
     name=$(tr '[:upper:]_' '[:lower:]-' <<< "${option#AE_}")
     stage "build option $option=OFF (build-opt-$name: ${option_targets[$option]})"
     cmake -S "$here" -B "$here/build-opt-$name" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -D"$option"=OFF \
-          -DAE_BUILD_TESTS=OFF -DAE_BUILD_BENCH=OFF -DAE_WARNINGS_AS_ERRORS=ON > /dev/null
+          -DAE_BUILD_TESTS=OFF -DAE_BUILD_BENCH=OFF -DAE_WARNINGS_AS_ERRORS=ON "${launcher[@]}" > /dev/null
     # shellcheck disable=SC2086  # the target list is words
     cmake --build "$here/build-opt-$name" -j "$jobs" --target ${option_targets[$option]}
   done

@@ -17,9 +17,9 @@ Error not_built(const std::string& what) {
 }  // namespace
 
 // Without libmodbus there are no exception or frame errors, only the system's errno values.
-ModbusFailure classify_modbus_errno(int err) {
-  if (err == ETIMEDOUT || err == EAGAIN) return ModbusFailure::timeout;
-  return ModbusFailure::connection;
+ErrorKind modbus_error_kind(int err) {
+  if (err == ETIMEDOUT || err == EAGAIN) return ErrorKind::timeout;
+  return ErrorKind::device_gone;
 }
 
 std::string modbus_reason(int err) { return std::string(std::strerror(err)) + " (built without libmodbus)"; }
