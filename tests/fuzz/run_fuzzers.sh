@@ -25,6 +25,9 @@ cmake -S "$source_dir" -B "$build_dir" -G Ninja \
 }
 cmake --build "$build_dir" --target ae_fuzz -j "$jobs"
 
+# The mesh readers' seeds are written here (no mesh files in the repository).
+python3 "$source_dir/tests/fuzz/make_mesh_seeds.py" "$build_dir/fuzz-seeds"
+
 status=0
 for target in "$build_dir"/fuzz/fuzz_*; do
   [ -x "$target" ] || continue
@@ -38,10 +41,11 @@ for target in "$build_dir"/fuzz/fuzz_*; do
     fuzz_recipe_parse) seeds="$source_dir/configs/examples" ;;
     *_parse|fuzz_dmx_fixture_profiles) seeds="$source_dir/configs/devices" ;;
   esac
-  # Parsers of user files start from small examples of their format (tests/fuzz/seeds/<target>/).
-  if [ -d "$source_dir/tests/fuzz/seeds/${name#fuzz_}" ]; then
-    seeds="$seeds $source_dir/tests/fuzz/seeds/${name#fuzz_}"
-  fi
+  # Parsers of user files start from small examples of their format (tests/fuzz/seeds/<target>/,
+  # and the meshes make_mesh_seeds.py wrote).
+  for dir in "$source_dir/tests/fuzz/seeds/${name#fuzz_}" "$build_dir/fuzz-seeds/${name#fuzz_}"; do
+    if [ -d "$dir" ]; then seeds="$seeds $dir"; fi
+  done
   # shellcheck disable=SC2086  # $seeds is empty or paths without spaces
   if "$target" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=1024 -print_final_stats=1 \
       -artifact_prefix="$artifacts" "$corpus" $seeds >"$build_dir/fuzz-$name.log" 2>&1; then
