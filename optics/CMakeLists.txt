@@ -8,6 +8,7 @@ ae_add_module(optics
     neugebauer.cpp
     spectra.cpp
     light.cpp
+    light_set.cpp
     lamp_light.cpp
     ink_model.cpp
     verify.cpp
