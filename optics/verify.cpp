@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
@@ -12,6 +14,9 @@
 namespace ae::optics {
 
 namespace {
+
+constexpr std::size_t kMaxLayers = 64;  // one bit each in a pixel's pattern
+constexpr double kBlackest = 1e-4;      // block dyes reach L = 0: density 4 stands in for infinity
 
 const cv::Mat& tolerance_kernel() {
   static const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});  // ±1 px, diagonals included
@@ -70,7 +75,18 @@ Status check_print_and_layers(const cv::Mat& cmy, const std::vector<LayerSpec>& 
     if (layer.mask.size() != cmy.size())
       return fail(fmt::format("{}: mask is {}x{} but the print is {}x{}", where, layer.mask.cols, layer.mask.rows,
                               cmy.cols, cmy.rows));
+    if (layer.coverage.empty()) continue;
+    if (layer.coverage.type() != CV_8UC1)
+      return fail(ErrorKind::invalid_input,
+                  fmt::format("{}: coverage must be CV_8UC1 (0–255), got depth {} with {} channels", where,
+                              layer.coverage.depth(), layer.coverage.channels()));
+    if (layer.coverage.size() != cmy.size())
+      return fail(ErrorKind::invalid_input, fmt::format("{}: coverage is {}x{} but the print is {}x{}", where,
+                                                        layer.coverage.cols, layer.coverage.rows, cmy.cols, cmy.rows));
   }
+  if (layers.size() > kMaxLayers)
+    return fail(ErrorKind::invalid_input,
+                fmt::format("{} layers given, at most {} can be checked together", layers.size(), kMaxLayers));
   return ok();
 }
 
@@ -94,16 +110,19 @@ Status check_lights(const std::vector<LayerSpec>& layers, const std::map<std::st
 Status check_thresholds(const Thresholds& t) {
   const auto in_unit = [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; };
   if (!in_unit(t.min_iou) || !in_unit(t.max_leak))
-    return fail(ErrorKind::invalid_input,
-                fmt::format("thresholds must be numbers in [0, 1], got min_iou {} and max_leak {}", t.min_iou, t.max_leak));
+    return fail(
+        ErrorKind::invalid_input,
+        fmt::format("thresholds must be numbers in [0, 1], got min_iou {} and max_leak {}", t.min_iou, t.max_leak));
   return ok();
 }
 
 bool figures_finite(const LayerFigures& f) {
-  for (const double v : {f.coverage, f.ink_luminance, f.threshold, f.iou, f.dice, f.iou_single, f.dice_single, f.ssim})
+  for (const double v : {f.coverage, f.ink_luminance, f.background, f.structure_luminance, f.contrast, f.threshold,
+                         f.iou, f.dice, f.iou_single, f.dice_single, f.ssim})
     if (!std::isfinite(v)) return false;
-  for (const auto& [other, ghost] : f.leak_by_layer)
-    if (!std::isfinite(ghost)) return false;
+  for (const auto* leaks : {&f.leak_outside_by_layer, &f.leak_matched_by_layer, &f.leak_by_layer})
+    for (const auto& [other, ghost] : *leaks)
+      if (!std::isfinite(ghost)) return false;
   return true;
 }
 
@@ -112,7 +131,8 @@ cv::Size ssim_size(cv::Size size, int max_side) {
   const int side = std::max(size.width, size.height);
   if (max_side <= 0 || side <= max_side) return size;
   const double f = static_cast<double>(max_side) / side;
-  return {std::max(1, static_cast<int>(std::lround(size.width * f))), std::max(1, static_cast<int>(std::lround(size.height * f)))};
+  return {std::max(1, static_cast<int>(std::lround(size.width * f))),
+          std::max(1, static_cast<int>(std::lround(size.height * f)))};
 }
 
 cv::Mat resized_to(const cv::Mat& image, cv::Size size) {
@@ -130,37 +150,158 @@ double ssim255(const cv::Mat& reference, const cv::Mat& image) {
   return cv::quality::QualitySSIM::compute(ref255, img255, cv::noArray())[0];
 }
 
-// Ghost contrast of each layer not meant to show under a light (README.md, "Leak").
-std::map<std::string, double> ghosts_under(const std::string& primary, const cv::Mat& revealed,
-                                           const std::vector<LayerSpec>& layers, const std::vector<cv::Mat>& masks,
-                                           const std::vector<cv::Mat>& wide_masks) {
+bool reveals(const std::string& primary, Ink ink) {
+  const auto ps = revealing_primaries(ink);
+  return std::find(ps.begin(), ps.end(), primary) != ps.end();
+}
+
+// Relative difference of a ghost from what surrounds it: darker and lighter both show.
+double ghost_contrast(double ghost, double reference) {
+  if (!(reference > 0.0)) return 0.0;
+  return std::clamp(std::abs(1.0 - ghost / reference), 0.0, 1.0);
+}
+
+// The ghost of each layer not meant to show under a light, outside the layers it reveals,
+// against the measured background (README.md, "Leak outside").
+std::map<std::string, double> ghosts_outside(const std::string& primary, const cv::Mat& revealed, double background,
+                                             const PreparedPrint& print) {
   cv::Mat shown = cv::Mat::zeros(revealed.size(), CV_8UC1);
-  cv::Mat any = shown.clone();
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const cv::Mat& wide = wide_masks[i];
-    any |= wide;
-    const auto ps = revealing_primaries(layers[i].ink);
-    if (std::find(ps.begin(), ps.end(), primary) != ps.end()) shown |= wide;
-  }
-  const cv::Mat background = ~any;
-  const double paper = cv::countNonZero(background) > 0 ? cv::mean(revealed, background)[0] : 1.0;
+  for (std::size_t i = 0; i < print.layers.size(); ++i)
+    if (reveals(primary, print.layers[i].ink)) shown |= print.wide_masks[i];
   std::map<std::string, double> out;
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const auto ps = revealing_primaries(layers[i].ink);
-    if (std::find(ps.begin(), ps.end(), primary) != ps.end()) continue;
-    const cv::Mat inside = masks[i] & ~shown;
-    double ghost = 0.0;
-    if (cv::countNonZero(inside) > 0 && paper > 0.0)
-      ghost = std::clamp(1.0 - cv::mean(revealed, inside)[0] / paper, 0.0, 1.0);
-    out[layers[i].name] = ghost;
+  for (std::size_t i = 0; i < print.layers.size(); ++i) {
+    if (reveals(primary, print.layers[i].ink)) continue;
+    const cv::Mat inside = print.masks[i] & ~shown;
+    out[print.layers[i].name] =
+        cv::countNonZero(inside) > 0 ? ghost_contrast(cv::mean(revealed, inside)[0], background) : 0.0;
   }
   return out;
 }
 
-// The part of the page where anything is: ink in the print or a layer's mask, padded so that the
-// ±1 px tolerance and the SSIM window see paper around it. Outside it every figure is paper on
-// paper, so the checks run on this crop alone (a page is mostly margin and background).
-cv::Rect content_box(const cv::Mat& cmy, const std::vector<LayerSpec>& layers) {
+// Sum and count of L per (pixel pattern, coverage bin) inside one layer's mask. Dense while that
+// is small (the usual few layers); a hash map for many distinct patterns.
+class PatternSums {
+ public:
+  PatternSums(std::size_t patterns, int bins) : bins_(bins) {
+    if (patterns * static_cast<std::size_t>(bins) <= kDenseLimit) dense_.resize(patterns * bins);
+  }
+  void add(int id, int bin, double value) { slot(key(id, bin)) += value; }
+  /// mean L and count for one (pattern, bin), count 0 when none
+  [[nodiscard]] std::pair<double, std::int64_t> get(int id, int bin) const {
+    const std::size_t k = key(id, bin);
+    const Acc* a = nullptr;
+    if (!dense_.empty()) {
+      a = &dense_[k];
+    } else if (auto it = sparse_.find(k); it != sparse_.end()) {
+      a = &it->second;
+    }
+    if (a == nullptr || a->n == 0) return {0.0, 0};
+    return {a->sum / static_cast<double>(a->n), a->n};
+  }
+  [[nodiscard]] int bins() const { return bins_; }
+
+ private:
+  struct Acc {
+    double sum = 0;
+    std::int64_t n = 0;
+    Acc& operator+=(double v) {
+      sum += v;
+      ++n;
+      return *this;
+    }
+  };
+  static constexpr std::size_t kDenseLimit = std::size_t{1} << 18;
+  [[nodiscard]] std::size_t key(int id, int bin) const {
+    return static_cast<std::size_t>(id) * static_cast<std::size_t>(bins_) + static_cast<std::size_t>(bin);
+  }
+  Acc& slot(std::size_t k) { return dense_.empty() ? sparse_[k] : dense_[k]; }
+  int bins_;
+  std::vector<Acc> dense_;
+  std::unordered_map<std::size_t, Acc> sparse_;
+};
+
+// The matched ghost of each layer o not meant to show under a light inside layer r, which the
+// light reveals (README.md, "Matched leak"): pixels of r whose patterns differ only in o, at the
+// same coverage of r, weighted by the pixels where o is present.
+std::map<std::string, double> ghosts_matched(const std::string& primary, const cv::Mat& revealed, std::size_t r,
+                                             const PreparedPrint& print) {
+  const cv::Mat& cov = print.layers[r].coverage;
+  PatternSums sums(print.patterns.size(), cov.empty() ? 1 : 256);
+  const cv::Mat& mask = print.masks[r];
+  for (int y = 0; y < revealed.rows; ++y) {
+    const auto* l = revealed.ptr<float>(y);
+    const auto* m = mask.ptr<std::uint8_t>(y);
+    const auto* id = print.pattern_id.ptr<std::int32_t>(y);
+    const std::uint8_t* c = cov.empty() ? nullptr : cov.ptr<std::uint8_t>(y);
+    for (int x = 0; x < revealed.cols; ++x)
+      if (m[x] != 0 && id[x] >= 0) sums.add(id[x], c == nullptr ? 0 : c[x], l[x]);
+  }
+  std::unordered_map<std::uint64_t, int> id_of;
+  for (std::size_t i = 0; i < print.patterns.size(); ++i) id_of[print.patterns[i]] = static_cast<int>(i);
+
+  std::map<std::string, double> out;
+  for (std::size_t o = 0; o < print.layers.size(); ++o) {
+    if (o == r || reveals(primary, print.layers[o].ink)) continue;
+    const std::uint64_t bit = std::uint64_t{1} << o;
+    double weighted = 0.0, weight = 0.0;
+    for (std::size_t p = 0; p < print.patterns.size(); ++p) {
+      if ((print.patterns[p] & bit) == 0) continue;
+      const auto q = id_of.find(print.patterns[p] & ~bit);
+      if (q == id_of.end()) continue;
+      for (int bin = 0; bin < sums.bins(); ++bin) {
+        const auto [with, n_with] = sums.get(static_cast<int>(p), bin);
+        const auto [without, n_without] = sums.get(q->second, bin);
+        if (n_with == 0 || n_without == 0) continue;
+        weighted += ghost_contrast(with, without) * static_cast<double>(n_with);
+        weight += static_cast<double>(n_with);
+      }
+    }
+    out[print.layers[o].name] = weight > 0.0 ? weighted / weight : 0.0;
+  }
+  return out;
+}
+
+// Which layers each pixel lies in (bit i = inside mask i), as an index into a list of the
+// patterns that occur; −1 on the ±1 px edge of any layer, where "inside or not" is unsure.
+void make_patterns(PreparedPrint& p) {
+  p.pattern_id = cv::Mat(p.cmy.size(), CV_32SC1);
+  std::unordered_map<std::uint64_t, std::int32_t> index;
+  std::vector<const std::uint8_t*> inner(p.masks.size()), wide(p.masks.size());
+  for (int y = 0; y < p.pattern_id.rows; ++y) {
+    for (std::size_t i = 0; i < p.masks.size(); ++i) {
+      inner[i] = p.masks[i].ptr<std::uint8_t>(y);
+      wide[i] = p.wide_masks[i].ptr<std::uint8_t>(y);
+    }
+    auto* out = p.pattern_id.ptr<std::int32_t>(y);
+    std::uint64_t last = ~std::uint64_t{0};
+    std::int32_t last_id = -1;
+    for (int x = 0; x < p.pattern_id.cols; ++x) {
+      std::uint64_t bits = 0;
+      bool edge = false;
+      for (std::size_t i = 0; i < p.masks.size(); ++i) {
+        if (inner[i][x] != 0)
+          bits |= std::uint64_t{1} << i;
+        else if (wide[i][x] != 0)
+          edge = true;
+      }
+      if (edge) {
+        out[x] = -1;
+        continue;
+      }
+      if (bits != last) {  // patterns come in long runs: look up only where one changes
+        auto [it, added] = index.try_emplace(bits, static_cast<std::int32_t>(p.patterns.size()));
+        if (added) p.patterns.push_back(bits);
+        last = bits;
+        last_id = it->second;
+      }
+      out[x] = last_id;
+    }
+  }
+}
+
+// The box of the inked pixels: the figure area a separation printed, a pedestal included (empty
+// when the page has no ink).
+cv::Rect ink_box(const cv::Mat& cmy) {
   int top = cmy.rows, bottom = -1, left = cmy.cols, right = -1;
   for (int r = 0; r < cmy.rows; ++r) {
     const auto* p = cmy.ptr<cv::Vec3f>(r);
@@ -173,7 +314,14 @@ cv::Rect content_box(const cv::Mat& cmy, const std::vector<LayerSpec>& layers) {
       }
     }
   }
-  cv::Rect box = bottom < 0 ? cv::Rect() : cv::Rect(left, top, right - left + 1, bottom - top + 1);
+  return bottom < 0 ? cv::Rect() : cv::Rect(left, top, right - left + 1, bottom - top + 1);
+}
+
+// The part of the page where anything is: ink in the print or a layer's mask, padded so that the
+// ±1 px tolerance and the SSIM window see paper around it. Outside it every figure is paper on
+// paper, so the checks run on this crop alone (a page is mostly margin and background).
+cv::Rect content_box(const cv::Rect& ink, const cv::Mat& cmy, const std::vector<LayerSpec>& layers) {
+  cv::Rect box = ink;
   for (const LayerSpec& layer : layers) {
     const cv::Rect m = cv::boundingRect(layer.mask);
     if (m.area() > 0) box = box.area() > 0 ? (box | m) : m;
@@ -182,6 +330,11 @@ cv::Rect content_box(const cv::Mat& cmy, const std::vector<LayerSpec>& layers) {
   constexpr int kPad = 16;
   const cv::Rect padded(box.x - kPad, box.y - kPad, box.width + 2 * kPad, box.height + 2 * kPad);
   return padded & cv::Rect(0, 0, cmy.cols, cmy.rows);
+}
+
+// Median of a CV_32FC1 image over a mask, or `none` for an empty mask.
+double median_or(const cv::Mat& image, const cv::Mat& mask, double none) {
+  return cv::countNonZero(mask) > 0 ? median_in(image, mask) : none;
 }
 
 }  // namespace
@@ -212,39 +365,52 @@ double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side) {
 
 Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<LayerSpec>& layers_page,
                                     const VerifyOptions& options) {
-  if (auto s = check_print_and_layers(cmy_page, layers_page); !s.ok()) return s.error().context("failed to verify print");
+  if (auto s = check_print_and_layers(cmy_page, layers_page); !s.ok())
+    return s.error().context("failed to verify print");
   if (!cv::checkRange(cmy_page)) return fail("failed to verify print: print contains NaN or infinite ink amounts");
   PreparedPrint p;
-  p.has_ink = cv::countNonZero(cmy_page.reshape(1) > 0.0F) > 0;
-  p.box = content_box(cmy_page, layers_page);
+  const cv::Rect inked = ink_box(cmy_page);
+  p.has_ink = inked.area() > 0;
+  p.box = content_box(inked, cmy_page, layers_page);
   p.cmy = cmy_page(p.box);
   p.options = options;
   p.ssim_size = ssim_size(p.box.size(), options.ssim_max_side);
   std::vector<cv::Mat> channels;
   cv::split(p.cmy, channels);
+  cv::Mat any = cv::Mat::zeros(p.box.size(), CV_8UC1);
   for (const LayerSpec& page_layer : layers_page) {
     LayerSpec layer = page_layer;
     layer.mask = page_layer.mask(p.box);
+    if (!layer.coverage.empty()) layer.coverage = page_layer.coverage(p.box);
     p.masks.push_back(binary(layer.mask));
     p.wide_masks.push_back(dilated(p.masks.back()));
+    any |= p.wide_masks.back();
     const auto comps = process_components(layer.ink);
     std::array<double, 3> cov{};
     for (std::size_t ch = 0; ch < 3; ++ch)
       if (comps[ch] > 0) cov[ch] = median_in(channels[ch], p.masks.back());
     p.coverage.push_back(cov);
-    // The ideal revealed image is 1 outside the mask and the ink's luminance inside, so its
-    // area-downscaled copy is 1 + (luminance − 1) × (the mask's downscaled fill): one resize per layer.
+    // The ideal revealed image is the background outside the mask and the structure inside, so its
+    // area-downscaled copy is background + (structure − background) × (the mask's downscaled fill).
     cv::Mat fill;
     p.masks.back().convertTo(fill, CV_32F, 1.0 / 255.0);
     p.ssim_fill.push_back(resized_to(fill, p.ssim_size));
     p.layers.push_back(std::move(layer));
   }
+  p.background = cv::Mat::zeros(p.box.size(), CV_8UC1);
+  if (p.has_ink) {
+    const cv::Rect figure = (inked - p.box.tl()) & cv::Rect(0, 0, p.box.width, p.box.height);
+    p.background(figure).setTo(255);
+    p.background &= ~any;
+  }
+  make_patterns(p);
   return p;
 }
 
 Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::string, Light>& light_for_primary,
                              InkModelKind kind, const Thresholds& thresholds) {
-  if (auto s = check_lights(prepared.layers, light_for_primary); !s.ok()) return s.error().context("failed to verify print");
+  if (auto s = check_lights(prepared.layers, light_for_primary); !s.ok())
+    return s.error().context("failed to verify print");
   if (auto s = check_thresholds(thresholds); !s.ok()) return s.error().context("failed to verify print");
   const cv::Mat& cmy = prepared.cmy;
   const std::vector<LayerSpec>& layers = prepared.layers;
@@ -255,18 +421,19 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
   Verdict verdict;
   verdict.model = std::string(name(kind));
   verdict.thresholds = thresholds;
-  std::map<std::string, cv::Mat> by_primary;        // revealed image per primary
-  std::map<std::string, cv::Mat> by_primary_small;  // the same at SSIM's size
+  std::map<std::string, cv::Mat> by_primary;                     // revealed image per primary
+  std::map<std::string, cv::Mat> by_primary_small;               // the same at SSIM's size
+  std::map<std::string, double> background;                      // measured background per primary
+  std::map<std::string, std::map<std::string, double>> outside;  // ghosts outside, per primary
   for (const auto& [primary, light] : light_for_primary) {
     auto image = reveal(cmy, light, kind, options.model);
     if (!image) return image.error().context("failed to verify print");
     by_primary[primary] = *image;
     by_primary_small[primary] = resized_to(*image, prepared.ssim_size);
+    background[primary] = median_or(*image, prepared.background, 1.0);
+    outside[primary] = ghosts_outside(primary, *image, background[primary], prepared);
     if (options.keep_revealed) verdict.revealed[light.name] = *image;
   }
-
-  std::map<std::string, std::map<std::string, double>> ghosts;  // per primary
-  for (const auto& [primary, image] : by_primary) ghosts[primary] = ghosts_under(primary, image, layers, masks, wide_masks);
 
   std::vector<std::string> failures;
   std::set<std::string> seen;
@@ -287,53 +454,42 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
     struct Row {
       std::string primary;
       const Light* light;
-      double ink_luminance, threshold;
+      double structure, threshold;
       cv::Mat dark;
     };
     std::vector<Row> rows;
     for (const auto& primary : revealing_primaries(layer.ink)) {
       const Light& light = light_for_primary.at(primary);
-      const double l_ink = luminance(cov[0], cov[1], cov[2], light, kind, options.model);
-      const double t = 0.5 * (1.0 + l_ink);
+      const cv::Mat& image = by_primary[primary];
+      // Midway in density between the structure and what surrounds it, both as measured, so a
+      // tinted background is not dark and any separation is judged alike. A structure no darker
+      // than its background has no dark region at all.
+      const double s = median_or(image, mask, 1.0);
+      const double bg = background[primary];
+      const double t = s < bg ? std::sqrt(bg * std::max(s, kBlackest)) : 0.0;
       cv::Mat dark;
-      cv::compare(by_primary[primary], t, dark, cv::CMP_LT);
-      rows.push_back({primary, &light, l_ink, t, dark});
+      cv::compare(image, t, dark, cv::CMP_LT);
+      rows.push_back({primary, &light, s, t, dark});
     }
 
-    // The layer's rule: dark under every light its ink needs; under real inks a yellow layer must
-    // also stay bright under green (color.md §4), which tells it from magenta under a leaky blue.
+    // The layer's rule: dark under every light its ink needs. Nothing else: a structure inside
+    // another stays in, and other layers' ghosts count against the reveal (false positives here
+    // when darker than the threshold, leaks below), never hidden by a rule.
     cv::Mat region = rows.front().dark.clone();
     std::vector<std::string> light_names;
     for (const auto& row : rows) {
       region &= row.dark;
       light_names.push_back(row.light->name);
     }
-    std::string rule = "dark under " + join(light_names, " and ");
-    // Ideal block dyes: nothing but yellow absorbs blue, so the blue light alone decides; the
-    // extra rule would wrongly drop the parts of a yellow layer that lie behind a magenta one.
-    if (layer.ink == Ink::yellow && kind == InkModelKind::ideal) {
-      rule += " (ideal dyes: no other ink absorbs blue)";
-    } else if (layer.ink == Ink::yellow && light_for_primary.count("green") != 0) {
-      const Light& green = light_for_primary.at("green");
-      const double bright_t = 0.5 * (luminance(0, 0, cov[2], green, kind, options.model) +
-                                     luminance(0, cov[2], 0, green, kind, options.model));
-      cv::Mat bright;
-      cv::compare(by_primary["green"], bright_t, bright, cv::CMP_GE);
-      region &= bright;
-      rule += fmt::format(" and bright under {} (L >= {:.3f})", green.name, bright_t);
-    } else if (layer.ink == Ink::yellow) {
-      rule += " (no green light given: bright-under-green check skipped)";
-    }
+    const std::string rule = "dark under " + join(light_names, " and ");
     // Other layers meant to go dark under one of the same lights (a blue layer under red, beside
     // a cyan one) are dark by design: their pixels, ±1 px, are left out of this layer's comparison.
     cv::Mat dont_care = cv::Mat::zeros(mask.size(), CV_8UC1);
     const auto own = revealing_primaries(layer.ink);
     for (std::size_t oi = 0; oi < layers.size(); ++oi) {
       if (oi == li) continue;
-      const auto theirs = revealing_primaries(layers[oi].ink);
-      const bool shares = std::any_of(own.begin(), own.end(), [&](const std::string& p) {
-        return std::find(theirs.begin(), theirs.end(), p) != theirs.end();
-      });
+      const bool shares =
+          std::any_of(own.begin(), own.end(), [&](const std::string& p) { return reveals(p, layers[oi].ink); });
       if (shares) dont_care |= wide_masks[oi];
     }
     dont_care &= ~mask;
@@ -351,26 +507,32 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
       f.ink = std::string(name(layer.ink));
       f.rule = rule;
       f.coverage = cov[channel_of(row.primary)];
-      f.ink_luminance = row.ink_luminance;
+      f.ink_luminance = luminance(cov[0], cov[1], cov[2], *row.light, kind, options.model);
+      f.background = background[row.primary];
+      f.structure_luminance = row.structure;
+      f.contrast = f.background / std::max(row.structure, kBlackest);
       f.threshold = row.threshold;
       f.iou = rule_overlap.iou;
       f.dice = rule_overlap.dice;
       const Overlap single = tolerant_overlap(row.dark & care, mask);
       f.iou_single = single.iou;
       f.dice_single = single.dice;
-      cv::Mat expected_small = prepared.ssim_fill[li] * (row.ink_luminance - 1.0) + 1.0;
+      cv::Mat expected_small = prepared.ssim_fill[li] * (f.structure_luminance - f.background) + f.background;
       f.ssim = ssim255(expected_small, by_primary_small[row.primary]);
-      f.leak_by_layer = ghosts[row.primary];
+      f.leak_outside_by_layer = outside[row.primary];
+      f.leak_matched_by_layer = ghosts_matched(row.primary, by_primary[row.primary], li, prepared);
+      for (const auto& [other, ghost] : f.leak_outside_by_layer)
+        f.leak_by_layer[other] = std::max(ghost, f.leak_matched_by_layer[other]);
       f.revealed = revealed;
       if (!figures_finite(f)) {
         f.revealed = false;
         add_failure(fmt::format("{} under {}: a figure is not a finite number", layer.name, row.light->name));
       }
       for (const auto& [other, ghost] : f.leak_by_layer) {
-        if (ghost > thresholds.max_leak) {
+        if (!(ghost <= thresholds.max_leak)) {
           f.leak_ok = false;
-          add_failure(fmt::format("{} leaks under {}: {:.2f} > {:.2f}", other, row.light->name, ghost,
-                                  thresholds.max_leak));
+          add_failure(
+              fmt::format("{} leaks under {}: {:.2f} > {:.2f}", other, row.light->name, ghost, thresholds.max_leak));
         }
       }
       verdict.layers.push_back(std::move(f));

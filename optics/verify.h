@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ struct LayerSpec {
   std::string name;
   Ink ink = Ink::cyan;
   cv::Mat mask;
+  cv::Mat coverage{};  ///< optional CV_8UC1 coverage 0–255 of the layer (its brightened ink amount), print size; empty:
+                       ///< unknown
 };
 
 struct Thresholds {
@@ -32,7 +35,7 @@ struct Thresholds {
 };
 
 struct VerifyOptions {
-  ModelOptions model;        ///< ink model options (Yule–Nielsen n)
+  ModelOptions model;  ///< ink model options (Yule–Nielsen n)
   /// SSIM is computed on copies area-downscaled so the longer side is at most this many pixels
   /// (0 = full size). SSIM is reported, not judged: at 512 its 11-pixel window spans about 6 mm of
   /// an A4 page, and OpenCV's SSIM (in doubles, a dozen temporaries) needs ~20 MB instead of the
@@ -45,25 +48,37 @@ struct VerifyOptions {
 };
 
 /// Figures for one layer under one of the lights meant to reveal it (mixed inks have two rows).
+/// Every luminance is relative to paper under that light (paper = 1); README.md, "Verification".
 struct LayerFigures {
-  std::string layer;              ///< layer name
-  std::string light;              ///< light name of this row
-  std::string ink;                ///< ink name ("cyan", "blue", ...)
-  std::string rule;               ///< how the layer's region is found, e.g. "dark under blue-led and bright under green-led"
-  double coverage = 0;            ///< typical (median) amount, inside the mask, of the ink this light reveals
-  double ink_luminance = 1;       ///< model luminance of the layer's ink at its typical coverage, this light
-  double threshold = 1;           ///< dark under this light means L < threshold = (1 + ink_luminance) / 2
-  double iou = 0, dice = 0;       ///< the rule's region vs the mask, ±1 px tolerance (decides `revealed`)
-  double iou_single = 0;          ///< dark under this light alone vs the mask, ±1 px
+  std::string layer;               ///< layer name
+  std::string light;               ///< light name of this row
+  std::string ink;                 ///< ink name ("cyan", "blue", ...)
+  std::string rule;                ///< how the layer's region is found, e.g. "dark under red-led and green-led"
+  double coverage = 0;             ///< typical (median) amount, inside the mask, of the ink this light reveals
+  double ink_luminance = 1;        ///< model luminance of the layer's pure inks at that coverage (for reference)
+  double background = 1;           ///< median L of the figure area outside every layer's ±1 px mask (1: none)
+  double structure_luminance = 1;  ///< median L inside the layer's mask
+  double contrast = 1;             ///< background / structure_luminance
+  /// dark means L < threshold = sqrt(background × structure_luminance), midway in density between
+  /// the two; 0 (nothing is dark) when the structure is not darker than its background
+  double threshold = 1;
+  double iou = 0, dice = 0;  ///< dark under every light of the ink vs the mask, ±1 px (decides `revealed`)
+  double iou_single = 0;     ///< dark under this light alone vs the mask, ±1 px
   double dice_single = 0;
-  double ssim = 0;                ///< revealed image vs the ideal one (mask at ink_luminance on white), 0–255 scale
-  std::map<std::string, double> leak_by_layer;  ///< ghost contrast of each layer not meant to show under this light
-  bool revealed = false;          ///< iou ≥ min_iou
-  bool leak_ok = true;            ///< every leak ≤ max_leak
+  double ssim = 0;  ///< revealed image vs the ideal one (mask at structure_luminance on background), 0–255 scale
+  /// ghost of each layer not meant to show under this light, outside the layers it reveals:
+  /// |1 − mean L(ghost) / background|
+  std::map<std::string, double> leak_outside_by_layer;
+  /// ghost of each such layer inside this layer: pixels that differ only in whether the other
+  /// layer is present, at the same coverage of this one, |1 − mean L(present) / mean L(absent)|
+  std::map<std::string, double> leak_matched_by_layer;
+  std::map<std::string, double> leak_by_layer;  ///< the worse of the two per layer (what leak_ok judges)
+  bool revealed = false;                        ///< iou ≥ min_iou
+  bool leak_ok = true;                          ///< every leak ≤ max_leak
 };
 
 struct Verdict {
-  std::string model;                ///< "ideal" or "measured"
+  std::string model;  ///< "ideal" or "measured"
   Thresholds thresholds;
   std::vector<LayerFigures> layers;
   bool pass = false;
@@ -76,7 +91,8 @@ struct Verdict {
 
 /// Checks every layer under the lights its ink needs.
 /// @param[in] cmy               CV_32FC3 print (C, M, Y in [0, 1])
-/// @param[in] layers            unique non-empty names, masks CV_8UC1 of the print's size
+/// @param[in] layers            unique non-empty names (at most 64), masks CV_8UC1 of the print's size,
+///                              coverage empty or CV_8UC1 of the print's size
 /// @param[in] light_for_primary the light playing each primary: "red" → light (reveals cyan),
 ///                              "green" (magenta), "blue" (yellow); only the primaries the
 ///                              layers need must be present, and each light's `reveals` must match its key
@@ -85,7 +101,7 @@ struct Verdict {
 /// A layer whose mask is empty (its structure covers nothing in the view), a page with no ink at
 /// all and a figure that is not finite are failures of the verdict, never a pass.
 /// @return figures and verdict, or an error for bad inputs (type, size, missing light, thresholds
-///         not finite or outside [0, 1])
+///         not finite or outside [0, 1]; a coverage of the wrong type or size is invalid_input)
 [[nodiscard]] Result<Verdict> verify_print(const cv::Mat& cmy, const std::vector<LayerSpec>& layers,
                                            const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
                                            const Thresholds& thresholds, const VerifyOptions& options = {});
@@ -95,13 +111,19 @@ struct Verdict {
 struct PreparedPrint {
   cv::Rect box;                                 ///< the part of the page with ink or masks, padded by 16 px
   cv::Mat cmy;                                  ///< the print cropped to box (shares the caller's pixels)
-  std::vector<LayerSpec> layers;                ///< masks cropped to box
+  std::vector<LayerSpec> layers;                ///< masks and coverages cropped to box
+  cv::Mat background;                           ///< the figure area (box of inked pixels) outside every ±1 px mask
   std::vector<cv::Mat> masks;                   ///< binary (0 / 255) masks, cropped
   std::vector<cv::Mat> wide_masks;              ///< the same dilated by ±1 px
   std::vector<std::array<double, 3>> coverage;  ///< median C, M, Y of each layer's own inks inside its mask
-  bool has_ink = false;                         ///< any pixel of the page carries ink
-  cv::Size ssim_size;                           ///< the crop's size after SSIM's downscale
-  std::vector<cv::Mat> ssim_fill;               ///< each mask's area fraction (0–1) at ssim_size
+  /// Which layers each pixel lies in, as an index into `patterns` (bit i = inside layer i), or −1
+  /// on the ±1 px edge of any layer (CV_32SC1): the matched leak compares pixels of equal pattern
+  /// but for one layer.
+  cv::Mat pattern_id;
+  std::vector<std::uint64_t> patterns;
+  bool has_ink = false;            ///< any pixel of the page carries ink
+  cv::Size ssim_size;              ///< the crop's size after SSIM's downscale
+  std::vector<cv::Mat> ssim_fill;  ///< each mask's area fraction (0–1) at ssim_size
   VerifyOptions options;
 };
 
@@ -111,8 +133,9 @@ struct PreparedPrint {
                                                   const VerifyOptions& options = {});
 
 /// verify_print for a prepared print (same figures).
-[[nodiscard]] Result<Verdict> verify_print(const PreparedPrint& print, const std::map<std::string, Light>& light_for_primary,
-                                           InkModelKind kind, const Thresholds& thresholds);
+[[nodiscard]] Result<Verdict> verify_print(const PreparedPrint& print,
+                                           const std::map<std::string, Light>& light_for_primary, InkModelKind kind,
+                                           const Thresholds& thresholds);
 
 /// The primaries ("red", "green", "blue") whose lights reveal an ink: cyan → red, blue → red, green.
 [[nodiscard]] std::vector<std::string> revealing_primaries(Ink ink);

@@ -33,6 +33,23 @@ Result<std::string> text(const json& j, const char* key, const std::string& wher
   return j[key].get<std::string>();
 }
 
+// A layer name → number object such as "leak_by_layer".
+Result<std::map<std::string, double>> leaks(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_object()) return fail(fmt::format("{}: \"{}\" must be an object", where, key));
+  std::map<std::string, double> out;
+  for (const auto& [other, value] : j[key].items()) {
+    if (!value.is_number()) return fail(fmt::format("{}: {} \"{}\" must be a number", where, key, other));
+    out[other] = value.get<double>();
+  }
+  return out;
+}
+
+json leaks_json(const std::map<std::string, double>& leaks) {
+  json out = json::object();
+  for (const auto& [other, value] : leaks) out[other] = value;
+  return out;
+}
+
 #define AE_JSON_GET(var, expr) \
   auto var##_r = (expr);       \
   if (!var##_r) return var##_r.error();
@@ -46,6 +63,9 @@ Result<LayerFigures> figures_from_json(const json& j, const std::string& where) 
   AE_JSON_GET(rule, text(j, "rule", where))
   AE_JSON_GET(coverage, number(j, "coverage", where))
   AE_JSON_GET(ink_luminance, number(j, "ink_luminance", where))
+  AE_JSON_GET(background, number(j, "background", where))
+  AE_JSON_GET(structure_luminance, number(j, "structure_luminance", where))
+  AE_JSON_GET(contrast, number(j, "contrast", where))
   AE_JSON_GET(threshold, number(j, "threshold", where))
   AE_JSON_GET(iou, number(j, "iou", where))
   AE_JSON_GET(dice, number(j, "dice", where))
@@ -60,6 +80,9 @@ Result<LayerFigures> figures_from_json(const json& j, const std::string& where) 
   f.rule = *rule_r;
   f.coverage = *coverage_r;
   f.ink_luminance = *ink_luminance_r;
+  f.background = *background_r;
+  f.structure_luminance = *structure_luminance_r;
+  f.contrast = *contrast_r;
   f.threshold = *threshold_r;
   f.iou = *iou_r;
   f.dice = *dice_r;
@@ -68,12 +91,12 @@ Result<LayerFigures> figures_from_json(const json& j, const std::string& where) 
   f.ssim = *ssim_r;
   f.revealed = *revealed_r;
   f.leak_ok = *leak_ok_r;
-  if (!j.contains("leak_by_layer") || !j["leak_by_layer"].is_object())
-    return fail(where + ": \"leak_by_layer\" must be an object");
-  for (const auto& [other, value] : j["leak_by_layer"].items()) {
-    if (!value.is_number()) return fail(fmt::format("{}: leak_by_layer \"{}\" must be a number", where, other));
-    f.leak_by_layer[other] = value.get<double>();
-  }
+  AE_JSON_GET(leak, leaks(j, "leak_by_layer", where))
+  AE_JSON_GET(leak_outside, leaks(j, "leak_outside_by_layer", where))
+  AE_JSON_GET(leak_matched, leaks(j, "leak_matched_by_layer", where))
+  f.leak_by_layer = std::move(leak_r).value();
+  f.leak_outside_by_layer = std::move(leak_outside_r).value();
+  f.leak_matched_by_layer = std::move(leak_matched_r).value();
   return f;
 }
 
@@ -84,21 +107,24 @@ Result<LayerFigures> figures_from_json(const json& j, const std::string& where) 
 json to_json(const Verdict& verdict) {
   json layers = json::array();
   for (const auto& f : verdict.layers) {
-    json leaks = json::object();
-    for (const auto& [other, value] : f.leak_by_layer) leaks[other] = value;
     layers.push_back({{"layer", f.layer},
                       {"light", f.light},
                       {"ink", f.ink},
                       {"rule", f.rule},
                       {"coverage", f.coverage},
                       {"ink_luminance", f.ink_luminance},
+                      {"background", f.background},
+                      {"structure_luminance", f.structure_luminance},
+                      {"contrast", f.contrast},
                       {"threshold", f.threshold},
                       {"iou", f.iou},
                       {"dice", f.dice},
                       {"iou_single", f.iou_single},
                       {"dice_single", f.dice_single},
                       {"ssim", f.ssim},
-                      {"leak_by_layer", leaks},
+                      {"leak_by_layer", leaks_json(f.leak_by_layer)},
+                      {"leak_outside_by_layer", leaks_json(f.leak_outside_by_layer)},
+                      {"leak_matched_by_layer", leaks_json(f.leak_matched_by_layer)},
                       {"revealed", f.revealed},
                       {"leak_ok", f.leak_ok}});
   }
@@ -119,7 +145,8 @@ Result<Verdict> verdict_from_json(const json& j) {
   auto pass = boolean(j, "pass", where);
   if (!pass) return pass.error();
   v.pass = *pass;
-  if (!j.contains("thresholds") || !j["thresholds"].is_object()) return fail(where + ": \"thresholds\" must be an object");
+  if (!j.contains("thresholds") || !j["thresholds"].is_object())
+    return fail(where + ": \"thresholds\" must be an object");
   auto min_iou = number(j["thresholds"], "min_iou", where + ": thresholds");
   if (!min_iou) return min_iou.error();
   auto max_leak = number(j["thresholds"], "max_leak", where + ": thresholds");

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include <opencv2/imgproc.hpp>
@@ -60,26 +61,33 @@ TEST(OpticsVerify, IdealModelRevealsEachShape_IoU099_ZeroLeak) {
     EXPECT_NEAR(f.ssim, 1.0, 1e-6);
     EXPECT_DOUBLE_EQ(f.coverage, 1.0);
     EXPECT_DOUBLE_EQ(f.ink_luminance, 0.0);
-    EXPECT_DOUBLE_EQ(f.threshold, 0.5);
+    EXPECT_DOUBLE_EQ(f.background, 1.0);  // paper between the shapes
+    EXPECT_DOUBLE_EQ(f.structure_luminance, 0.0);
+    EXPECT_DOUBLE_EQ(f.threshold, 0.01);  // midway in density between paper and black, black taken as density 4
+    EXPECT_DOUBLE_EQ(f.contrast, 1e4);
     EXPECT_TRUE(f.revealed);
     EXPECT_TRUE(f.leak_ok);
     EXPECT_EQ(f.leak_by_layer.size(), 2U);
     for (const auto& [other, leak] : f.leak_by_layer) EXPECT_DOUBLE_EQ(leak, 0.0) << other;
+    EXPECT_EQ(f.leak_outside_by_layer, f.leak_by_layer);
+    EXPECT_EQ(f.leak_matched_by_layer, f.leak_by_layer);
   }
   EXPECT_EQ(row(*v, "bones", "red").rule, "dark under red");
-  EXPECT_EQ(row(*v, "skin", "blue").rule, "dark under blue (ideal dyes: no other ink absorbs blue)");
+  EXPECT_EQ(row(*v, "skin", "blue").rule, "dark under blue");
   EXPECT_EQ(v->revealed.size(), 3U);
   EXPECT_EQ(v->model, "ideal");
 }
 
-TEST(OpticsVerify, HalfCoverageMovesTheThresholdMidway) {
+TEST(OpticsVerify, HalfCoverageMovesTheThresholdMidwayInDensity) {
   const Synthetic s = synthetic_print(0.5F);
   auto v = verify_print(s.cmy, s.layers, lights({"red", "green", "blue"}), InkModelKind::ideal, {});
   ASSERT_TRUE(v.ok()) << v.error().message();
   const auto& bones = row(*v, "bones", "red");
   EXPECT_DOUBLE_EQ(bones.coverage, 0.5);
   EXPECT_DOUBLE_EQ(bones.ink_luminance, 0.5);
-  EXPECT_DOUBLE_EQ(bones.threshold, 0.75);  // midway between paper (1) and the ink (0.5)
+  EXPECT_DOUBLE_EQ(bones.structure_luminance, 0.5);
+  EXPECT_DOUBLE_EQ(bones.threshold, std::sqrt(0.5));  // density 0.15: midway between paper (0) and the ink (0.30)
+  EXPECT_DOUBLE_EQ(bones.contrast, 2.0);
   EXPECT_TRUE(v->pass);
 }
 
@@ -93,7 +101,11 @@ TEST(OpticsVerify, MeasuredBlueLedReportsMagentaGhostHonestly) {
   EXPECT_NEAR(skin.leak_by_layer.at("bones"), 1 - 0.736, 1e-4);
   EXPECT_GT(skin.leak_by_layer.at("organs"), 0.15);
   EXPECT_FALSE(skin.leak_ok);
-  EXPECT_TRUE(skin.revealed);  // yellow 0.072 is still the darkest under blue
+  // Magenta's ghost (0.232) is darker than midway in density between paper and yellow (0.072):
+  // sqrt(0.072) = 0.268. The square counts against the triangle's reveal as a false positive.
+  EXPECT_NEAR(skin.threshold, std::sqrt(0.072), 1e-4);
+  EXPECT_FALSE(skin.revealed);
+  EXPECT_LT(skin.iou, 0.6);
   EXPECT_FALSE(v->pass);
   const auto has = [&](const std::string& msg) {
     return std::find(v->failures.begin(), v->failures.end(), msg) != v->failures.end();
@@ -110,16 +122,17 @@ TEST(OpticsVerify, MeasuredBlueLedReportsMagentaGhostHonestly) {
   EXPECT_GT(bones.ssim, 0.9);
 }
 
-// Lee 119: magenta is darker than yellow (color.md §3 "bad"). Dark-under-blue alone then takes the
-// magenta square for the yellow structure; the combined rule (bright under green) rejects it.
-TEST(OpticsVerify, Lee119NeedsTheYellowRule) {
+// Lee 119: magenta is darker than yellow (color.md §3 "bad"). Dark-under-blue takes the magenta
+// square for the yellow structure: no rule hides it, it counts against the reveal and as a leak.
+TEST(OpticsVerify, Lee119MagentaGhostCountsAgainstTheYellowReveal) {
   const Synthetic s = synthetic_print();
   auto v = verify_print(s.cmy, s.layers, lights({"red-gel", "green-gel", "blue-gel"}), InkModelKind::measured, {});
   ASSERT_TRUE(v.ok()) << v.error().message();
   const auto& skin = row(*v, "skin", "blue-gel");
   EXPECT_DOUBLE_EQ(skin.ink_luminance, 0.352);
   EXPECT_LT(skin.iou_single, 0.9);
-  EXPECT_GE(skin.iou, 0.99);
+  EXPECT_LT(skin.iou, 0.9);
+  EXPECT_FALSE(skin.revealed);
   EXPECT_GT(skin.leak_by_layer.at("organs"), 0.85);  // 1 − 0.102
   EXPECT_FALSE(v->pass);
 }
@@ -183,12 +196,14 @@ TEST(OpticsVerify, IdealYellowBehindMagentaIsRevealedInFull_IoU099) {
   EXPECT_TRUE(v->pass);
 }
 
-TEST(OpticsVerify, YellowWithoutGreenLightSaysTheCheckIsSkipped) {
+TEST(OpticsVerify, YellowNeedsOnlyTheBlueLight) {
   const Synthetic s = synthetic_print();
   const std::vector<LayerSpec> skin = {s.layers[2]};
   auto v = verify_print(s.cmy, skin, lights({"blue-led"}), InkModelKind::measured, {});
   ASSERT_TRUE(v.ok()) << v.error().message();
-  EXPECT_EQ(v->layers.front().rule, "dark under blue-led (no green light given: bright-under-green check skipped)");
+  EXPECT_EQ(v->layers.front().rule, "dark under blue-led");
+  // Unlisted cyan and magenta are dark under blue too: honest false positives (IoU < 0.9).
+  EXPECT_FALSE(v->layers.front().revealed);
 }
 
 TEST(OpticsVerify, MissingStructureIsNotRevealed) {
@@ -239,8 +254,8 @@ TEST(OpticsVerify, SsimScalesInputsTo255) {
 
 TEST(OpticsVerify, VerdictJsonRoundTrip) {
   const Synthetic s = synthetic_print();
-  auto v = verify_print(s.cmy, s.layers, lights({"red-led", "green-led", "blue-led"}), InkModelKind::measured,
-                        {0.8, 0.2});
+  auto v =
+      verify_print(s.cmy, s.layers, lights({"red-led", "green-led", "blue-led"}), InkModelKind::measured, {0.8, 0.2});
   ASSERT_TRUE(v.ok());
   const nlohmann::json j = to_json(*v);
   EXPECT_EQ(j["model"], "measured");
@@ -255,7 +270,8 @@ TEST(OpticsVerify, VerdictJsonRoundTrip) {
 
 TEST(OpticsVerify, VerdictJsonErrorsNameTheField) {
   const Synthetic s = synthetic_print();
-  nlohmann::json j = to_json(verify_print(s.cmy, s.layers, lights({"red", "green", "blue"}), InkModelKind::ideal, {}).value());
+  nlohmann::json j =
+      to_json(verify_print(s.cmy, s.layers, lights({"red", "green", "blue"}), InkModelKind::ideal, {}).value());
   j["layers"][1].erase("iou");
   auto missing = verdict_from_json(j);
   ASSERT_FALSE(missing.ok());
@@ -300,7 +316,9 @@ TEST(OpticsVerify, BadInputsAreClearErrors) {
   EXPECT_EQ(message(verify_print(s.cmy, s.layers, swapped, InkModelKind::ideal, {})),
             "failed to verify print: light \"green-led\" is given as the red light but reveals green");
 
-  EXPECT_EQ(light_by_name("purple-gel").error().message().rfind("failed to find light \"purple-gel\" (known lights: ", 0), 0U);
+  EXPECT_EQ(
+      light_by_name("purple-gel").error().message().rfind("failed to find light \"purple-gel\" (known lights: ", 0),
+      0U);
 }
 
 TEST(OpticsVerify, LayerThatCoversNothingIsNotRevealed) {
