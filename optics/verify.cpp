@@ -220,44 +220,61 @@ class PatternSums {
   std::unordered_map<std::size_t, Acc> sparse_;
 };
 
-// The matched ghost of each layer o not meant to show under a light inside layer r, which the
-// light reveals (README.md, "Matched leak"): pixels of r whose patterns differ only in o, at the
-// same coverage of r, weighted by the pixels where o is present.
-std::map<std::string, double> ghosts_matched(const std::string& primary, const cv::Mat& revealed, std::size_t r,
-                                             const PreparedPrint& print) {
+// Matched ghost of layer o from sums over groups of (pattern, coverage bin): each group where o
+// is present against its twin without o, weighted by the pixels where o is present.
+double matched_ghost(const PatternSums& sums, std::size_t o, const PreparedPrint& print,
+                     const std::unordered_map<std::uint64_t, int>& id_of) {
+  const std::uint64_t bit = std::uint64_t{1} << o;
+  double weighted = 0.0, weight = 0.0;
+  for (std::size_t p = 0; p < print.patterns.size(); ++p) {
+    if ((print.patterns[p] & bit) == 0) continue;
+    const auto q = id_of.find(print.patterns[p] & ~bit);
+    if (q == id_of.end()) continue;
+    for (int bin = 0; bin < sums.bins(); ++bin) {
+      const auto [with, n_with] = sums.get(static_cast<int>(p), bin);
+      const auto [without, n_without] = sums.get(q->second, bin);
+      if (n_with == 0 || n_without == 0) continue;
+      weighted += ghost_contrast(with, without) * static_cast<double>(n_with);
+      weight += static_cast<double>(n_with);
+    }
+  }
+  return weight > 0.0 ? weighted / weight : 0.0;
+}
+
+// Sums of L per (pattern, coverage bin) over the pixels of mask r. The bin is r's coverage when
+// given, else the print's amount of the ink this light reveals (channel ch), in 256 steps.
+PatternSums sums_inside(const cv::Mat& revealed, std::size_t r, std::size_t ch, const PreparedPrint& print) {
   const cv::Mat& cov = print.layers[r].coverage;
-  PatternSums sums(print.patterns.size(), cov.empty() ? 1 : 256);
+  PatternSums sums(print.patterns.size(), 256);
   const cv::Mat& mask = print.masks[r];
   for (int y = 0; y < revealed.rows; ++y) {
     const auto* l = revealed.ptr<float>(y);
     const auto* m = mask.ptr<std::uint8_t>(y);
     const auto* id = print.pattern_id.ptr<std::int32_t>(y);
     const std::uint8_t* c = cov.empty() ? nullptr : cov.ptr<std::uint8_t>(y);
-    for (int x = 0; x < revealed.cols; ++x)
-      if (m[x] != 0 && id[x] >= 0) sums.add(id[x], c == nullptr ? 0 : c[x], l[x]);
+    const auto* ink = print.cmy.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < revealed.cols; ++x) {
+      if (m[x] == 0 || id[x] < 0) continue;
+      const int bin = c != nullptr ? c[x] : static_cast<int>(std::lround(255.0F * std::clamp(ink[x][ch], 0.0F, 1.0F)));
+      sums.add(id[x], bin, l[x]);
+    }
   }
+  return sums;
+}
+
+// The matched ghost of each layer o not meant to show under a light inside layer r, which the
+// light reveals (README.md, "Leaks"): pixels of r whose patterns differ only in o, at the same
+// coverage of r. Without r's coverage, its printed ink amount stands in: exact for a direct print
+// (o's ink is another channel), not for a compensated one, whose caller must give the coverage.
+std::map<std::string, double> ghosts_matched(const std::string& primary, const cv::Mat& revealed, std::size_t r,
+                                             const PreparedPrint& print) {
   std::unordered_map<std::uint64_t, int> id_of;
   for (std::size_t i = 0; i < print.patterns.size(); ++i) id_of[print.patterns[i]] = static_cast<int>(i);
-
+  const PatternSums sums = sums_inside(revealed, r, channel_of(primary), print);
   std::map<std::string, double> out;
-  for (std::size_t o = 0; o < print.layers.size(); ++o) {
-    if (o == r || reveals(primary, print.layers[o].ink)) continue;
-    const std::uint64_t bit = std::uint64_t{1} << o;
-    double weighted = 0.0, weight = 0.0;
-    for (std::size_t p = 0; p < print.patterns.size(); ++p) {
-      if ((print.patterns[p] & bit) == 0) continue;
-      const auto q = id_of.find(print.patterns[p] & ~bit);
-      if (q == id_of.end()) continue;
-      for (int bin = 0; bin < sums.bins(); ++bin) {
-        const auto [with, n_with] = sums.get(static_cast<int>(p), bin);
-        const auto [without, n_without] = sums.get(q->second, bin);
-        if (n_with == 0 || n_without == 0) continue;
-        weighted += ghost_contrast(with, without) * static_cast<double>(n_with);
-        weight += static_cast<double>(n_with);
-      }
-    }
-    out[print.layers[o].name] = weight > 0.0 ? weighted / weight : 0.0;
-  }
+  for (std::size_t o = 0; o < print.layers.size(); ++o)
+    if (o != r && !reveals(primary, print.layers[o].ink))
+      out[print.layers[o].name] = matched_ghost(sums, o, print, id_of);
   return out;
 }
 

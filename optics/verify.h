@@ -70,7 +70,8 @@ struct LayerFigures {
   /// |1 − mean L(ghost) / background|
   std::map<std::string, double> leak_outside_by_layer;
   /// ghost of each such layer inside this layer: pixels that differ only in whether the other
-  /// layer is present, at the same coverage of this one, |1 − mean L(present) / mean L(absent)|
+  /// layer is present, at the same coverage of this one (LayerSpec::coverage; when empty, the
+  /// printed amount of the ink this light reveals), |1 − mean L(present) / mean L(absent)|
   std::map<std::string, double> leak_matched_by_layer;
   std::map<std::string, double> leak_by_layer;  ///< the worse of the two per layer (what leak_ok judges)
   bool revealed = false;                        ///< iou ≥ min_iou

@@ -162,12 +162,41 @@ TEST(OpticsVerifyOverlap, CompensatedLikePrintHasNoMatchedGhost) {
   EXPECT_GE(f.iou, 0.99);
   EXPECT_TRUE(row(*v, "bone", "red-led").revealed);
 
-  // Without the coverage the skin is one bin: the bone's pixels (mostly full magenta) are
-  // compared with the rest of the skin (more of it half), which reads as a ghost that is not there.
+  // Without the coverage the printed magenta stands in for it: no skin pixel outside the bone has
+  // the lowered amounts, so there is nothing to compare. A compensated print needs its coverage.
   layers[0].coverage = cv::Mat();
-  auto one_bin = verify_print(cmy, layers, leds(), InkModelKind::measured, {});
-  ASSERT_TRUE(one_bin.ok()) << one_bin.error().message();
-  EXPECT_GT(row(*one_bin, "skin", "green-led").leak_matched_by_layer.at("bone"), 0.1);
+  auto by_ink = verify_print(cmy, layers, leds(), InkModelKind::measured, {});
+  ASSERT_TRUE(by_ink.ok()) << by_ink.error().message();
+  EXPECT_DOUBLE_EQ(row(*by_ink, "skin", "green-led").leak_matched_by_layer.at("bone"), 0.0);
+}
+
+// A direct print with a shaded layer and no coverage map: the printed amount of the layer's ink is
+// its coverage. Ideal dyes: cyan does not touch green, so the bone shows no ghost in the skin,
+// however the skin is shaded; compared as one group, the darker ink under the bone would read as a ghost.
+TEST(OpticsVerifyOverlap, ShadedDirectPrintIsMatchedByItsPrintedInk) {
+  const cv::Mat skin = square_mask(), bone = disc_mask({110, 80}, 25);
+  std::vector<cv::Mat> ch(3);
+  for (auto& c : ch) c = cv::Mat::zeros(kSize, kSize, CV_32FC1);
+  for (int x = 20; x < 140; ++x)  // magenta from 0.6 at the left to 1 at the right
+    ch[1](cv::Rect(x, 20, 1, 120)).setTo(0.6 + 0.4 * (x - 20) / 119.0);
+  ch[0].setTo(1.0F, bone);
+  cv::Mat cmy;
+  cv::merge(ch, cmy);
+  const std::vector<LayerSpec> layers = {{"skin", Ink::magenta, skin}, {"bone", Ink::cyan, bone}};
+  const auto ideal = light_map({"red", "green", "blue"}).value();
+  auto v = verify_print(cmy, layers, ideal, InkModelKind::ideal, {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  EXPECT_LT(row(*v, "skin", "green").leak_matched_by_layer.at("bone"), 0.002);  // 256 bins: within a bin ±1/510
+  EXPECT_TRUE(v->pass) << ::testing::PrintToString(v->failures);
+  std::vector<LayerSpec> one_bin = layers;  // a constant coverage: the whole skin is one group
+  one_bin[0].coverage = cv::Mat(kSize, kSize, CV_8UC1, cv::Scalar(255));
+  auto lumped = verify_print(cmy, one_bin, ideal, InkModelKind::ideal, {});
+  ASSERT_TRUE(lumped.ok()) << lumped.error().message();
+  EXPECT_GT(row(*lumped, "skin", "green").leak_matched_by_layer.at("bone"), 0.15);
+  // The measured model does see cyan under green: 1 − L_CM / L_M at every shade, ≥ 0.15.
+  auto measured = verify_print(cmy, layers, leds(), InkModelKind::measured, {});
+  ASSERT_TRUE(measured.ok()) << measured.error().message();
+  EXPECT_GT(row(*measured, "skin", "green-led").leak_matched_by_layer.at("bone"), 0.15);
 }
 
 // Pixels that differ in a third layer too are not compared: airways (yellow) fill the bone's left
