@@ -210,7 +210,7 @@ class PatternSums {
       return *this;
     }
   };
-  static constexpr std::size_t kDenseLimit = std::size_t{1} << 18;
+  static constexpr std::size_t kDenseLimit = std::size_t{1} << 20;  // 16 MB
   [[nodiscard]] std::size_t key(int id, int bin) const {
     return static_cast<std::size_t>(id) * static_cast<std::size_t>(bins_) + static_cast<std::size_t>(bin);
   }
@@ -219,6 +219,10 @@ class PatternSums {
   std::vector<Acc> dense_;
   std::unordered_map<std::size_t, Acc> sparse_;
 };
+
+// Below this L (density 2, darker than any process ink) a ratio of two luminances measures only
+// rounding: the ideal model's near-solid ink is L ≈ 0.
+constexpr double kDarkestTwin = 0.01;
 
 // Matched ghost of layer o from sums over groups of (pattern, coverage bin): each group where o
 // is present against its twin without o, weighted by the pixels where o is present.
@@ -234,7 +238,8 @@ double matched_ghost(const PatternSums& sums, std::size_t o, const PreparedPrint
       const auto [with, n_with] = sums.get(static_cast<int>(p), bin);
       const auto [without, n_without] = sums.get(q->second, bin);
       if (n_with == 0 || n_without == 0) continue;
-      weighted += ghost_contrast(with, without) * static_cast<double>(n_with);
+      weighted +=
+          std::min(1.0, std::abs(with - without) / std::max(without, kDarkestTwin)) * static_cast<double>(n_with);
       weight += static_cast<double>(n_with);
     }
   }
@@ -242,10 +247,12 @@ double matched_ghost(const PatternSums& sums, std::size_t o, const PreparedPrint
 }
 
 // Sums of L per (pattern, coverage bin) over the pixels of mask r. The bin is r's coverage when
-// given, else the print's amount of the ink this light reveals (channel ch), in 256 steps.
+// given (its 256 values), else the print's amount of the ink this light reveals (channel ch) in
+// kInkBins steps: fine, because near solid ink a step of 1/255 is a large relative step in L.
+constexpr int kInkBins = 4096;
 PatternSums sums_inside(const cv::Mat& revealed, std::size_t r, std::size_t ch, const PreparedPrint& print) {
   const cv::Mat& cov = print.layers[r].coverage;
-  PatternSums sums(print.patterns.size(), 256);
+  PatternSums sums(print.patterns.size(), cov.empty() ? kInkBins : 256);
   const cv::Mat& mask = print.masks[r];
   for (int y = 0; y < revealed.rows; ++y) {
     const auto* l = revealed.ptr<float>(y);
@@ -255,7 +262,8 @@ PatternSums sums_inside(const cv::Mat& revealed, std::size_t r, std::size_t ch, 
     const auto* ink = print.cmy.ptr<cv::Vec3f>(y);
     for (int x = 0; x < revealed.cols; ++x) {
       if (m[x] == 0 || id[x] < 0) continue;
-      const int bin = c != nullptr ? c[x] : static_cast<int>(std::lround(255.0F * std::clamp(ink[x][ch], 0.0F, 1.0F)));
+      const int bin =
+          c != nullptr ? c[x] : static_cast<int>(std::lround((kInkBins - 1) * std::clamp(ink[x][ch], 0.0F, 1.0F)));
       sums.add(id[x], bin, l[x]);
     }
   }

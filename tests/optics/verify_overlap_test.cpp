@@ -186,7 +186,7 @@ TEST(OpticsVerifyOverlap, ShadedDirectPrintIsMatchedByItsPrintedInk) {
   const auto ideal = light_map({"red", "green", "blue"}).value();
   auto v = verify_print(cmy, layers, ideal, InkModelKind::ideal, {});
   ASSERT_TRUE(v.ok()) << v.error().message();
-  EXPECT_LT(row(*v, "skin", "green").leak_matched_by_layer.at("bone"), 0.002);  // 256 bins: within a bin ±1/510
+  EXPECT_LT(row(*v, "skin", "green").leak_matched_by_layer.at("bone"), 0.001);  // bins of 1/4095
   EXPECT_TRUE(v->pass) << ::testing::PrintToString(v->failures);
   std::vector<LayerSpec> one_bin = layers;  // a constant coverage: the whole skin is one group
   one_bin[0].coverage = cv::Mat(kSize, kSize, CV_8UC1, cv::Scalar(255));
