@@ -11,6 +11,7 @@ ae_add_module(optics
     light_set.cpp
     lamp_light.cpp
     ink_model.cpp
+    separation.cpp
     verify.cpp
     verify_json.cpp
-  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files fmt::fmt)
+  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files ae::common_parallel fmt::fmt)

@@ -54,7 +54,38 @@ std::array<Primaries, 3> block_primaries() {
   return out;
 }
 
+// The model's tone value increase: none for block dyes (an ideal print has no dots).
+std::array<double, 3> tvi_of(InkModelKind kind, const ModelOptions& options) {
+  return kind == InkModelKind::measured ? options.tvi_at_50 : std::array<double, 3>{0.0, 0.0, 0.0};
+}
+
+// Neugebauer mix at the printed coverages of file amounts c, m, y in [0, 1].
+double printed_mix(const Primaries& primaries, double c, double m, double y, double n,
+                   const std::array<double, 3>& tvi) {
+  return neugebauer_mix(primaries, effective_coverage(c, tvi[0]), effective_coverage(m, tvi[1]),
+                        effective_coverage(y, tvi[2]), n);
+}
+
 }  // namespace
+
+ModelOptions printed_sheet_model() {
+  ModelOptions options;
+  options.tvi_at_50 = kFogra39TviAt50;
+  return options;
+}
+
+Status check_model_options(const ModelOptions& options) {
+  if (!std::isfinite(options.yule_nielsen_n) || options.yule_nielsen_n < 1.0 || options.yule_nielsen_n > 10.0)
+    return fail(ErrorKind::invalid_input,
+                fmt::format("Yule-Nielsen n must be a number in [1, 10], got {}", options.yule_nielsen_n));
+  constexpr std::array<const char*, 3> inks = {"cyan", "magenta", "yellow"};
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!std::isfinite(options.tvi_at_50[i]) || options.tvi_at_50[i] < 0.0 || options.tvi_at_50[i] > 0.25)
+      return fail(ErrorKind::invalid_input,
+                  fmt::format("the {} tone value increase at 50 % must be a number in [0, 0.25], got {}", inks[i],
+                              options.tvi_at_50[i]));
+  return ok();
+}
 
 double srgb_encode(double linear) {
   const double v = std::clamp(linear, 0.0, 1.0);
@@ -75,14 +106,16 @@ Primaries model_primaries(const Light& light, InkModelKind kind) {
 
 double luminance(double c, double m, double y, const Light& light, InkModelKind kind, const ModelOptions& options) {
   const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
-  return neugebauer_mix(model_primaries(light, kind), std::clamp(c, 0.0, 1.0), std::clamp(m, 0.0, 1.0),
-                        std::clamp(y, 0.0, 1.0), n);
+  return printed_mix(model_primaries(light, kind), c, m, y, n, tvi_of(kind, options));
 }
 
 Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
   if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to reveal under {}", light.name));
+  if (auto s = check_model_options(options); !s.ok() && kind == InkModelKind::measured)
+    return s.error().context(fmt::format("failed to reveal under {}", light.name));
   const Primaries primaries = model_primaries(light, kind);
   const double n = kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0;
+  const std::array<double, 3> tvi = tvi_of(kind, options);
   cv::Mat out(cmy.size(), CV_32FC1);
   const auto paper = static_cast<float>(neugebauer_mix(primaries, 0.0, 0.0, 0.0, n));
   // Rows in parallel: an A4 page at 300 dpi is 8.7 Mpx, and a print set reveals it a dozen times.
@@ -93,9 +126,10 @@ Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind
       for (int col = 0; col < cmy.cols; ++col) {
         const cv::Vec3f& p = in[col];
         // Bare paper is most of a page: its value is the first primary, no mixing needed.
-        dst[col] = p[0] <= 0.0F && p[1] <= 0.0F && p[2] <= 0.0F
-                       ? paper
-                       : static_cast<float>(neugebauer_mix(primaries, clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), n));
+        dst[col] =
+            p[0] <= 0.0F && p[1] <= 0.0F && p[2] <= 0.0F
+                ? paper
+                : static_cast<float>(printed_mix(primaries, clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), n, tvi));
       }
     }
   });
@@ -106,6 +140,7 @@ PreviewPainter::PreviewPainter(const Light& light, InkModelKind kind, const Mode
     : white_(light.reveals == "white"),
       ideal_(kind == InkModelKind::ideal),
       n_(kind == InkModelKind::measured ? options.yule_nielsen_n : 1.0),
+      tvi_(tvi_of(kind, options)),
       primaries_(model_primaries(light, kind)),
       tint_(light.tint) {
   if (white_ && !ideal_) blocks_ = block_primaries();
@@ -118,9 +153,9 @@ cv::Vec3f PreviewPainter::pixel(double c, double m, double y) const {
   if (white_ && ideal_) {
     rgb = {1.0 - c, 1.0 - m, 1.0 - y};
   } else if (white_) {
-    for (std::size_t i = 0; i < 3; ++i) rgb[i] = neugebauer_mix(blocks_[i], c, m, y, n_);
+    for (std::size_t i = 0; i < 3; ++i) rgb[i] = printed_mix(blocks_[i], c, m, y, n_, tvi_);
   } else {
-    const double l = neugebauer_mix(primaries_, c, m, y, n_);
+    const double l = printed_mix(primaries_, c, m, y, n_, tvi_);
     for (std::size_t i = 0; i < 3; ++i) rgb[i] = l * tint_[i];
   }
   cv::Vec3f out;
@@ -150,6 +185,8 @@ void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, std::uint8_t* rg
 
 Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
   if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to preview under {}", light.name));
+  if (auto s = check_model_options(options); !s.ok() && kind == InkModelKind::measured)
+    return s.error().context(fmt::format("failed to preview under {}", light.name));
   cv::Mat out(cmy.size(), CV_32FC3);
   const PreviewPainter painter(light, kind, options);
   cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {

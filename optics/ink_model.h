@@ -5,6 +5,7 @@
 //    from spectra) mixed with Demichel weights, optionally with a Yule–Nielsen n.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include <opencv2/core.hpp>
@@ -14,10 +15,33 @@
 
 namespace ae::optics {
 
+/// Tone value increase (dot gain) at 50 % nominal coverage per ink (C, M, Y), as a fraction, for
+/// FOGRA39 (ISO 12647-2 paper types 1–2): the least-squares fit of 4·t·a(1−a) to color.md §4's
+/// +10.5/+11.6 % (C), +12.3/+13.9 % (M), +13.1/+14.6 % (Y) at 40/55 %.
+inline constexpr std::array<double, 3> kFogra39TviAt50 = {0.113, 0.134, 0.142};
+
 struct ModelOptions {
   /// Yule–Nielsen n for the measured model: 1 = plain Neugebauer (Murray–Davies per primary).
   double yule_nielsen_n = 1.0;
+  /// Measured model: tone value increase at 50 % per ink (C, M, Y), in [0, 0.25]. The printed
+  /// coverage of a file amount a is a + 4·tvi·a(1−a) (effective_coverage). 0 = the file's amounts
+  /// are the printed coverages (the default, as before dot gain was modelled).
+  std::array<double, 3> tvi_at_50{0.0, 0.0, 0.0};
 };
+
+/// The model of the printed sheet that print2d separates for: measured inks with FOGRA39 dot gain
+/// (kFogra39TviAt50), Neugebauer n = 1.
+[[nodiscard]] ModelOptions printed_sheet_model();
+
+/// Checks a model's numbers: n finite in [1, 10], each tvi finite in [0, 0.25] (above 0.25 the
+/// curve is not monotone). Errors name the value.
+[[nodiscard]] Status check_model_options(const ModelOptions& options);
+
+/// The printed coverage of a file amount a in [0, 1] (clamped): a + 4·tvi·a(1−a), exact at 0 and 1.
+[[nodiscard]] inline double effective_coverage(double a, double tvi) {
+  const double x = a < 0.0 ? 0.0 : (a > 1.0 ? 1.0 : a);
+  return x + 4.0 * tvi * x * (1.0 - x);
+}
 
 /// The eight Neugebauer primaries a model uses for a light: measured → light.primaries; ideal →
 /// block dyes for the light's primary (red: C = CY = CM = CMY = 0, the rest 1), or for white the
@@ -26,7 +50,8 @@ struct ModelOptions {
 
 /// Relative luminance (paper = 1) of one pixel with ink amounts c, m, y in [0, 1] (clamped).
 /// ideal: red → 1−c, green → 1−m, blue → 1−y, white → 0.2126(1−c) + 0.7152(1−m) + 0.0722(1−y)
-/// (Rec. 709 luminance of the linear RGB (1−c, 1−m, 1−y)); measured: Neugebauer mix of light.primaries.
+/// (Rec. 709 luminance of the linear RGB (1−c, 1−m, 1−y)); measured: Neugebauer mix of light.primaries
+/// at the printed coverages (options.tvi_at_50 applied; the ideal model ignores options).
 [[nodiscard]] double luminance(double c, double m, double y, const Light& light, InkModelKind kind,
                                const ModelOptions& options = {});
 
@@ -59,6 +84,7 @@ class PreviewPainter {
   [[nodiscard]] cv::Vec3f pixel(double c, double m, double y) const;
   bool white_, ideal_;
   double n_;
+  std::array<double, 3> tvi_{};
   Primaries primaries_;
   std::array<Primaries, 3> blocks_{};
   std::array<float, 3> tint_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace ae::optics {
 namespace {
@@ -154,6 +155,69 @@ TEST(OpticsInkModel, PreviewRowsMatchTheWholePreview) {
       EXPECT_EQ(cv::norm(rowsf, *whole, cv::NORM_INF), 0) << name;
     }
   }
+}
+
+// Dot gain: the printed coverage of a file amount, a + 4·tvi·a(1−a); exact at 0 and 1.
+TEST(OpticsInkModel, EffectiveCoverageAddsTheTviAtFiftyPercent) {
+  EXPECT_DOUBLE_EQ(effective_coverage(0.0, 0.14), 0.0);
+  EXPECT_DOUBLE_EQ(effective_coverage(1.0, 0.14), 1.0);
+  EXPECT_DOUBLE_EQ(effective_coverage(0.5, 0.14), 0.64);
+  EXPECT_DOUBLE_EQ(effective_coverage(-1.0, 0.14), 0.0);  // clamped
+  EXPECT_DOUBLE_EQ(effective_coverage(2.0, 0.14), 1.0);
+  // color.md §4's FOGRA39 figures, which the defaults are fitted to: within 1 % at 40 and 55 %.
+  const std::array<std::array<double, 2>, 3> fogra = {{{0.105, 0.116}, {0.123, 0.139}, {0.131, 0.146}}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(effective_coverage(0.40, kFogra39TviAt50[i]) - 0.40, fogra[i][0], 0.01) << i;
+    EXPECT_NEAR(effective_coverage(0.55, kFogra39TviAt50[i]) - 0.55, fogra[i][1], 0.01) << i;
+  }
+}
+
+TEST(OpticsInkModel, TviDarkensMidtonesConsistentlyInEveryPath) {
+  const ModelOptions gain = printed_sheet_model();
+  EXPECT_EQ(gain.tvi_at_50, kFogra39TviAt50);
+  EXPECT_EQ(ModelOptions{}.tvi_at_50, (std::array<double, 3>{0, 0, 0}));  // the default: no dot gain
+  const Light blue = named("blue-led");
+  const double printed_y = effective_coverage(0.5, kFogra39TviAt50[2]);
+  EXPECT_NEAR(luminance(0, 0, 0.5, blue, InkModelKind::measured, gain),
+              luminance(0, 0, printed_y, blue, InkModelKind::measured), 1e-12);
+  EXPECT_LT(luminance(0, 0, 0.5, blue, InkModelKind::measured, gain),
+            luminance(0, 0, 0.5, blue, InkModelKind::measured));
+  // Solids and paper do not change.
+  EXPECT_NEAR(luminance(1, 0, 1, blue, InkModelKind::measured, gain), 0.058, 1e-9);
+  EXPECT_NEAR(reveal_one(0.3F, 0.6F, 0.5F, "green-led", InkModelKind::measured, gain),
+              luminance(0.3, 0.6, 0.5, named("green-led"), InkModelKind::measured, gain), 1e-6);
+  // The ideal model has no dots: no gain.
+  EXPECT_NEAR(reveal_one(0, 0, 0.5F, "blue", InkModelKind::ideal, gain), 0.5, 1e-6);
+  // Previews follow the same model.
+  const cv::Mat p = pixel(0, 0.5F, 0);
+  const cv::Mat with = preview_rgb(p, named("green-led"), InkModelKind::measured, gain).value();
+  const cv::Mat without = preview_rgb(p, named("green-led"), InkModelKind::measured).value();
+  EXPECT_LT(with.at<cv::Vec3f>(0, 0)[1], without.at<cv::Vec3f>(0, 0)[1]);
+  const PreviewPainter painter(named("green-led"), InkModelKind::measured, gain);
+  cv::Vec3f row{};
+  painter.paint_row(p.ptr<cv::Vec3f>(0), 1, &row);
+  EXPECT_NEAR(row[1], with.at<cv::Vec3f>(0, 0)[1], 1e-6);
+}
+
+TEST(OpticsInkModel, BadModelOptionsAreErrorsNamingTheValue) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double t : {nan, -0.01, 0.26, 1.0}) {
+    ModelOptions o;
+    o.tvi_at_50 = {0.1, 0.1, t};
+    const auto s = check_model_options(o);
+    ASSERT_FALSE(s.ok()) << t;
+    EXPECT_NE(s.error().message().find("yellow tone value increase"), std::string::npos) << s.error().message();
+    EXPECT_FALSE(reveal(pixel(0, 0, 0.5F), named("blue-led"), InkModelKind::measured, o).ok());
+    EXPECT_FALSE(preview_rgb(pixel(0, 0, 0.5F), named("blue-led"), InkModelKind::measured, o).ok());
+  }
+  for (const double n : {nan, 0.5, 11.0}) {
+    ModelOptions o;
+    o.yule_nielsen_n = n;
+    const auto s = check_model_options(o);
+    ASSERT_FALSE(s.ok()) << n;
+    EXPECT_NE(s.error().message().find("Yule-Nielsen n"), std::string::npos) << s.error().message();
+  }
+  EXPECT_TRUE(check_model_options(printed_sheet_model()).ok());
 }
 
 }  // namespace
