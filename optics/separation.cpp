@@ -542,23 +542,50 @@ Result<Separation> build_separation(const LightSet& lights, InkModelKind kind, c
   return s;
 }
 
+namespace {
+
+// Trilinear lookup as seven lerps from the cell's first corner; `cells` = N − 1. Also gives the
+// cell's index for the unreachable count.
+struct Lookup {
+  const float* table;  // N³ × (C, M, Y)
+  int n;
+  float cells;
+  std::size_t step_g, step_b;  // floats between neighbours along g and b
+
+  cv::Vec3f operator()(const cv::Vec3f& a, std::size_t& cell) const {
+    int i[3];
+    float t[3];
+    for (int k = 0; k < 3; ++k) {
+      const float x = std::clamp(a[k], 0.0F, 1.0F) * cells;
+      i[k] = std::min(static_cast<int>(x), n - 2);
+      t[k] = x - float(i[k]);
+    }
+    cell = (std::size_t(i[2]) * std::size_t(n - 1) + std::size_t(i[1])) * std::size_t(n - 1) + std::size_t(i[0]);
+    const float* p =
+        table + 3 * ((std::size_t(i[2]) * std::size_t(n) + std::size_t(i[1])) * std::size_t(n) + std::size_t(i[0]));
+    cv::Vec3f out;
+    for (int k = 0; k < 3; ++k) {
+      const float c00 = p[k] + t[0] * (p[3 + k] - p[k]);
+      const float c10 = p[step_g + k] + t[0] * (p[step_g + 3 + k] - p[step_g + k]);
+      const float c01 = p[step_b + k] + t[0] * (p[step_b + 3 + k] - p[step_b + k]);
+      const float c11 = p[step_b + step_g + k] + t[0] * (p[step_b + step_g + 3 + k] - p[step_b + step_g + k]);
+      const float c0 = c00 + t[1] * (c10 - c00), c1 = c01 + t[1] * (c11 - c01);
+      out[k] = c0 + t[2] * (c1 - c0);
+    }
+    return out;
+  }
+};
+
+Lookup make_lookup(const Separation& s) {
+  const auto n = static_cast<std::size_t>(s.grid);
+  return {s.table.front().val, s.grid, float(s.grid - 1), 3 * n, 3 * n * n};
+}
+
+}  // namespace
+
 cv::Vec3f separate_pixel(const Separation& s, const cv::Vec3f& coverage) {
-  const int n = s.grid;
-  std::array<int, 3> i0{};
-  std::array<float, 3> t{};
-  for (int k = 0; k < 3; ++k) {
-    const float x = std::clamp(coverage[k], 0.0F, 1.0F) * float(n - 1);
-    i0[k] = std::min(static_cast<int>(x), n - 2);
-    t[k] = x - float(i0[k]);
-  }
-  const auto at = [&](int r, int g, int b) { return s.table[(std::size_t(b) * n + g) * n + r]; };
-  cv::Vec3f out(0, 0, 0);
-  for (int corner = 0; corner < 8; ++corner) {
-    const int dr = corner & 1, dg = (corner >> 1) & 1, db = (corner >> 2) & 1;
-    const float w = (dr ? t[0] : 1 - t[0]) * (dg ? t[1] : 1 - t[1]) * (db ? t[2] : 1 - t[2]);
-    if (w != 0.0F) out += w * at(i0[0] + dr, i0[1] + dg, i0[2] + db);
-  }
-  return out;
+  std::size_t cell = 0;
+  return make_lookup(s)(coverage, cell);
 }
 
 Result<SeparationApplied> apply_separation(const Separation& s, cv::Mat cmy) {
@@ -586,6 +613,7 @@ Result<SeparationApplied> apply_separation(const Separation& s, cv::Mat cmy) {
         }
   const cv::Vec3f pedestal = s.table[0];
   const bool pedestal_bad = bad_cell[0] != 0;
+  const Lookup lookup = make_lookup(s);
   std::vector<std::size_t> unreached(static_cast<std::size_t>(cmy.rows), 0);
   parallel::parallel_for(static_cast<std::size_t>(cmy.rows), [&](std::size_t row) {
     auto* p = cmy.ptr<cv::Vec3f>(static_cast<int>(row));
@@ -597,11 +625,9 @@ Result<SeparationApplied> apply_separation(const Separation& s, cv::Mat cmy) {
         count += pedestal_bad ? 1 : 0;
         continue;
       }
-      std::array<std::size_t, 3> cell{};
-      for (int k = 0; k < 3; ++k)
-        cell[k] = std::min(static_cast<std::size_t>(std::clamp(v[k], 0.0F, 1.0F) * float(cells)), cells - 1);
-      count += bad_cell[(cell[2] * cells + cell[1]) * cells + cell[0]];
-      v = separate_pixel(s, v);
+      std::size_t cell = 0;
+      v = lookup(v, cell);
+      count += bad_cell[cell];
     }
     unreached[row] = count;
   });
