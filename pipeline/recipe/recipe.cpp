@@ -245,6 +245,21 @@ Status read_verify(Table t, VerifyRecipe& verify) {
   return t.finish();
 }
 
+Status read_separation(Table& t, SeparationRecipe& separation) {
+  auto mode = t.optional_string("separation");
+  if (!mode) return mode.error();
+  if (mode->has_value()) {
+    if (**mode == "compensated")
+      separation.mode = SeparationMode::compensated;
+    else if (**mode == "direct")
+      separation.mode = SeparationMode::direct;
+    else
+      return t.error_at("separation", fmt::format("unknown mode \"{}\" (known: compensated, direct)", **mode));
+  }
+  if (auto st = read_number(t, "min_contrast", limits::min_contrast, separation.min_contrast); !st) return st;
+  return read_number(t, "max_pedestal", limits::max_pedestal, separation.max_pedestal);
+}
+
 Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::path& base_dir) {
   Recipe recipe;
   recipe.base_dir = base_dir;
@@ -256,6 +271,7 @@ Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::p
   auto attribution = t.optional_string("attribution");
   if (!attribution) return attribution.error();
   if (attribution->has_value()) recipe.attribution = **attribution;
+  if (auto st = read_separation(t, recipe.separation); !st) return st.error();
 
   auto layers = t.tables("layers");
   if (!layers) return layers.error();
@@ -284,6 +300,8 @@ Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::p
 }
 
 }  // namespace
+
+std::string_view name(SeparationMode mode) { return mode == SeparationMode::direct ? "direct" : "compensated"; }
 
 Result<Recipe> parse_recipe(std::string_view text, const std::string& source_name,
                             const std::filesystem::path& base_dir) {
@@ -318,6 +336,8 @@ Status validate_settings(const Recipe& r) {
       {"rendering.normalise_percentile", r.brighten.normalise_percentile, limits::normalise_percentile},
       {"verify.min_iou", r.verify.min_iou, limits::min_iou},
       {"verify.max_leak", r.verify.max_leak, limits::max_leak},
+      {"min_contrast", r.separation.min_contrast, limits::min_contrast},
+      {"max_pedestal", r.separation.max_pedestal, limits::max_pedestal},
   };
   const auto refuse = [](const std::string& key, const std::string& why) {
     return fail(ErrorKind::invalid_input, fmt::format("{}: {}", key, why));

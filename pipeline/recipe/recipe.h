@@ -60,6 +60,20 @@ struct VerifyRecipe {
   double max_leak = 0.15;
 };
 
+/// How the layers' coverages become ink amounts (optics/separation.h, docs/recipes.md).
+enum class SeparationMode {
+  compensated,  ///< cross-talk-compensated for the print's light set, on a pedestal tint (the default)
+  direct,       ///< each layer's coverage printed as its ink, nothing else
+};
+
+struct SeparationRecipe {
+  SeparationMode mode = SeparationMode::compensated;
+  double min_contrast = 2.0;  ///< asked under every light: background ÷ a layer at full coverage
+  double max_pedestal = 0.6;  ///< most of each ink the pedestal tint may hold
+};
+
+[[nodiscard]] std::string_view name(SeparationMode mode);
+
 struct Recipe {
   std::string title = "Anatomical Edutainer print";
   std::string attribution;
@@ -71,6 +85,7 @@ struct Recipe {
   render::BrightenOptions brighten;
   std::optional<mesh::DecimateTarget> decimate;  // default for every layer
   VerifyRecipe verify;
+  SeparationRecipe separation;
   std::vector<std::string> warnings;        // e.g. mixed inks that need two filters
 };
 
@@ -98,6 +113,8 @@ inline constexpr config::Range hounsfield{-32768, 32767};     // int16 CT values
 inline constexpr config::Range min_volume_mm3{0, 1e12};
 inline constexpr config::Range min_iou{0, 1};
 inline constexpr config::Range max_leak{0, 1};
+inline constexpr config::Range min_contrast{1.05, 100};  // below 1.05 nothing worth printing shows
+inline constexpr config::Range max_pedestal{0, 1};
 }  // namespace limits
 
 /// Parse a recipe from TOML text.

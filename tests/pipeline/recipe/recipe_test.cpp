@@ -306,6 +306,58 @@ TEST(RecipeRanges, SettingsFromFlagsAreCheckedToo) {
   }
 }
 
+// issue 7 §2: compensated is the default; the keys are top-level and checked when read.
+TEST(RecipeSeparation, DefaultsAndKeys) {
+  const std::string layer = "[[layers]]\nname = \"b\"\nink = \"cyan\"\nfiles = [\"a\"]\n";
+  auto d = parse(layer);
+  ASSERT_TRUE(d.ok()) << d.error().message();
+  EXPECT_EQ(d->separation.mode, SeparationMode::compensated);
+  EXPECT_EQ(d->separation.min_contrast, 2.0);
+  EXPECT_EQ(d->separation.max_pedestal, 0.6);
+  auto r = parse("separation = \"direct\"\nmin_contrast = 2.5\nmax_pedestal = 0.4\n" + layer);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->separation.mode, SeparationMode::direct);
+  EXPECT_EQ(name(r->separation.mode), "direct");
+  EXPECT_EQ(r->separation.min_contrast, 2.5);
+  EXPECT_EQ(r->separation.max_pedestal, 0.4);
+  EXPECT_TRUE(parse("separation = \"compensated\"\n" + layer).ok());
+}
+
+TEST(RecipeSeparation, HostileValuesAreRefusedWithTheLine) {
+  const std::string layer = "[[layers]]\nname = \"b\"\nink = \"cyan\"\nfiles = [\"a\"]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"separation = \"cmyk\"", "r.toml:1:14: separation: unknown mode \"cmyk\" (known: compensated, direct)"},
+      {"separation = \"\"", "unknown mode \"\""},
+      {"separation = 1", "r.toml:1:"},
+      {"min_contrast = nan", "r.toml:1:16: min_contrast: nan is not a number"},
+      {"min_contrast = inf", "min_contrast: inf is not finite"},
+      {"min_contrast = 1", "min_contrast: 1 is out of range"},
+      {"min_contrast = -2", "min_contrast: -2 is out of range"},
+      {"min_contrast = 1e9", "min_contrast: 1000000000 is out of range: must be between 1.05 and 100"},
+      {"min_contrast = \"2\"", "r.toml:1:"},
+      {"max_pedestal = -0.1", "max_pedestal: -0.1 is out of range"},
+      {"max_pedestal = 1.5", "max_pedestal: 1.5 is out of range"},
+      {"max_pedestal = nan", "max_pedestal: nan is not a number"},
+      {"maxpedestal = 0.5", "unknown key"},
+  };
+  for (const auto& [text, want] : cases) {
+    SCOPED_TRACE(text);
+    auto r = parse(text + "\n" + layer);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().kind(), ErrorKind::invalid_input);
+    EXPECT_THAT(r.error().message(), HasSubstr(want));
+  }
+  auto base = parse(layer);
+  ASSERT_TRUE(base.ok());
+  Recipe flags = *base;
+  flags.separation.min_contrast = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_FALSE(validate_settings(flags).ok());
+  EXPECT_THAT(validate_settings(flags).error().message(), HasSubstr("min_contrast: nan"));
+  flags = *base;
+  flags.separation.max_pedestal = 2;
+  EXPECT_THAT(validate_settings(flags).error().message(), HasSubstr("max_pedestal: 2 is out of range"));
+}
+
 TEST(Recipe, HostileFilesNameTheFile) {
   auto folder = read_recipe("/");
   ASSERT_FALSE(folder.ok());
