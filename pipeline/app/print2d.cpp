@@ -8,20 +8,23 @@
 #include <cmath>
 #include <functional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <set>
 
+#include "common/parallel/parallel_for.h"
+#include "optics/ink_model.h"
+#include "optics/light_set.h"
+#include "optics/separation.h"
 #include "pipeline/app/layer_loader.h"
 #include "pipeline/app/print_outputs.h"
-#include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
 #include "pipeline/app/verification.h"
+#include "pipeline/camera/camera.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/write_cmyk_pdf.h"
 #include "pipeline/render/brighten.h"
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
-#include "pipeline/camera/camera.h"
-#include "optics/ink_model.h"
 
 namespace ae::app {
 namespace {
@@ -45,8 +48,11 @@ std::string light_words(optics::Ink ink) {
   return "";
 }
 
+// lights: the recipe's set (lead wires it)
+Result<optics::LightSet> print_light_set(const recipe::Recipe& /*recipe*/) { return optics::builtin_light_set("led"); }
+
 // The legend without its scale, which needs the camera.
-print::Legend make_legend(const recipe::Recipe& recipe) {
+print::Legend make_legend(const recipe::Recipe& recipe, const optics::LightSet& lights) {
   print::Legend legend;
   legend.title = recipe.title;
   legend.attribution = recipe.attribution;
@@ -55,7 +61,43 @@ print::Legend make_legend(const recipe::Recipe& recipe) {
     legend.entries.push_back({light_words(layer.ink), layer.name, c});  // the legend adds the ink name
   }
   legend.notes = recipe.warnings;
+  // A compensated sheet holds only for the lights it was computed for.
+  if (recipe.separation.mode == recipe::SeparationMode::compensated)
+    legend.notes.insert(legend.notes.begin(), print::made_for_note(lights.label));
   return legend;
+}
+
+// Cross-talk compensation of the image area in place (optics/separation.h), for the print's
+// lights and the printed sheet's model (FOGRA39 dot gain). Shortfalls are warnings, not errors:
+// the report says by how much.
+Result<SeparationOutcome> compensate(const recipe::Recipe& recipe, const optics::LightSet& lights, cv::Mat area,
+                                     WarningLog& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  constexpr int kGrid = 33;
+  auto use = optics::coverage_use(area, kGrid);
+  if (!use) return use.error().context("failed to separate the print");
+  optics::SeparationOptions options;
+  options.min_contrast.fill(recipe.separation.min_contrast);
+  options.max_pedestal = recipe.separation.max_pedestal;
+  options.grid = kGrid;
+  auto separation =
+      optics::build_separation(lights, optics::InkModelKind::measured, optics::printed_sheet_model(), options, &*use);
+  if (!separation) return separation.error().context("failed to separate the print");
+  auto applied = optics::apply_separation(*separation, area);
+  if (!applied) return applied.error().context("failed to separate the print");
+  SeparationOutcome out{std::move(separation).value(), *applied, 0.0};
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const optics::Separation& s = out.separation;
+  if (!s.meets_request())
+    progress.warn(
+        fmt::format("the compensated separation for {} reaches contrast {:.2f} / {:.2f} / {:.2f} under {} / "
+                    "{} / {}, short of the {:.2f} asked (max_pedestal {}); see report.json",
+                    lights.name, s.contrast[0], s.contrast[1], s.contrast[2], s.lights[0], s.lights[1], s.lights[2],
+                    recipe.separation.min_contrast, recipe.separation.max_pedestal));
+  if (out.applied.unreachable_pixels > 0)
+    progress.warn(fmt::format("{:.2f} % of the image's pixels could not be compensated exactly for {}",
+                              100.0 * out.applied.unreachable_fraction(), lights.name));
+  return out;
 }
 
 // Model mm per page mm of an orthographic view, 0 for a perspective one (no single scale).
@@ -118,8 +160,10 @@ Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe) {
                                                         "[0, 1], got min_iou {} and max_leak {}",
                                                         thresholds.min_iou, thresholds.max_leak));
   AE_TRY(check_view(recipe.view), "failed to check the recipe");
+  auto lights = print_light_set(recipe);
+  if (!lights) return lights.error().context("failed to check the recipe");
   // The scale bar needs the camera, so it is checked with a stand-in scale; it shrinks to fit.
-  print::Legend legend = make_legend(recipe);
+  print::Legend legend = make_legend(recipe, *lights);
   if (recipe.view.projection == camera::Projection::orthographic) legend.mm_per_pixel_of_model = 1;
   AE_TRY(print::check_legend_fits(*layout, recipe.page, legend), "failed to check the recipe");
   return layout;
@@ -132,6 +176,8 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   // milliseconds with exit 2, not after rendering.
   auto layout = check_print_plan(recipe);
   if (!layout) return layout.error();
+  auto lights = print_light_set(recipe);
+  if (!lights) return lights.error();
   WarningLog progress(user_progress);  // every warning printed also goes into the report
   for (const std::string& w : recipe.warnings) progress.warn(w);
 
@@ -183,10 +229,16 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   }
   cv::Mat cmy(layout->height_px, layout->width_px, CV_32FC3, cv::Scalar::all(0));  // margins are bare paper
   AE_TRY(render::composite_cmy_into(inked, cmy(area)), "failed to make the page");
+  std::optional<SeparationOutcome> separation;
+  if (recipe.separation.mode == recipe::SeparationMode::compensated) {
+    auto compensated = compensate(recipe, *lights, cmy(area), progress);  // margins stay bare paper
+    if (!compensated) return compensated.error();
+    separation = std::move(compensated).value();
+  }
   PrintedPage page;
   page.layout = *layout;
   page.spec = recipe.page;
-  page.legend = make_legend(recipe);
+  page.legend = make_legend(recipe, *lights);
   page.legend.mm_per_pixel_of_model = model_scale(recipe, *camera, *layout);
   for (std::size_t i = 0; i < rendered->size(); ++i)
     page.masks.push_back({recipe.layers[i].name, place_on_page((*rendered)[i].mask, *layout, cv::Scalar::all(0))});
@@ -219,7 +271,8 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   result.verdict = verdicts.judged(recipe.verify.model);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const nlohmann::json report =
-      make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings());
+      make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings(),
+                  separation_report(recipe, *lights, separation ? &*separation : nullptr));
   AE_TRY(print::write_file_atomically(outputs->stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
   AE_TRY(outputs->commit(), "failed to publish the outputs in " + out_dir.string());
   progress.end();

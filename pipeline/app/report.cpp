@@ -7,10 +7,43 @@
 
 namespace ae::app {
 
+nlohmann::json separation_report(const recipe::Recipe& recipe, const optics::LightSet& lights,
+                                 const SeparationOutcome* outcome) {
+  using nlohmann::json;
+  json out;
+  out["mode"] = recipe::name(recipe.separation.mode);
+  const auto names = lights.light_names();
+  json set = {{"set", lights.name}, {"label", lights.label}};
+  for (std::size_t i = 0; i < names.size() && i < 3; ++i) set[optics::kSeparationPrimaries[i]] = names[i];
+  out["lights"] = set;
+  if (outcome == nullptr) return out;
+  const optics::Separation& s = outcome->separation;
+  const auto per_light = [](const std::array<double, 3>& v) {
+    return json{{"red", v[0]}, {"green", v[1]}, {"blue", v[2]}};
+  };
+  out["model"] = {
+      {"kind", optics::name(s.kind)},
+      {"yule_nielsen_n", s.model.yule_nielsen_n},
+      {"tvi_at_50", {{"c", s.model.tvi_at_50[0]}, {"m", s.model.tvi_at_50[1]}, {"y", s.model.tvi_at_50[2]}}}};
+  out["pedestal"] = {{"c", s.pedestal[0]}, {"m", s.pedestal[1]}, {"y", s.pedestal[2]}};
+  out["min_contrast"] = recipe.separation.min_contrast;
+  out["max_pedestal"] = recipe.separation.max_pedestal;
+  out["contrast"] = per_light(s.contrast);
+  out["background"] = per_light(s.background);
+  out["meets_request"] = s.meets_request();
+  out["unreachable"] = {{"table", s.unreachable_entries},
+                        {"needed_entries", s.unreachable_needed},
+                        {"pixels", outcome->applied.unreachable_fraction()}};
+  out["grid"] = s.grid;
+  out["build_seconds"] = s.build_seconds;
+  out["seconds"] = outcome->seconds;
+  return out;
+}
+
 nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<LoadedLayer>& layers,
                            const camera::Camera& camera, const print::PageLayout& layout, const Verdicts& verdicts,
                            double seconds, const std::vector<std::string>& files,
-                           const std::vector<std::string>& warnings) {
+                           const std::vector<std::string>& warnings, const nlohmann::json& separation) {
   using nlohmann::json;
   json report;
   report["format"] = "anatomical-edutainer-report/1";
@@ -49,6 +82,7 @@ nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<Loade
                           {"meshes", meshes}});
   }
   report["layers"] = layer_list;
+  report["separation"] = separation;
   report["verification"] = {{"judged_by", recipe.verify.model == optics::InkModelKind::ideal ? "ideal" : "measured"},
                             {"min_iou", recipe.verify.min_iou},
                             {"max_leak", recipe.verify.max_leak},

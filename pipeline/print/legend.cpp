@@ -37,6 +37,10 @@ std::string ink_name(const std::array<float, 3>& cmy) {
   return "no ink";
 }
 
+std::string made_for_note(const std::string& light_set_label) {
+  return "made for: " + (light_set_label.empty() ? std::string("the lights it was computed for") : light_set_label);
+}
+
 std::string entry_label(const LegendEntry& entry) {
   return fmt::format("{}: {} ({})", entry.light, entry.structure, ink_name(entry.swatch_cmy));
 }

@@ -32,6 +32,10 @@ struct Legend {
 /// @param[in] cmy  coverage per ink in [0, 1]
 [[nodiscard]] std::string ink_name(const std::array<float, 3>& cmy);
 
+/// The legend's note naming the lights a compensated sheet is made for: "made for: LEDs (630, 525,
+/// 460 nm)"; "made for: the lights it was computed for" when the label is empty.
+[[nodiscard]] std::string made_for_note(const std::string& light_set_label);
+
 /// "red light / red filter: bones (cyan)".
 [[nodiscard]] std::string entry_label(const LegendEntry& entry);
 

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # End-to-end tests of the executables, run as a user runs them.
-ae_add_test(cli_print2d_test SOURCES print2d_cli_test.cpp DEPS nlohmann_json::nlohmann_json opencv::imgcodecs TIMEOUT 600)
+ae_add_test(cli_print2d_test SOURCES print2d_cli_test.cpp DEPS nlohmann_json::nlohmann_json opencv::imgcodecs ae::optics TIMEOUT 600)
 add_dependencies(cli_print2d_test edutainer)
 ae_add_test(cli_commands_test SOURCES commands_test.cpp DEPS ae::edutainer_cli)
 # Recipe numbers and the flags that set them, refused before any work (exit 2, FILE:LINE:COL).

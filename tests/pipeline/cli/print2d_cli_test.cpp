@@ -12,11 +12,26 @@
 
 #include <sys/stat.h>
 
+#include "optics/ink_model.h"
+#include "optics/light_set.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
+#include <opencv2/imgproc.hpp>
+
 namespace ae::test {
 namespace {
+
+/// A copy of an example recipe (absolute or ${AE_SHARED_DATA} paths) printed direct, quoted: the
+/// reveal check still takes a tinted background for dark (issue 7 §1; see direct_recipe).
+std::string direct_copy(const std::filesystem::path& recipe, const TempDir& tmp) {
+  std::ifstream in(recipe);
+  std::string text, line;
+  while (std::getline(in, line)) text += line + "\n";
+  const std::filesystem::path copy = tmp / recipe.filename().string();
+  std::ofstream(copy) << "separation = \"direct\"\n" << text;
+  return quote(copy.string());
+}
 
 /// report.json's ideal verification: three layers, each revealed (IoU >= 0.9).
 void expect_three_layers_revealed_ideally(const nlohmann::json& report) {
@@ -67,6 +82,20 @@ class Print2dCli : public ::testing::Test {
     write_sphere_obj(tmp / "inner.obj", -20, 0, 10, 25);
     write_sphere_obj(tmp / "side.obj", 25, 0, -25, 20);
   }
+  // The layers (name, ink, mesh in tmp) as a recipe printed direct, for tests about something else
+  // than the separation: until the verifier references its dark threshold to the background under
+  // each light (issue 7 §1), a compensated sheet's tinted background fails the reveal check.
+  std::string direct_recipe(const std::vector<std::array<std::string, 3>>& layers = {
+                                {"skin", "magenta", "outer.obj"},
+                                {"bones", "cyan", "inner.obj"},
+                                {"vessels", "yellow", "side.obj"}}) const {
+    const fs::path file = tmp / "direct.toml";
+    std::ofstream out(file);
+    out << "separation = \"direct\"\n";
+    for (const auto& [name, ink, mesh] : layers)
+      out << "[[layers]]\nname = \"" << name << "\"\nink = \"" << ink << "\"\nfiles = [\"" << mesh << "\"]\n";
+    return " " + quote(file.string());
+  }
   std::string three_layers() const {
     return " --layer skin:magenta:" + (tmp / "outer.obj").string() + " --layer bones:cyan:" +
            (tmp / "inner.obj").string() + " --layer vessels:yellow:" + (tmp / "side.obj").string();
@@ -76,7 +105,7 @@ class Print2dCli : public ::testing::Test {
 
 TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
   const fs::path out = tmp / "out";
-  const auto run = run_command(edutainer() + " print2d" + three_layers() + " --dpi 100 --out " + quote(out.string()));
+  const auto run = run_command(edutainer() + " print2d" + direct_recipe() + " --dpi 100 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* name : {"print.pdf", "print.png", "preview-red.png", "preview-green.png", "preview-blue.png",
                            "mask-skin.png", "mask-bones.png", "mask-vessels.png", "report.json"})
@@ -98,7 +127,8 @@ TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
 // on a run that passes.
 TEST_F(Print2dCli, QuietPrintsNothingOnASuccessfulRun) {
   const fs::path out = tmp / "out";
-  const auto run = run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string()));
+  const auto run =
+      run_command(edutainer() + " print2d -q" + direct_recipe() + " --dpi 72 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.output, "");
   EXPECT_TRUE(fs::exists(out / "print.pdf"));
@@ -221,11 +251,108 @@ nlohmann::json read_json(const fs::path& file) {
 
 void write_json(const fs::path& file, const nlohmann::json& j) { std::ofstream(file) << j.dump(2); }
 
+// ---- the compensated separation, the default (issue 7 §2) ----
+
+// print.png read back as C, M, Y amounts (1 − R, G, B).
+cv::Mat read_print_cmy(const fs::path& png) {
+  const cv::Mat bgr = cv::imread(png.string(), cv::IMREAD_COLOR);
+  cv::Mat rgb, cmy;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  rgb.convertTo(cmy, CV_32FC3, -1.0 / 255.0, 1.0);
+  return cmy;
+}
+
+cv::Mat read_mask(const fs::path& png) { return cv::imread(png.string(), cv::IMREAD_GRAYSCALE) > 0; }
+
+// The largest relative difference, under one light, between the background around the figure
+// and the mean of each region that lacks the light's own layer (eroded 2 px: edges are shaded).
+double worst_leak(const cv::Mat& revealed, const cv::Mat& background, const std::vector<cv::Mat>& regions) {
+  const double bg = cv::mean(revealed, background)[0];
+  double worst = 0;
+  for (cv::Mat region : regions) {
+    cv::erode(region, region, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    if (cv::countNonZero(region) == 0) continue;
+    worst = std::max(worst, std::abs(cv::mean(revealed, region)[0] - bg) / bg);
+  }
+  return worst;
+}
+
+struct Leaks {
+  double red = 0, blue = 0;  // green: the skin covers the figure, so no region lacks it but the background
+};
+
+// Under the LEDs, by the printed sheet's model: the skin and vessels vanish under red, the skin and
+// bones under blue.
+Leaks leaks_of_print(const fs::path& out, const nlohmann::json& report) {
+  const cv::Mat cmy = read_print_cmy(out / "print.png");
+  const cv::Mat skin = read_mask(out / "mask-skin.png"), bones = read_mask(out / "mask-bones.png"),
+                vessels = read_mask(out / "mask-vessels.png");
+  const auto& a = report["page"]["image_area_px"];
+  cv::Mat area(cmy.size(), CV_8UC1, cv::Scalar(0));
+  area(cv::Rect(a[0].get<int>(), a[1].get<int>(), a[2].get<int>(), a[3].get<int>())).setTo(255);
+  cv::Mat background = area & ~(skin | bones | vessels);
+  cv::erode(background, background, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+  const auto leds = optics::builtin_light_set("led").value();
+  const auto model = optics::printed_sheet_model();
+  const cv::Mat red = optics::reveal(cmy, leds.by_primary.at("red"), optics::InkModelKind::measured, model).value();
+  const cv::Mat blue = optics::reveal(cmy, leds.by_primary.at("blue"), optics::InkModelKind::measured, model).value();
+  return {worst_leak(red, background, {skin & ~bones & ~vessels, vessels & ~bones}),
+          worst_leak(blue, background, {skin & ~bones & ~vessels, bones & ~vessels})};
+}
+
+TEST_F(Print2dCli, CompensatedIsTheDefaultAndReallySeparates) {
+  const fs::path out = tmp / "out";
+  const auto run = run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto report = read_json(out / "report.json");
+  const auto& sep = report["separation"];
+  ASSERT_TRUE(sep.is_object()) << report.dump(2);
+  EXPECT_EQ(sep["mode"], "compensated");
+  EXPECT_EQ(sep["lights"]["set"], "led");
+  EXPECT_EQ(sep["lights"]["blue"], "blue-led");
+  EXPECT_EQ(sep["model"]["kind"], "measured");
+  EXPECT_GT(sep["model"]["tvi_at_50"]["m"].get<double>(), 0.1);
+  EXPECT_TRUE(sep["meets_request"].get<bool>()) << sep.dump(2);
+  EXPECT_EQ(sep["unreachable"]["pixels"].get<double>(), 0.0);
+  for (const char* light : {"red", "green", "blue"}) {
+    EXPECT_NEAR(sep["contrast"][light].get<double>(), 2.0, 0.05) << light;
+    EXPECT_GT(sep["background"][light].get<double>(), 0.3) << light;
+    EXPECT_LT(sep["background"][light].get<double>(), 1.0) << light;
+  }
+  EXPECT_GE(sep["build_seconds"].get<double>(), 0.0);
+  // The written print: the image area around the figure is the pedestal, the margin bare paper.
+  const cv::Mat cmy = read_print_cmy(out / "print.png");
+  const auto& a = report["page"]["image_area_px"];
+  const cv::Vec3f corner = cmy.at<cv::Vec3f>(a[1].get<int>() + 1, a[0].get<int>() + 1);
+  EXPECT_NEAR(corner[0], sep["pedestal"]["c"].get<double>(), 1.0 / 255);
+  EXPECT_NEAR(corner[1], sep["pedestal"]["m"].get<double>(), 1.0 / 255);
+  EXPECT_NEAR(corner[2], sep["pedestal"]["y"].get<double>(), 1.0 / 255);
+  EXPECT_GT(corner[2], 0.1) << "the pedestal is a yellow-heavy tint";
+  EXPECT_LT(cv::norm(cmy.at<cv::Vec3f>(1, 1)), 1e-6) << "the margin stays bare paper";
+  const Leaks compensated = leaks_of_print(out, report);
+  EXPECT_LE(compensated.red, 0.02);
+  EXPECT_LE(compensated.blue, 0.02);
+
+  // The same scene printed direct: bare paper around the figure, and the leak shows.
+  const fs::path direct_out = tmp / "direct";
+  const auto direct =
+      run_command(edutainer() + " print2d -q" + direct_recipe() + " --dpi 72 --out " + quote(direct_out.string()));
+  ASSERT_EQ(direct.exit_code, 0) << direct.output;
+  const auto direct_report = read_json(direct_out / "report.json");
+  EXPECT_EQ(direct_report["separation"]["mode"], "direct");
+  EXPECT_FALSE(direct_report["separation"].contains("pedestal"));
+  const cv::Mat direct_cmy = read_print_cmy(direct_out / "print.png");
+  EXPECT_LT(cv::norm(direct_cmy.at<cv::Vec3f>(a[1].get<int>() + 1, a[0].get<int>() + 1)), 1e-6);
+  const Leaks leaky = leaks_of_print(direct_out, direct_report);
+  EXPECT_GT(leaky.blue, 0.1) << "a check that cannot fail";
+}
+
 class VerifyCli : public Print2dCli {
  protected:
   void SetUp() override {
     Print2dCli::SetUp();
-    const auto run = run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string()));
+    const auto run =
+        run_command(edutainer() + " print2d -q" + direct_recipe() + " --dpi 72 --out " + quote(out.string()));
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
   CommandResult verify(const std::string& flags = "") const {
@@ -330,9 +457,9 @@ TEST_F(VerifyCli, NotAPrintFolderIsAnInputError) {
 }
 
 TEST_F(VerifyCli, ARerunWithOtherLayersReplacesTheWholeSet) {
-  const auto run = run_command(edutainer() + " print2d -q --layer skin:magenta:" + (tmp / "outer.obj").string() +
-                               " --layer organs:cyan:" + (tmp / "inner.obj").string() + " --dpi 72 --out " +
-                               quote(out.string()));
+  const auto run = run_command(edutainer() + " print2d -q" +
+                               direct_recipe({{"skin", "magenta", "outer.obj"}, {"organs", "cyan", "inner.obj"}}) +
+                               " --dpi 72 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_FALSE(fs::exists(out / "mask-bones.png"));
   EXPECT_FALSE(fs::exists(out / "mask-vessels.png"));
@@ -407,7 +534,7 @@ TEST(Print2dPelvis, EachStructureRevealedUnderItsIdealFilter_IoU090) {
   const std::filesystem::path src = source_dir();
   const fs::path out = tmp / "pelvis";
   const auto run = run_command("AE_SHARED_DATA=" + quote(shared_data_dir().string()) + " " + edutainer() +
-                               " print2d -q " + quote((fs::path(src) / "configs/examples/pelvis.toml").string()) +
+                               " print2d -q " + direct_copy(fs::path(src) / "configs/examples/pelvis.toml", tmp) +
                                " --dpi 150 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream report_file(out / "report.json");
@@ -437,7 +564,7 @@ TEST(Print2dHeadExample, BoneSkinAndAirwaysEachRevealed_IoU090) {
   const std::filesystem::path src = source_dir();
   const std::filesystem::path out = tmp / "head";
   const auto run = run_command(edutainer() + " print2d -q " +
-                               quote((std::filesystem::path(src) / "configs/examples/head.toml").string()) +
+                               direct_copy(std::filesystem::path(src) / "configs/examples/head.toml", tmp) +
                                " --dpi 100 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream report_file(out / "report.json");

@@ -136,6 +136,11 @@ TEST(PrintLegend, EntryLabelReadsLightStructureInk) {
   EXPECT_EQ(entry_label({"red light / red filter", "bones", {1, 0, 0}}), "red light / red filter: bones (cyan)");
 }
 
+TEST(PrintLegend, MadeForNoteNamesTheLights) {
+  EXPECT_EQ(made_for_note("LEDs (630, 525, 460 nm)"), "made for: LEDs (630, 525, 460 nm)");
+  EXPECT_EQ(made_for_note(""), "made for: the lights it was computed for");
+}
+
 TEST(PrintLegend, ScaleBarIsTheLongest125ValueThatFits) {
   auto half = choose_scale_bar(2.0, 60);  // half size: 120 model mm fit, 100 is the 1-2-5 value
   ASSERT_TRUE(half);
