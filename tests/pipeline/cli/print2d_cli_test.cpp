@@ -242,6 +242,22 @@ TEST_F(Print2dCli, AFailedRunKeepsThePreviousOutputs) {
   EXPECT_TRUE(fs::exists(out / "mask-bones.png"));
 }
 
+// No pedestal allowed: magenta's blue density cannot be cancelled, so nothing is reachable. That
+// is an input error naming the lights and the contrast asked, and nothing is left behind.
+TEST_F(Print2dCli, ACompensationThatCannotBeReachedIsAClearError) {
+  const fs::path recipe = tmp / "flat.toml";
+  std::ofstream(recipe)
+      << "max_pedestal = 0\nmin_contrast = 2.5\n[[layers]]\nname = \"skin\"\nink = \"magenta\"\n"
+         "files = [\"outer.obj\"]\n[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"inner.obj\"]\n";
+  const auto run = run_command(edutainer() + " print2d -q " + quote(recipe.string()) + " --dpi 72 --out " +
+                               quote((tmp / "out").string()));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("red-led, green-led, blue-led"));
+  EXPECT_THAT(run.output, HasSubstr("2.50"));
+  EXPECT_THAT(run.output, HasSubstr("max_pedestal"));
+  EXPECT_TRUE(folder_is_empty_or_missing(tmp / "out"));
+}
+
 // ---- verify trusts nothing it checks ----
 
 nlohmann::json read_json(const fs::path& file) {
