@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <numeric>
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
@@ -318,6 +319,32 @@ TEST(OpticsSeparation, ASetMissingALightIsAnError) {
   auto w = build_separation(wrong, kMeasured, {});
   ASSERT_FALSE(w.ok());
   EXPECT_NE(w.error().message().find("red-led"), std::string::npos) << w.error().message();
+}
+
+TEST(OpticsSeparation, CoverageUseMarksTheCellsAPrintUses) {
+  cv::Mat cmy(2, 2, CV_32FC3, cv::Scalar::all(0));
+  cmy.at<cv::Vec3f>(0, 1) = {1.0F, 0.8F, 0.0F};   // a_r = 1 lies in the last cell
+  cmy.at<cv::Vec3f>(1, 1) = {0.3F, 2.0F, -1.0F};  // clamped
+  auto use = coverage_use(cmy, 5);
+  ASSERT_TRUE(use.ok()) << use.error().message();
+  ASSERT_EQ(use->cells.size(), 64U);
+  const auto cell = [&](int r, int g, int b) { return use->cells[(std::size_t(b) * 4 + g) * 4 + r]; };
+  EXPECT_EQ(cell(0, 0, 0), 1);
+  EXPECT_EQ(cell(3, 3, 0), 1);
+  EXPECT_EQ(cell(1, 3, 0), 1);
+  EXPECT_EQ(std::accumulate(use->cells.begin(), use->cells.end(), 0), 3);
+  for (const int n : {-3, 0, 1, 130}) {
+    const auto bad = coverage_use(cmy, n);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message().find(fmt::format("got {}", n)), std::string::npos) << bad.error().message();
+  }
+  EXPECT_FALSE(coverage_use(cv::Mat(), 5).ok());
+  EXPECT_FALSE(coverage_use(cv::Mat(2, 2, CV_32FC1, cv::Scalar(0)), 5).ok());
+  cmy.at<cv::Vec3f>(0, 0)[2] = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(coverage_use(cmy, 5).ok());
+  // A malformed use is refused by the search.
+  CoverageUse wrong{5, std::vector<std::uint8_t>(10, 1)};
+  EXPECT_FALSE(build_separation(leds(), kMeasured, {}, {}, &wrong).ok());
 }
 
 TEST(OpticsSeparation, ResultNamesItsLights) {
