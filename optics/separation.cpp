@@ -556,7 +556,7 @@ struct Lookup {
     int i[3];
     float t[3];
     for (int k = 0; k < 3; ++k) {
-      const float x = std::clamp(a[k], 0.0F, 1.0F) * cells;
+      const float x = (a[k] > 0.0F ? std::min(a[k], 1.0F) : 0.0F) * cells;  // NaN reads as 0, never as an index
       i[k] = std::min(static_cast<int>(x), n - 2);
       t[k] = x - float(i[k]);
     }

@@ -100,7 +100,8 @@ struct Separation {
                                                         const std::array<double, 3>& contrast,
                                                         const SeparationOptions& options = {});
 
-/// Ink amounts for coverages (a_r, a_g, a_b) in [0, 1] (clamped): the table's trilinear interpolation.
+/// Ink amounts for coverages (a_r, a_g, a_b) in [0, 1] (clamped; NaN reads as 0): the table's
+/// trilinear interpolation.
 [[nodiscard]] cv::Vec3f separate_pixel(const Separation& separation, const cv::Vec3f& coverage);
 
 struct SeparationApplied {

@@ -188,7 +188,10 @@ TEST(OpticsSeparation, LookupInterpolatesTheTableAndClamps) {
   EXPECT_EQ(separate_pixel(*sep, {0, 0, 0}), entry(0, 0, 0));
   EXPECT_EQ(separate_pixel(*sep, {1, 1, 1}), entry(4, 4, 4));
   EXPECT_EQ(separate_pixel(*sep, {2, -1, 1}), entry(4, 0, 4));  // clamped to the cube
-  const cv::Vec3f mid = separate_pixel(*sep, {0.125F, 0, 0});   // halfway between entries 0 and 1 along red
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const cv::Vec3f odd = separate_pixel(*sep, {nan, inf, -inf});  // NaN reads as 0, never as an index
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(odd[k], entry(0, 4, 0)[k], 1e-6);
+  const cv::Vec3f mid = separate_pixel(*sep, {0.125F, 0, 0});  // halfway between entries 0 and 1 along red
   const cv::Vec3f expect = 0.5F * (entry(0, 0, 0) + entry(1, 0, 0));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(mid[k], expect[k], 1e-6);
 }
