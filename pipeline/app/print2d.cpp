@@ -181,8 +181,10 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
     AE_TRY(render::brighten_in_place(image, recipe.brighten), fmt::format("failed to ink layer \"{}\"", recipe.layers[i].name));
     inked.push_back({&image.density, recipe.layers[i].ink});  // density now holds the ink coverage
   }
-  cv::Mat cmy(layout->height_px, layout->width_px, CV_32FC3, cv::Scalar::all(0));  // margins are bare paper
-  AE_TRY(render::composite_cmy_into(inked, cmy(area)), "failed to make the page");
+  auto composited =
+      render::composite_cmy_page(inked, {layout->width_px, layout->height_px}, area);  // margins: bare paper
+  if (!composited) return composited.error().context("failed to make the page");
+  cv::Mat cmy = *composited;
   PrintedPage page;
   page.layout = *layout;
   page.spec = recipe.page;
@@ -220,7 +222,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const nlohmann::json report =
       make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings());
-  AE_TRY(print::write_file_atomically(outputs->stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
+  AE_TRY(print::write_staged_file(outputs->stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
   AE_TRY(outputs->commit(), "failed to publish the outputs in " + out_dir.string());
   progress.end();
   result.files = files;

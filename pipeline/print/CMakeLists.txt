@@ -11,4 +11,4 @@ ae_add_module(print
     winansi.cpp
     write_cmyk_pdf.cpp
     write_png.cpp
-  DEPS hpdf::hpdf opencv::opencv PNG::PNG ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_files)
+  DEPS hpdf::hpdf opencv::opencv PNG::PNG ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_files ae::common_parallel)

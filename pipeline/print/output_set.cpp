@@ -18,6 +18,7 @@
 
 #include "common/files/read_file.h"
 #include "common/files/unique_fd.h"
+#include "common/parallel/parallel_for.h"
 
 namespace ae::print {
 
@@ -60,24 +61,35 @@ Status fsync_dir(const fs::path& dir) {
   return ok();
 }
 
-Status write_all(const fs::path& file, std::string_view bytes) {
-  files::UniqueFd fd{::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)};
-  if (fd.get() < 0) return fail(fmt::format("failed to create {}: {}", file.string(), errno_text(errno)));
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd.get(), bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return fail(fmt::format("failed to write {}: {}", file.string(), errno_text(errno)));
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd.get()) != 0) return fail(fmt::format("failed to fsync {}: {}", file.string(), errno_text(errno)));
-  if (fd.close_checked() != 0) return fail(fmt::format("failed to close {}: {}", file.string(), errno_text(errno)));
-  return ok();
-}
-
 void remove_quietly(const fs::path& file) {
   std::error_code ec;
   fs::remove(file, ec);
+}
+
+// Creates `file` (never through an existing file or link) and writes all of `bytes`. With
+// `durable`, fsyncs it; without, only starts its write-back, so a later fsync finds the data on
+// its way. A partly written file is removed.
+Status write_new_file(const fs::path& file, std::string_view bytes, bool durable) {
+  files::UniqueFd fd{::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)};
+  if (fd.get() < 0) return fail(fmt::format("failed to create {}: {}", file.string(), errno_text(errno)));
+  Status st = [&]() -> Status {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(fd.get(), bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) return fail(fmt::format("failed to write {}: {}", file.string(), errno_text(errno)));
+      done += static_cast<std::size_t>(n);
+    }
+    if (durable && ::fsync(fd.get()) != 0)
+      return fail(fmt::format("failed to fsync {}: {}", file.string(), errno_text(errno)));
+#ifdef SYNC_FILE_RANGE_WRITE
+    if (!durable) (void)::sync_file_range(fd.get(), 0, 0, SYNC_FILE_RANGE_WRITE);  // a hint: failure changes nothing
+#endif
+    if (fd.close_checked() != 0) return fail(fmt::format("failed to close {}: {}", file.string(), errno_text(errno)));
+    return ok();
+  }();
+  if (!st.ok()) remove_quietly(file);
+  return st;
 }
 
 // ".<name>.tmp-<pid>-<n>" or ".<name>.bak-<pid>-<n>" -> pid, else 0.
@@ -175,22 +187,44 @@ fs::path OutputSet::stage(const std::string& name) {
 }
 
 Status OutputSet::commit() {
-  // 1. Check and flush everything before touching a final name.
+  // 1. Check everything before touching a final name.
   for (const Staged& s : staged_) {
-    Status st = [&]() -> Status {
-      if (!is_plain_name(s.name)) return fail("not a plain file name");
-      std::error_code ec;
-      if (!fs::is_regular_file(s.temp, ec)) return fail("the staged file " + s.temp.string() + " was never written");
-      return fsync_file(s.temp);
-    }();
-    if (!st.ok()) {
-      Error error = st.error().context(fmt::format("failed to commit \"{}\" in {}", s.name, dir_.string()));
+    std::string why;
+    std::error_code ec;
+    if (!is_plain_name(s.name))
+      why = "not a plain file name";
+    else if (!fs::is_regular_file(s.temp, ec))
+      why = "the staged file " + s.temp.string() + " was never written";
+    if (!why.empty()) {
+      Error error = fail(fmt::format("failed to commit \"{}\" in {}: {}", s.name, dir_.string(), why));
       discard();
       return error;
     }
   }
 
-  // 2. Rename one by one, keeping a hard link to each previous version until all succeeded.
+  // 2. The new manifest is staged like the files, and everything is flushed together: fsyncs
+  //    running side by side share the file system's journal commits, one after another each
+  //    waits for its own (about 8 ms apiece here).
+  std::string manifest;
+  for (const Staged& s : staged_) manifest += s.name + "\n";
+  const fs::path manifest_temp = side_path(dir_ / kOutputManifest, "tmp");
+  if (Status st = write_staged_file(manifest_temp, manifest); !st.ok()) {
+    discard();
+    return st.error().context("failed to commit the outputs in " + dir_.string());
+  }
+  Status synced = parallel::parallel_for_status(staged_.size() + 1, [&](std::size_t i) -> Status {
+    if (i == staged_.size())
+      return fsync_file(manifest_temp).context("failed to commit the outputs in " + dir_.string());
+    const Staged& s = staged_[i];
+    return fsync_file(s.temp).context(fmt::format("failed to commit \"{}\" in {}", s.name, dir_.string()));
+  });
+  if (!synced.ok()) {
+    remove_quietly(manifest_temp);
+    discard();
+    return synced;
+  }
+
+  // 3. Rename one by one, keeping a hard link to each previous version until all succeeded.
   struct Done {
     fs::path final_file;
     bool had_previous = false;
@@ -226,6 +260,7 @@ Status OutputSet::commit() {
       // The message first: discard() destroys `s`.
       Error error = fail(fmt::format("failed to commit \"{}\" in {}: failed to rename {} to {}: {}", s.name,
                                      dir_.string(), s.temp.filename().string(), s.name, errno_text(err)));
+      remove_quietly(manifest_temp);
       discard();
       return error;
     }
@@ -233,16 +268,12 @@ Status OutputSet::commit() {
   }
   cleanup_backups();
 
-  // 3. The set replaces the previous set: its files that this set did not write go, and the
+  // 4. The set replaces the previous set: its files that this set did not write go, and the
   //    manifest names this set. The new files are in place already, so a failure here leaves a
   //    complete new set (with, at worst, a stale old file and manifest).
   const std::vector<std::string> previous = read_manifest(dir_);
   std::set<std::string> current;
-  std::string manifest;
-  for (const Staged& s : staged_) {
-    current.insert(s.name);
-    manifest += s.name + "\n";
-  }
+  for (const Staged& s : staged_) current.insert(s.name);
   staged_.clear();
   for (const std::string& name : previous) {
     if (current.count(name) != 0) continue;
@@ -250,13 +281,22 @@ Status OutputSet::commit() {
     const fs::path old = dir_ / name;
     if (::lstat(old.c_str(), &info) == 0 && S_ISREG(info.st_mode)) remove_quietly(old);
   }
-  AE_TRY(write_file_atomically(dir_ / kOutputManifest, manifest), "failed to commit the outputs in " + dir_.string());
+  if (::rename(manifest_temp.c_str(), (dir_ / kOutputManifest).c_str()) != 0) {
+    const int err = errno;
+    remove_quietly(manifest_temp);
+    return fail(fmt::format("failed to commit the outputs in {}: failed to rename {} to {}: {}", dir_.string(),
+                            manifest_temp.filename().string(), kOutputManifest, errno_text(err)));
+  }
   return fsync_dir(dir_).context("failed to commit the outputs in " + dir_.string());
+}
+
+Status write_staged_file(const fs::path& file, std::string_view bytes) {
+  return write_new_file(file, bytes, false);  // its errors name the file
 }
 
 Status write_file_atomically(const fs::path& file, std::string_view bytes) {
   const fs::path temp = side_path(file, "tmp");
-  if (Status st = write_all(temp, bytes); !st.ok()) {
+  if (Status st = write_new_file(temp, bytes, true); !st.ok()) {
     remove_quietly(temp);
     return st.error().context("failed to write " + file.string());
   }

@@ -17,7 +17,9 @@
 namespace ae::print {
 
 /// One output of a run: its file name and how to write it from the run's `Page` to a path.
-/// A new output format is one more entry in a list of these.
+/// A new output format is one more entry in a list of these. The path is a staged file of an
+/// OutputSet: write it with write_staged_file (commit() makes the whole set durable at once);
+/// write_file_atomically works too but pays its own fsyncs.
 template <class Page>
 struct OutputWriter {
   std::string name;
@@ -30,7 +32,7 @@ inline constexpr const char* kOutputManifest = ".outputs";
 /// The files of one run in one folder.
 ///   auto set = OutputSet::open(dir);                       // creates dir if needed
 ///   AE_TRY(write_cmyk_pdf(set->stage("sheet.pdf"), ...), "failed to write the sheet");
-///   AE_TRY(write_file_atomically(set->stage("report.json"), json), "failed to write the report");
+///   AE_TRY(write_staged_file(set->stage("report.json"), json), "failed to write the report");
 ///   AE_TRY(set->commit(), "failed to publish the outputs");
 /// Leaving scope without commit() (an error return, an exception) deletes the staged files.
 class OutputSet {
@@ -70,12 +72,12 @@ class OutputSet {
   /// The names staged so far, in staging order.
   [[nodiscard]] std::vector<std::string> names() const;
 
-  /// fsync every staged file, then rename each to its final name and fsync the folder. Fails,
-  /// before renaming anything, when a staged file was never written or a name is not a plain file
-  /// name. If a rename fails midway, the files already renamed are rolled back to their previous
-  /// versions (kept as hard links meanwhile). On failure every staged file is removed. On success
-  /// the manifest is replaced by this set's names, and each regular file the previous manifest
-  /// named that this set does not is removed (a name that is not a plain file name is ignored).
+  /// fsync every staged file (and the new manifest) together, then rename each to its final name
+  /// and fsync the folder once. Fails, before renaming anything, when a staged file was never
+  /// written or a name is not a plain file name. If a rename fails midway, the files already renamed are rolled back to
+  /// their previous versions (kept as hard links meanwhile). On failure every staged file is removed. On success the
+  /// manifest is replaced by this set's names, and each regular file the previous manifest named that this set does not
+  /// is removed (a name that is not a plain file name is ignored).
   [[nodiscard]] Status commit();
 
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
@@ -94,6 +96,15 @@ class OutputSet {
   std::filesystem::path dir_;
   std::vector<Staged> staged_;
 };
+
+/// Write a staged file of an OutputSet (a path from stage()): created anew (an existing file or
+/// link there is an error), written whole, its write-back started but not waited for. Not
+/// durable by itself: OutputSet::commit() fsyncs the whole set in one batch, which costs one
+/// journal commit instead of one per file (about 8 ms each here).
+/// @param[in] file   the staged path; its folder must exist
+/// @param[in] bytes  the whole content
+/// @return ok, or an error naming the file (a partly written file is removed)
+[[nodiscard]] Status write_staged_file(const std::filesystem::path& file, std::string_view bytes);
 
 /// Write one file atomically: to ".<name>.tmp-<pid>-<n>" beside it, fsync, rename over `file`,
 /// fsync the folder. On failure `file` keeps its previous content and the temporary is removed.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <zlib.h>
 #include <opencv2/core.hpp>
 
 #include "pipeline/print/hpdf_doc.h"
@@ -322,19 +323,74 @@ Status check_inputs(const cv::Mat& cmy, const PageLayout& layout, const PageSpec
   return ok();
 }
 
-std::vector<HPDF_BYTE> to_cmyk_bytes(const cv::Mat& cmy) {
-  std::vector<HPDF_BYTE> out(static_cast<std::size_t>(cmy.cols) * static_cast<std::size_t>(cmy.rows) * 4);
-  std::size_t i = 0;
-  for (int r = 0; r < cmy.rows; ++r) {
-    const auto* row = cmy.ptr<cv::Vec3f>(r);
-    for (int col = 0; col < cmy.cols; ++col) {
-      out[i++] = to_byte(row[col][0]);
-      out[i++] = to_byte(row[col][1]);
-      out[i++] = to_byte(row[col][2]);
-      out[i++] = 0;  // K = 0 everywhere: black would show under every light (color.md §4)
+// zlib level of the page image. libharu deflates at the default level (6): 0.27 s for an A4 page at
+// 300 dpi. Level 3 takes 0.12 s for a stream about a third larger (1.6 MB instead of 1.2 MB).
+constexpr int kImageDeflateLevel = 3;
+
+/// The page as DeviceCMYK bytes (K = 0 everywhere: black would show under every light, color.md
+/// §4), deflated as a zlib stream. Rows are converted as they are compressed, so the 35 MB of raw
+/// bytes of an A4 page never exist at once.
+Result<std::string> deflated_cmyk(const cv::Mat& cmy) {
+  z_stream z{};
+  if (deflateInit(&z, kImageDeflateLevel) != Z_OK) return fail("failed to start deflating the image: out of memory");
+  std::vector<Bytef> row(static_cast<std::size_t>(cmy.cols) * 4);
+  std::string out;
+  out.reserve(static_cast<std::size_t>(cmy.cols) * static_cast<std::size_t>(cmy.rows) / 16 + 4096);
+  std::vector<Bytef> chunk(std::size_t{1} << 16);
+  int status = Z_OK;
+  for (int r = 0; r <= cmy.rows && status == Z_OK; ++r) {
+    const bool last = r == cmy.rows;
+    if (!last) {
+      const auto* in = cmy.ptr<cv::Vec3f>(r);
+      for (int col = 0; col < cmy.cols; ++col) {
+        Bytef* p = row.data() + 4 * static_cast<std::size_t>(col);
+        p[0] = to_byte(in[col][0]), p[1] = to_byte(in[col][1]), p[2] = to_byte(in[col][2]), p[3] = 0;
+      }
+      z.next_in = row.data();
+      z.avail_in = static_cast<uInt>(row.size());
     }
+    do {
+      z.next_out = chunk.data();
+      z.avail_out = static_cast<uInt>(chunk.size());
+      status = deflate(&z, last ? Z_FINISH : Z_NO_FLUSH);
+      out.append(reinterpret_cast<const char*>(chunk.data()), chunk.size() - z.avail_out);
+    } while (status == Z_OK && (z.avail_out == 0 || (last && status != Z_STREAM_END)));
   }
+  deflateEnd(&z);
+  if (status != Z_STREAM_END) return fail(fmt::format("failed to deflate the image: zlib error {}", status));
   return out;
+}
+
+// Writes the /Filter entry of a stream that holds deflated bytes libharu must not deflate again.
+HPDF_STATUS write_flate_filter(HPDF_Dict, HPDF_Stream stream) {
+  return HPDF_Stream_WriteStr(stream, "/Filter [ /FlateDecode ]\012");
+}
+
+/// The page's image as an XObject of `doc`, its stream deflated here. libharu 2.3.0 offers no
+/// level and no way to hand it compressed data: an image made from raw bytes is deflated at
+/// write time, and a stream marked unfiltered loses any /Filter entry. So a 1 x 1 raw image is
+/// made, its size and stream replaced, its stream marked unfiltered, and the /Filter entry written
+/// by the dictionary's write hook (libharu's own, called just before the dictionary closes).
+Result<HPDF_Image> add_cmyk_image(const HpdfDoc& doc, const cv::Mat& cmy) {
+  auto deflated = deflated_cmyk(cmy);
+  if (!deflated) return deflated.error();
+  const HPDF_BYTE placeholder[4] = {0, 0, 0, 0};
+  HPDF_Image image = HPDF_LoadRawImageFromMem(doc.get(), placeholder, 1, 1, HPDF_CS_DEVICE_CMYK, 8);
+  if (Status made = doc.check("make the image object"); !made.ok()) return made.error();
+  if (image == nullptr || image->stream == nullptr)
+    return fail("failed to make the image object: libharu made no stream");
+  HPDF_MemStream_FreeData(image->stream);
+  HPDF_Stream_Write(image->stream, reinterpret_cast<const HPDF_BYTE*>(deflated->data()),
+                    static_cast<HPDF_UINT>(deflated->size()));
+  HPDF_Dict_AddNumber(image, "Width", static_cast<HPDF_INT32>(cmy.cols));
+  HPDF_Dict_AddNumber(image, "Height", static_cast<HPDF_INT32>(cmy.rows));
+  if (Status stored = doc.check("store the deflated image"); !stored.ok()) return stored.error();
+  if (image->stream->size != deflated->size())
+    return fail(fmt::format("failed to store the deflated image: libharu holds {} of its {} bytes", image->stream->size,
+                            deflated->size()));
+  image->filter = HPDF_STREAM_FILTER_NONE;
+  image->write_fn = write_flate_filter;
+  return image;
 }
 
 // A new page of `doc` with the layout's geometry (fonts not loaded yet).
@@ -393,15 +449,15 @@ Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout
          "failed to render pdf");
 
   {
-    const std::vector<HPDF_BYTE> pixels = to_cmyk_bytes(cmy);
-    HPDF_Image image = HPDF_LoadRawImageFromMem(doc.get(), pixels.data(), static_cast<HPDF_UINT>(cmy.cols),
-                                                static_cast<HPDF_UINT>(cmy.rows), HPDF_CS_DEVICE_CMYK, 8);
-    AE_TRY(doc.check(fmt::format("add the {} x {} px cmyk image", cmy.cols, cmy.rows)), "failed to render pdf");
+    auto image = add_cmyk_image(doc, cmy);
+    if (!image)
+      return image.error().context(
+          fmt::format("failed to render pdf: failed to add the {} x {} px cmyk image", cmy.cols, cmy.rows));
     // Exactly dpi: the image may end a fraction of a point short of the paper's right and
     // bottom edges (pixel rounding), which is bare paper either way.
     const double w = cmy.cols * c.pt_per_px;
     const double h = cmy.rows * c.pt_per_px;
-    HPDF_Page_DrawImage(c.page, image, static_cast<HPDF_REAL>(c.bleed_pt), static_cast<HPDF_REAL>(trim_top - h),
+    HPDF_Page_DrawImage(c.page, *image, static_cast<HPDF_REAL>(c.bleed_pt), static_cast<HPDF_REAL>(trim_top - h),
                         static_cast<HPDF_REAL>(w), static_cast<HPDF_REAL>(h));
     AE_TRY(doc.check("draw the image"), "failed to render pdf");
   }

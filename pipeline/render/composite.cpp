@@ -33,6 +33,33 @@ Status check_layers(const std::vector<InkedCoverage>& layers) {
 // fresh memory is costly, so each function allocates its output once and fills it in one parallel
 // pass over rows, without temporaries.
 
+namespace {
+
+std::vector<std::array<float, 3>> components_of(const std::vector<InkedCoverage>& layers) {
+  std::vector<std::array<float, 3>> components;
+  for (const InkedCoverage& l : layers) components.push_back(optics::process_components(l.ink));
+  return components;
+}
+
+// Row y of the layers' composite into `amount` (the coverages' width).
+void composite_row(const std::vector<InkedCoverage>& layers, const std::vector<std::array<float, 3>>& components, int y,
+                   cv::Vec3f* amount) {
+  const int width = layers.front().coverage->cols;
+  for (int x = 0; x < width; ++x) amount[x] = cv::Vec3f(1, 1, 1);  // reflectance so far
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const float* c = layers[i].coverage->ptr<float>(y);
+    const std::array<float, 3>& k = components[i];
+    for (int x = 0; x < width; ++x) {
+      const float cov = std::clamp(c[x], 0.0f, 1.0f);
+      for (int ch = 0; ch < 3; ++ch) amount[x][ch] *= 1.0f - cov * k[static_cast<std::size_t>(ch)];
+    }
+  }
+  for (int x = 0; x < width; ++x)
+    for (int ch = 0; ch < 3; ++ch) amount[x][ch] = 1.0f - amount[x][ch];  // amount = 1 − reflectance
+}
+
+}  // namespace
+
 Status composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out) {
   AE_TRY(check_layers(layers), "failed to composite the layers");
   const cv::Size size = layers.front().coverage->size();
@@ -40,25 +67,38 @@ Status composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out)
     return fail(ErrorKind::invalid_input, fmt::format("failed to composite the layers: the output is {} of type {}, "
                                                       "the layers are {} (CV_32FC3 wanted)",
                                                       size_text(out), out.type(), size_text(*layers.front().coverage)));
-  std::vector<std::array<float, 3>> components;
-  for (const InkedCoverage& l : layers) components.push_back(optics::process_components(l.ink));
+  const std::vector<std::array<float, 3>> components = components_of(layers);
   cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y) {
-      auto* amount = out.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < size.width; ++x) amount[x] = cv::Vec3f(1, 1, 1);  // reflectance so far
-      for (std::size_t i = 0; i < layers.size(); ++i) {
-        const float* c = layers[i].coverage->ptr<float>(y);
-        const std::array<float, 3>& k = components[i];
-        for (int x = 0; x < size.width; ++x) {
-          const float cov = std::clamp(c[x], 0.0f, 1.0f);
-          for (int ch = 0; ch < 3; ++ch) amount[x][ch] *= 1.0f - cov * k[static_cast<std::size_t>(ch)];
-        }
-      }
-      for (int x = 0; x < size.width; ++x)
-        for (int ch = 0; ch < 3; ++ch) amount[x][ch] = 1.0f - amount[x][ch];  // amount = 1 − reflectance
-    }
+    for (int y = rows.start; y < rows.end; ++y) composite_row(layers, components, y, out.ptr<cv::Vec3f>(y));
   });
   return ok();
+}
+
+Result<cv::Mat> composite_cmy_page(const std::vector<InkedCoverage>& layers, cv::Size page_size, cv::Rect area) {
+  AE_TRY(check_layers(layers), "failed to composite the page");
+  const cv::Size size = layers.front().coverage->size();
+  if (page_size.width <= 0 || page_size.height <= 0 || area.size() != size || (area & cv::Rect({}, page_size)) != area)
+    return fail(ErrorKind::invalid_input,
+                fmt::format("failed to composite the page: the layers ({}) do not fill the area {}x{} at ({}, {}) "
+                            "inside the {}x{} page",
+                            size_text(*layers.front().coverage), area.width, area.height, area.x, area.y,
+                            page_size.width, page_size.height));
+  const std::vector<std::array<float, 3>> components = components_of(layers);
+  cv::Mat page(page_size, CV_32FC3);  // uninitialised: every pixel is written below, on all cores
+  const cv::Vec3f paper(0, 0, 0);
+  cv::parallel_for_(cv::Range(0, page_size.height), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      auto* row = page.ptr<cv::Vec3f>(y);
+      if (y < area.y || y >= area.y + area.height) {
+        std::fill(row, row + page_size.width, paper);
+        continue;
+      }
+      std::fill(row, row + area.x, paper);
+      composite_row(layers, components, y - area.y, row + area.x);
+      std::fill(row + area.x + area.width, row + page_size.width, paper);
+    }
+  });
+  return page;
 }
 
 Result<cv::Mat> composite_cmy(const std::vector<InkedCoverage>& layers) {

@@ -34,6 +34,17 @@ struct InkedCoverage {
 /// @return an error, leaving `out` untouched, for the inputs composite_cmy rejects or a wrong `out`
 [[nodiscard]] Status composite_cmy_into(const std::vector<InkedCoverage>& layers, cv::Mat out);
 
+/// A whole page: composite_cmy of the layers in `area`, bare paper (0, 0, 0) around it, made in
+/// one parallel pass over rows. A fresh page-sized image is costly to first touch (A4 at 300 dpi:
+/// 104 MB, about 0.18 s on one core here), so it is not zero-filled first: each pixel is written
+/// once, by the core that makes its row.
+/// @param[in] page_size  the page in pixels
+/// @param[in] area       where the layers go: inside the page, of the coverages' size
+/// @return CV_32FC3 (C, M, Y) of page_size; an invalid_input error for the inputs composite_cmy
+///         rejects or an area that is not the coverages' size inside the page
+[[nodiscard]] Result<cv::Mat> composite_cmy_page(const std::vector<InkedCoverage>& layers, cv::Size page_size,
+                                                 cv::Rect area);
+
 /// @param[in] cmy  CV_32FC3 (C, M, Y) in [0, 1]
 /// @return CV_32FC3 (R, G, B) = 1 − (C, M, Y); an error for another type
 [[nodiscard]] Result<cv::Mat> cmy_to_rgb(const cv::Mat& cmy);

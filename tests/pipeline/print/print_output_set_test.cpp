@@ -229,6 +229,37 @@ TEST(PrintOutputSet, MovedSetOwnsTheStagedFiles) {
   EXPECT_EQ(test::read_bytes(dir / "a.txt"), "a");
 }
 
+TEST(PrintOutputSet, StagedFilesWrittenUnsyncedAreCommittedWithTheManifest) {
+  ae::test::TempDir dir;
+  auto set = OutputSet::open(dir.path());
+  ASSERT_TRUE(set.ok());
+  const std::string big(3 << 20, 'x');  // more than one write-back chunk
+  ASSERT_TRUE(write_staged_file(set->stage("print.pdf"), big).ok());
+  ASSERT_TRUE(write_staged_file(set->stage("empty.json"), "").ok());
+  ASSERT_TRUE(set->commit().ok());
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{kOutputManifest, "empty.json", "print.pdf"}));  // no temp left
+  EXPECT_EQ(test::read_bytes(dir / "print.pdf"), big);
+  EXPECT_EQ(test::read_bytes(dir / "empty.json"), "");
+  EXPECT_EQ(test::read_bytes(dir / kOutputManifest), "print.pdf\nempty.json\n");
+}
+
+TEST(PrintWriteStagedFile, NeverWritesThroughAnExistingFileOrLink) {
+  ae::test::TempDir dir;
+  put(dir / "target", "keep");
+  fs::create_symlink(dir / "target", dir / "link");
+  for (const char* name : {"target", "link"}) {
+    const Status st = write_staged_file(dir / name, "new");
+    ASSERT_FALSE(st.ok()) << name;
+    EXPECT_NE(st.error().message().find("failed to create " + (dir / name).string()), std::string::npos)
+        << st.error().message();
+  }
+  EXPECT_EQ(test::read_bytes(dir / "target"), "keep");
+  fs::create_directories(dir / "folder");
+  EXPECT_FALSE(write_staged_file(dir / "folder", "x").ok());
+  EXPECT_FALSE(write_staged_file(dir / "missing" / "x.png", "x").ok());
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
 TEST(PrintWriteFileAtomically, WritesAndReplaces) {
   ae::test::TempDir dir;
   ASSERT_TRUE(write_file_atomically(dir / "report.json", "{\"a\": 1}").ok());

@@ -117,6 +117,8 @@ TEST(PrintPdf, OneEightBitDeviceCmykFlateImageOfThePageRaster) {
   EXPECT_NE(image->dict.find("/ColorSpace /DeviceCMYK"), std::string::npos) << image->dict;
   EXPECT_NE(image->dict.find("/BitsPerComponent 8"), std::string::npos);
   EXPECT_NE(image->dict.find("/FlateDecode"), std::string::npos);
+  EXPECT_EQ(test::count(image->dict, "/Filter"), 1U) << image->dict;  // written by our hook, not twice
+  EXPECT_EQ(test::count(image->dict, "/Width"), 1U) << image->dict;   // the placeholder's size replaced
   EXPECT_NE(image->dict.find("/Width " + std::to_string(r.layout.width_px)), std::string::npos);
   EXPECT_NE(image->dict.find("/Height " + std::to_string(r.layout.height_px)), std::string::npos);
   // Drawn at exactly 100 dpi from the paper's top-left corner: "w 0 0 h x y cm".

@@ -66,6 +66,45 @@ TEST(Composite, IntoAViewOfAPage) {
   EXPECT_EQ(cv::norm(page, before, cv::NORM_INF), 0);  // untouched
 }
 
+TEST(Composite, AWholePageIsTheCompositeInItsAreaAndBarePaperAround) {
+  cv::Mat a(4, 3, CV_32FC1);  // 3 wide, 4 high, every pixel different
+  cv::randu(a, 0.0, 1.0);
+  const cv::Mat b = constant(0.25f, 3, 4);
+  const std::vector<InkedCoverage> layers = {{&a, optics::Ink::cyan}, {&b, optics::Ink::blue}};
+  const cv::Rect area(2, 3, 3, 4);
+  auto page = composite_cmy_page(layers, {8, 10}, area);
+  ASSERT_TRUE(page.ok()) << page.error().message();
+  ASSERT_EQ(page->type(), CV_32FC3);
+  ASSERT_EQ(page->size(), cv::Size(8, 10));
+  const cv::Mat whole = composite_cmy(layers).value();
+  EXPECT_EQ(cv::norm((*page)(area), whole, cv::NORM_INF), 0);
+  cv::Mat outside = page->clone();
+  outside(area).setTo(cv::Scalar::all(0));
+  EXPECT_EQ(cv::norm(outside, cv::NORM_INF), 0);  // margins are bare paper, never stale memory
+  // The area may touch every edge of the page.
+  auto full = composite_cmy_page(layers, {3, 4}, cv::Rect(0, 0, 3, 4));
+  ASSERT_TRUE(full.ok());
+  EXPECT_EQ(cv::norm(*full, whole, cv::NORM_INF), 0);
+}
+
+TEST(Composite, APageWhoseAreaDoesNotHoldTheLayersIsAnError) {
+  const cv::Mat a = constant(0.5f, 3, 4);
+  const std::vector<InkedCoverage> layers = {{&a, optics::Ink::cyan}};
+  for (const auto& [size, area] : {std::pair{cv::Size(8, 10), cv::Rect(6, 3, 3, 4)},   // past the right edge
+                                   std::pair{cv::Size(8, 10), cv::Rect(-1, 0, 3, 4)},  // before the left edge
+                                   std::pair{cv::Size(8, 10), cv::Rect(0, 0, 4, 4)},   // not the layers' size
+                                   std::pair{cv::Size(0, 10), cv::Rect(0, 0, 3, 4)},   // an empty page
+                                   std::pair{cv::Size(-8, -10), cv::Rect(0, 0, 3, 4)}}) {
+    auto page = composite_cmy_page(layers, size, area);
+    ASSERT_FALSE(page.ok()) << size << " " << area;
+    EXPECT_EQ(page.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(page.error().message().find("failed to composite the page"), std::string::npos) << page.error().message();
+  }
+  auto none = composite_cmy_page({}, {8, 10}, cv::Rect(0, 0, 3, 4));
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().message(), "failed to composite the page: failed to composite: no layers");
+}
+
 TEST(Composite, CmyRowsTo8BitMatchTheFloatConversion) {
   cv::Mat cmy(5, 33, CV_32FC3);
   cv::randu(cmy, -0.1, 1.1);
