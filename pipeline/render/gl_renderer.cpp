@@ -81,6 +81,10 @@ void main() {
 // page at 300 dpi × 2 is drawn as 2 × 2 tiles (2 × 70 MB) rather than one (2 × 278 MB).
 constexpr int kTileCap = 4096;
 constexpr int kPad = 16;        // discarded border samples around each tile
+// Output rows read back and resolved at a time. A band's samples (A4 tile, s = 2: 2276 x 256 RG32F,
+// 4.7 MB) stay in cache between the copy and the box filter, and the read-back buffer is a band,
+// not a tile (55 MB of fresh memory). 128 rows still give each core 64 rows (parallel_chunks).
+constexpr int kBandRows = 128;
 
 struct Context {
   OSMesaContext ctx = nullptr;
@@ -88,7 +92,7 @@ struct Context {
   Gl gl;
   GLuint program = 0, fbo = 0, tex = 0;
   int tex_w = 0, tex_h = 0;
-  // Read-back buffer, kept between calls: first-touching a fresh 70 MB buffer costs more than the read.
+  // Read-back buffer of one band, kept between calls.
   std::unique_ptr<float[]> readback;
   std::size_t readback_size = 0;
 
@@ -274,7 +278,7 @@ Status prepare_buffers(Context& c, const std::vector<PixelRect>& tiles, int s) {
   int tile_w = 0, tile_h = 0;
   for (const PixelRect& t : tiles) tile_w = std::max(tile_w, t.width), tile_h = std::max(tile_h, t.height);
   const int w = tile_w * s + 2 * kPad, h = tile_h * s + 2 * kPad;
-  c.readback_buffer(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  c.readback_buffer(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(std::min(tile_h, kBandRows) * s));
   return ensure_target(c, w, h);
 }
 
@@ -320,21 +324,27 @@ Result<LayerImage> render_one(Context& c, const LayerGeometry& g, const camera::
     gl.UniformMatrix4fv(c.loc_vp, 1, GL_FALSE, m.data());
     if (!g.indices.empty())
       gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indices.size()), GL_UNSIGNED_INT, nullptr);
-    float* readback = c.readback_buffer(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    gl.ReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, readback);
-    if (const GLenum e = gl.GetError(); e != GL_NO_ERROR) {
-      release();
-      return fail("failed to draw a " + std::to_string(w) + " x " + std::to_string(h) + " tile: gl error " +
-                  std::to_string(e));
+    for (int band = 0; band < t.height; band += kBandRows) {
+      const int band_rows = std::min(kBandRows, t.height - band);
+      const int samples = band_rows * s;
+      // GL rows count bottom-up: output row `band` starts at sample row kPad + band * s from the
+      // top, so the band's lowest GL row is h - kPad - band * s - samples.
+      float* readback = c.readback_buffer(2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(samples));
+      gl.ReadPixels(0, h - kPad - band * s - samples, w, samples, GL_RG, GL_FLOAT, readback);
+      if (const GLenum e = gl.GetError(); e != GL_NO_ERROR) {
+        release();
+        return fail("failed to draw a " + std::to_string(w) + " x " + std::to_string(h) + " tile: gl error " +
+                    std::to_string(e));
+      }
+      // The band's top sample row is its last buffer row.
+      const float* top_left = readback + 2 * (static_cast<std::ptrdiff_t>(samples - 1) * w + kPad);
+      parallel_chunks(band_rows, [&](int begin, int end) {
+        const PixelRect rows{t.x0, t.y0 + band + begin, t.width, end - begin};
+        resolve_samples(top_left - 2 * static_cast<std::ptrdiff_t>(begin) * s * w, -static_cast<std::ptrdiff_t>(w), s,
+                        rows, image.density, image.mask);
+      });
     }
-    // Bottom-up rows: the tile's top sample row is buffer row h - 1 - kPad.
-    const float* top_left = readback + 2 * (static_cast<std::ptrdiff_t>(h - 1 - kPad) * w + kPad);
-    parallel_chunks(t.height, [&](int begin, int end) {
-      const PixelRect rows{t.x0, t.y0 + begin, t.width, end - begin};
-      resolve_samples(top_left - 2 * static_cast<std::ptrdiff_t>(begin) * s * w, -static_cast<std::ptrdiff_t>(w), s, rows,
-                      image.density, image.mask);
-    });
   }
   release();
   return image;

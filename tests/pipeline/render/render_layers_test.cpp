@@ -272,6 +272,29 @@ TEST(RenderGl, TiledPageMatchesCpu_MaxAbs002) {
   EXPECT_LE(cv::countNonZero((*gl)[0].mask != (*cpu)[0].mask), 8);
 }
 
+TEST(RenderGl, RowsReadBackInBandsMatchCpu_MaxAbs002) {
+  // 300 rows are read back as bands of 128, 128 and 44 rows; the disc (rows ~123-177) crosses the
+  // first seam, so a band placed a row off or upside down differs from the CPU reference.
+  require_gl();
+  SphereScene s = nested_spheres(2);
+  camera::ViewSpec spec;
+  mesh::Box3 box;
+  box.add(mesh::bounds(s.meshes[0]));
+  Result<camera::Camera> cam = camera::fit_camera(spec, box, 60.0 / 300.0);
+  ASSERT_TRUE(cam.ok());
+  s.camera = *cam;
+  const RenderOptions o = options(RenderOptions::Backend::gl, 60, 300);
+  Result<std::vector<LayerImage>> gl = render_layers(s.layers, s.camera, o);
+  RenderOptions oc = o;
+  oc.backend = RenderOptions::Backend::cpu;
+  Result<std::vector<LayerImage>> cpu = render_layers(s.layers, s.camera, oc);
+  ASSERT_TRUE(gl.ok()) << gl.error().message();
+  ASSERT_TRUE(cpu.ok());
+  EXPECT_LE(max_abs_diff((*gl)[0].density, (*cpu)[0].density), 0.02);
+  EXPECT_GT(cv::countNonZero((*gl)[0].mask), 1000);
+  EXPECT_LE(cv::countNonZero((*gl)[0].mask != (*cpu)[0].mask), 8);
+}
+
 TEST(RenderGl, SeveralLayersShareOneContext) {
   require_gl();
   const SphereScene s = nested_spheres(2);
