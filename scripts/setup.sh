@@ -33,7 +33,7 @@ packages=(
 )
 # The benchmarks' side-by-side comparison with the seed paper's VTK stack (not needed for tests).
 if [[ ${AE_SETUP_BENCH:-0} == 1 ]]; then
-  packages+=(python3-vtk9 xvfb xauth)
+  packages+=(python3-vtk9 python3-numpy xvfb xauth)  # numpy: the VTK script multiplies its renders
 fi
 
 missing=()
