@@ -181,7 +181,8 @@ Status draw_entries(const Canvas& c, const std::vector<LegendEntry>& entries, do
   const double column_w = width / columns;
   for (int i = 0; i < n; ++i) {
     const LegendEntry& e = entries[static_cast<std::size_t>(i)];
-    const double sx = x0 + (i / rows) * column_w;
+    const int column = i / rows;
+    const double sx = x0 + column * column_w;
     const double sy_top = top - (i % rows) * pitch;
     // The swatch is pure process ink, K = 0, so it reveals exactly like the structure does.
     HPDF_Page_SetCMYKFill(c.page, static_cast<HPDF_REAL>(clamp01(e.swatch_cmy[0])),

@@ -36,7 +36,8 @@ namespace {
   X(GetUniformLocation) X(UniformMatrix4fv) X(Uniform3f) X(Uniform1f) X(Uniform1i)
 
 struct Gl {
-#define AE_GL_DECLARE(name) decltype(&::gl##name) name = nullptr;
+// `name` is the member's declarator here, which parentheses would not make clearer.
+#define AE_GL_DECLARE(name) decltype(&::gl##name) name = nullptr;  // NOLINT(bugprone-macro-parentheses)
   AE_GL_FUNCTIONS(AE_GL_DECLARE)
 #undef AE_GL_DECLARE
 };
