@@ -9,8 +9,9 @@ ae_add_module(optics
     spectra.cpp
     light.cpp
     light_set.cpp
+    ink_file.cpp
     lamp_light.cpp
     ink_model.cpp
     verify.cpp
     verify_json.cpp
-  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files fmt::fmt)
+  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files ae::common_config fmt::fmt)

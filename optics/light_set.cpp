@@ -40,10 +40,16 @@ const std::vector<std::string>& builtin_light_set_names() {
   return names;
 }
 
-Result<LightSet> light_set_from_names(std::string name, std::string label, const std::vector<std::string>& light_names) {
+Result<LightSet> light_set_from_names(std::string name, std::string label,
+                                      const std::vector<std::string>& light_names) {
   auto lights = light_map(light_names);
   if (!lights) return lights.error().context(fmt::format("failed to make the light set \"{}\"", name));
-  return LightSet{std::move(name), std::move(label), std::move(lights).value()};
+  LightSet set;
+  set.name = std::move(name);
+  set.label = std::move(label);
+  set.by_primary = std::move(lights).value();
+  set.provenance = "color.md §2 (built-in lights)";
+  return set;
 }
 
 Result<LightSet> builtin_light_set(std::string_view name) {

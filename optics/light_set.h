@@ -4,7 +4,9 @@
 // for, so every verdict and every sheet names its set.
 #pragma once
 
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +16,16 @@
 
 namespace ae::optics {
 
+/// What a calibration fitted beyond the eight primaries, for one light (an ink file's optional keys).
+struct InkFit {
+  /// Yule–Nielsen n fitted for this light (1 = plain Neugebauer).
+  std::optional<double> yule_nielsen_n;
+  /// Tone value increase of C, M, Y at 50 % nominal (0.12 = a 50 % patch prints as 62 %).
+  std::optional<std::array<double, 3>> tvi_at_50;
+
+  friend bool operator==(const InkFit&, const InkFit&) = default;
+};
+
 struct LightSet {
   /// How the set was asked for: "led", "gel", "ideal", a device family ("blink1") or a file name.
   std::string name;
@@ -21,6 +33,10 @@ struct LightSet {
   std::string label;
   /// "red", "green", "blue" → the light playing that primary (its `reveals` equals the key).
   std::map<std::string, Light> by_primary;
+  /// Fitted dot gain per primary, where a calibration gave it (ink files); absent for built-ins.
+  std::map<std::string, InkFit> fit_by_primary;
+  /// Where the set's primaries come from ("color.md §2", "edutainer calibrate: 3 photos, ...").
+  std::string provenance;
 
   /// The lights' names in red, green, blue order (those present).
   [[nodiscard]] std::vector<std::string> light_names() const;
