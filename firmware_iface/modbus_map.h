@@ -18,6 +18,7 @@
 
 #include "firmware_iface/colour.h"
 #include "firmware_iface/core/result.h"
+#include "firmware_iface/devices/config/led_emission.h"
 
 namespace ae::fw::modbus {
 
@@ -90,6 +91,8 @@ struct ModbusMap {
   WriteFunction write = WriteFunction::fc16;
   std::optional<Signature> signature;
   std::optional<SerialDefaults> serial;
+  /// The LEDs this controller drives (the map's [emission] table), when the map gives them.
+  std::optional<LedEmission> emission;
   friend bool operator==(const ModbusMap&, const ModbusMap&) = default;
 };
 

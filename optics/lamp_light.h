@@ -10,7 +10,9 @@
 
 #include "firmware_iface/colour.h"
 #include "firmware_iface/core/result.h"
+#include "firmware_iface/devices/config/led_emission.h"
 #include "optics/light.h"
+#include "optics/light_set.h"
 #include "optics/spectrum.h"
 
 namespace ae::optics {
@@ -45,5 +47,21 @@ struct LampEmission {
 /// relative to paper), so a lamp at half drive gives the same Light as at full drive. A dark
 /// lamp (no power in 400–700 nm) reveals nothing and is an error that says so.
 [[nodiscard]] Result<Light> lamp_light(const LampEmission& lamp, fw::Rgbw16 levels, const InkSpectra& inks);
+
+/// A lamp from the device files' emission data (a catalogue family's or a Modbus map's, parsed by
+/// common/config/devices): each channel a led_channel(peak, FWHM, power, gamma), or the columns
+/// red, green, blue (and white, if present) of `spectrum_file` (optics' spectra CSV format, read
+/// here: the one file access of this header). A channel the data lacks stays empty.
+/// Errors (invalid_input, naming `name`): a missing or malformed spectrum file or column, a
+/// non-finite or non-positive peak, FWHM, power or gamma.
+[[nodiscard]] Result<LampEmission> lamp_emission(const fw::LedEmission& data, std::string name);
+
+/// The lights a lamp can show as a set: its red, green and blue channels each at full drive
+/// (lamp_light at (65535, 0, 0, 0) etc.), named "NAME-red", ..., under `inks`. Each must play
+/// its own primary (a "red" channel whose power lies mostly outside 600–700 nm is an error
+/// saying so), so the set can judge a print. `label` describes the set; `provenance` says where
+/// the emission data came from.
+[[nodiscard]] Result<LightSet> lamp_light_set(const LampEmission& lamp, std::string name, std::string label,
+                                              std::string provenance, const InkSpectra& inks);
 
 }  // namespace ae::optics

@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <limits>
 
 #include "optics/cie_tables.h"
 #include "tests/optics/block_dye_inks.h"
+#include "tests/support/shared_data.h"
 
 namespace ae::optics {
 namespace {
@@ -106,6 +108,147 @@ TEST(OpticsLampLight, RefusesBadEmissionData) {
   LampEmission negative_gamma = rgbw_lamp();
   negative_gamma.channels[3].gamma = -2.2;
   EXPECT_FALSE(lamp_spectrum(negative_gamma, fw::Rgbw16{}).ok()) << "checked whatever the drive";
+}
+
+// The catalogue's blink(1) data (configs/devices/catalogue.toml) as parsed.
+fw::LedEmission ws2812_data() {
+  fw::LedEmission data;
+  data.channels = {fw::LedPeak{625, 18, 1.0}, fw::LedPeak{522, 35, 0.5}, fw::LedPeak{470, 22, 1.0}, std::nullopt};
+  data.gamma = 2.0;
+  data.source = "WS2812B datasheet";
+  return data;
+}
+
+TEST(OpticsLampEmission, PeaksBecomeGaussianChannelsWithTheirPowerAndGamma) {
+  auto lamp = lamp_emission(ws2812_data(), "blink(1)");
+  ASSERT_TRUE(lamp.ok()) << lamp.error().message();
+  EXPECT_EQ(lamp->name, "blink(1)");
+  EXPECT_NEAR(lamp->channels[0].emission.at(625), 1.0, 1e-9);
+  EXPECT_NEAR(lamp->channels[0].emission.at(625 + 9), 0.5, 1e-3);  // half maximum at FWHM / 2
+  EXPECT_NEAR(lamp->channels[1].emission.at(522), 0.5, 1e-9);      // power scales the peak
+  EXPECT_DOUBLE_EQ(lamp->channels[2].gamma, 2.0);
+  EXPECT_TRUE(lamp->channels[3].emission.nm.empty());  // no white LED
+  // Half drive with gamma 2 gives a quarter of the power.
+  auto half = lamp_spectrum(*lamp, fw::Rgbw16{32768, 0, 0, 0});
+  ASSERT_TRUE(half.ok());
+  EXPECT_NEAR(half->at(625), 0.25, 1e-3);
+}
+
+TEST(OpticsLampEmission, RefusesHostileData) {
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), -1.0, 0.0, std::numeric_limits<double>::infinity()}) {
+    fw::LedEmission peak = ws2812_data();
+    peak.channels[1]->peak_nm = bad;
+    EXPECT_FALSE(lamp_emission(peak, "x").ok()) << bad;
+    fw::LedEmission fwhm = ws2812_data();
+    fwhm.channels[0]->fwhm_nm = bad;
+    EXPECT_FALSE(lamp_emission(fwhm, "x").ok()) << bad;
+    fw::LedEmission power = ws2812_data();
+    power.channels[2]->power = bad;
+    EXPECT_FALSE(lamp_emission(power, "x").ok()) << bad;
+    fw::LedEmission gamma = ws2812_data();
+    gamma.gamma = bad;
+    auto e = lamp_emission(gamma, "lamp-x");
+    ASSERT_FALSE(e.ok()) << bad;
+    EXPECT_EQ(e.error().kind(), ErrorKind::invalid_input);
+    EXPECT_NE(e.error().message().find("lamp-x"), std::string::npos) << e.error().message();
+  }
+}
+
+TEST(OpticsLampEmission, SpectrumFileColumnsAndItsErrors) {
+  ae::test::TempDir dir;
+  {
+    std::ofstream csv(dir / "leds.csv");
+    csv << "# test LEDs\nnm,red,green,blue\n";
+    for (int nm = 380; nm <= 780; nm += 5)
+      csv << nm << "," << (nm >= 620 && nm <= 640 ? 1 : 0) << "," << (nm >= 510 && nm <= 540 ? 1 : 0) << ","
+          << (nm >= 450 && nm <= 470 ? 1 : 0) << "\n";
+    std::ofstream(dir / "two.csv") << "# no blue\nnm,red,green\n400,1,0\n700,1,0\n";
+  }
+  fw::LedEmission data;
+  data.spectrum_file = (dir / "leds.csv").string();
+  data.source = "test";
+  auto lamp = lamp_emission(data, "csv lamp");
+  ASSERT_TRUE(lamp.ok()) << lamp.error().message();
+  EXPECT_NEAR(lamp->channels[0].emission.at(630), 1.0, 1e-9);
+  EXPECT_NEAR(lamp->channels[0].emission.at(530), 0.0, 1e-9);
+  EXPECT_NEAR(lamp->channels[2].emission.at(460), 1.0, 1e-9);
+  EXPECT_TRUE(lamp->channels[3].emission.nm.empty());  // no white column: no white LED
+
+  data.spectrum_file = (dir / "two.csv").string();
+  auto no_blue = lamp_emission(data, "csv lamp");
+  ASSERT_FALSE(no_blue.ok());
+  EXPECT_NE(no_blue.error().message().find("no column \"blue\""), std::string::npos) << no_blue.error().message();
+  data.spectrum_file = (dir / "missing.csv").string();
+  auto missing = lamp_emission(data, "csv lamp");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message().find("missing.csv"), std::string::npos) << missing.error().message();
+  data.spectrum_file = dir.path().string();
+  EXPECT_FALSE(lamp_emission(data, "csv lamp").ok());  // a folder
+}
+
+TEST(OpticsLampLightSet, EachChannelAtFullDrivePlaysItsPrimary) {
+  const InkSpectra inks = block_dye_inks();
+  auto lamp = lamp_emission(ws2812_data(), "ThingM blink(1)");
+  ASSERT_TRUE(lamp.ok());
+  auto set = lamp_light_set(*lamp, "blink1", "blink(1) LEDs", "WS2812B datasheet", inks);
+  ASSERT_TRUE(set.ok()) << set.error().message();
+  EXPECT_EQ(set->name, "blink1");
+  EXPECT_EQ(set->light_names(), (std::vector<std::string>{"blink1-red", "blink1-green", "blink1-blue"}));
+  const auto at = [](const Light& l, Primary p) { return l.primaries[static_cast<std::size_t>(p)]; };
+  const Light& red = set->by_primary.at("red");
+  EXPECT_EQ(red.reveals, "red");
+  EXPECT_EQ(red.primaries_source, "WS2812B datasheet");
+  EXPECT_LT(at(red, Primary::c), 0.05);  // cyan dark under the red LED
+  EXPECT_GT(at(red, Primary::m), 0.95);  // magenta and yellow vanish
+  EXPECT_GT(at(red, Primary::y), 0.95);
+  const Light& green = set->by_primary.at("green");
+  EXPECT_EQ(green.reveals, "green");
+  EXPECT_LT(at(green, Primary::m), 0.1);
+  const Light& blue = set->by_primary.at("blue");
+  EXPECT_EQ(blue.reveals, "blue");
+  EXPECT_LT(at(blue, Primary::y), 0.1);
+  EXPECT_GT(at(blue, Primary::c), 0.9);
+}
+
+TEST(OpticsLampLightSet, RealInksUnderTheProductLeds) {
+  const auto file = ae::test::shared_data("spectra/synthetic_process_inks.csv");
+  AE_SKIP_UNLESS_EXISTS(file);
+  auto table = load_spectra_csv(file);
+  ASSERT_TRUE(table.ok()) << table.error().message();
+  auto inks = ink_spectra_from(*table);
+  ASSERT_TRUE(inks.ok());
+  fw::LedEmission data;
+  data.channels = {fw::LedPeak{630, 20}, fw::LedPeak{525, 35}, fw::LedPeak{460, 22}, std::nullopt};
+  data.source = "color.md §2";
+  auto lamp = lamp_emission(data, "edutainer lamp");
+  ASSERT_TRUE(lamp.ok());
+  auto set = lamp_light_set(*lamp, "edutainer_lamp", "lamp", "color.md §2", *inks);
+  ASSERT_TRUE(set.ok()) << set.error().message();
+  // The same LEDs as the built-in "led" set: its §2 primaries within the table's precision.
+  auto led = builtin_light_set("led");
+  ASSERT_TRUE(led.ok());
+  for (const char* primary : {"red", "green", "blue"})
+    for (std::size_t i = 0; i < kPrimaryCount; ++i)
+      EXPECT_NEAR(set->by_primary.at(primary).primaries[i], led->by_primary.at(primary).primaries[i], 0.005)
+          << primary << " " << i;
+}
+
+TEST(OpticsLampLightSet, RefusesAChannelThatDoesNotPlayItsPrimaryOrIsMissing) {
+  const InkSpectra inks = block_dye_inks();
+  fw::LedEmission amber = ws2812_data();
+  amber.channels[0] = fw::LedPeak{560, 40, 1.0};  // a "red" LED that is really yellow-green
+  auto lamp = lamp_emission(amber, "odd lamp");
+  ASSERT_TRUE(lamp.ok());
+  auto set = lamp_light_set(*lamp, "odd", "odd", "", inks);
+  ASSERT_FALSE(set.ok());
+  EXPECT_NE(set.error().message().find("red channel at full drive plays green"), std::string::npos)
+      << set.error().message();
+  fw::LedEmission no_blue = ws2812_data();
+  no_blue.channels[2].reset();
+  auto dark = lamp_light_set(*lamp_emission(no_blue, "rg lamp"), "rg", "rg", "", inks);
+  ASSERT_FALSE(dark.ok());
+  EXPECT_NE(dark.error().message().find("dark"), std::string::npos) << dark.error().message();
 }
 
 }  // namespace

@@ -6,4 +6,5 @@ ae_add_module(device_configs
     catalogue.cpp
     modbus_map.cpp
     dmx_fixtures.cpp
+    led_emission.cpp
   DEPS ae::common_config ae::firmware_iface PRIVATE_DEPS fmt::fmt)

@@ -71,6 +71,8 @@ Result<std::vector<fw::CatalogueEntry>> parse_catalogue(const Document& doc) {
   Table root = Table::root(doc);
   auto devices = root.tables("device");
   if (!devices) return devices.error().context(what);
+  auto emissions = root.optional_table("emission");
+  if (!emissions) return emissions.error().context(what);
   if (auto st = root.finish(); !st) return st.error().context(what);
   if (devices->empty()) return root.error_here("no [[device]] tables").context(what);
   std::vector<fw::CatalogueEntry> out;
@@ -93,6 +95,19 @@ Result<std::vector<fw::CatalogueEntry>> parse_catalogue(const Document& doc) {
             .context(what);
     }
     out.push_back(std::move(*e));
+  }
+  if (emissions->has_value()) {
+    Table& table = **emissions;
+    for (const std::string& family : table.keys()) {
+      const bool known = std::any_of(out.begin(), out.end(), [&](const auto& e) { return e.family == family; });
+      if (!known) return table.error_at(family, "no [[device]] has family \"" + family + "\"").context(what);
+      auto section = table.table(family);
+      if (!section) return section.error().context(what);
+      auto emission = parse_led_emission(std::move(section).value());
+      if (!emission) return emission.error().context(what);
+      for (fw::CatalogueEntry& e : out)
+        if (e.family == family) e.emission = *emission;
+    }
   }
   return out;
 }

@@ -20,15 +20,23 @@ namespace ae::config {
 
 /// One Modbus map file: name, driver, optional address_base (0/1), unit, scale, write ("fc06" or
 /// "fc16"), channels = { r = .., g = .., b = .., w = .. }, optional fade, latch, constants,
-/// signature and serial. Unknown keys, duplicate addresses and out-of-range values are errors.
+/// signature, serial and emission (parse_led_emission). Unknown keys, duplicate addresses and
+/// out-of-range values are errors.
 [[nodiscard]] Result<fw::modbus::ModbusMap> parse_modbus_map(const Document& doc);
 [[nodiscard]] Result<fw::modbus::ModbusMap> parse_modbus_map(std::string_view toml_text, const std::string& source);
+
+/// An `[emission]` table: what a lamp's LEDs emit. `source` (where the numbers come from; "typical,
+/// not measured" where so), optional `gamma` (0.1–10, default 1: power = (level/65535)^gamma), and
+/// either red/green/blue/white = { peak_nm (360–830), fwhm_nm (1–150), power (optional, > 0) }
+/// or `spectrum = "FILE.csv"` (columns nm,red,green,blue[,white]; relative to the file being read).
+[[nodiscard]] Result<fw::LedEmission> parse_led_emission(Table t);
 
 /// `[[device]]` tables: driver, name, vendor_id, product_id, transport ("hid_feature",
 /// "hid_output", "usb_control"), optional usage_page, product, manufacturer, test_id and family
 /// (the name a HID address uses, a lowercase identifier; default: the driver). Duplicate (VID,
 /// PID, usage page, product, manufacturer) keys, a family served by two drivers and a family on a
-/// usb_control device are errors.
+/// usb_control device are errors. `[emission.FAMILY]` tables (parse_led_emission) give a family's
+/// LEDs to each of its entries; one for a family no [[device]] has is an error.
 [[nodiscard]] Result<std::vector<fw::CatalogueEntry>> parse_catalogue(const Document& doc);
 [[nodiscard]] Result<std::vector<fw::CatalogueEntry>> parse_catalogue(std::string_view toml_text,
                                                                       const std::string& source);

@@ -156,6 +156,8 @@ Result<ModbusMap> parse_root(Table& t) {
          "failed to read signature");
   AE_TRY(optional_section(t, "serial", m.serial, [](Table s) { return parse_serial(std::move(s)); }),
          "failed to read serial");
+  AE_TRY(optional_section(t, "emission", m.emission, [](Table s) { return parse_led_emission(std::move(s)); }),
+         "failed to read emission");
   AE_TRY(t.finish(), "failed to read the map");
   return m;
 }

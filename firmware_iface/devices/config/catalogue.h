@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "firmware_iface/core/result.h"
+#include "firmware_iface/devices/config/led_emission.h"
 
 namespace ae::fw {
 
@@ -34,6 +35,8 @@ struct CatalogueEntry {
   std::optional<std::string> manufacturer;    ///< the USB manufacturer string must equal this
   bool test_id = false;                       ///< a development-only id (pid.codes test PID)
   int line = 0;                               ///< where the entry starts in its file
+  /// The family's LEDs (the catalogue's [emission.FAMILY] table), when the catalogue gives them.
+  std::optional<LedEmission> emission;
 };
 
 /// What enumeration tells about one device (or one HID interface).
