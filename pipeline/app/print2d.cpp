@@ -11,6 +11,7 @@
 #include <set>
 
 #include "pipeline/app/layer_loader.h"
+#include "pipeline/app/light_sets.h"
 #include "pipeline/app/print_outputs.h"
 #include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
@@ -132,6 +133,8 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   // milliseconds with exit 2, not after rendering.
   auto layout = check_print_plan(recipe);
   if (!layout) return layout.error();
+  auto lights = resolve_light_set(recipe.lights, LightSources{recipe.base_dir, std::nullopt, std::nullopt});
+  if (!lights) return lights.error();
   WarningLog progress(user_progress);  // every warning printed also goes into the report
   for (const std::string& w : recipe.warnings) progress.warn(w);
 
@@ -208,7 +211,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   // first. The verifications' single-threaded parts would otherwise leave a core idle.
   Verdicts verdicts;
   std::vector<std::function<Status()>> tasks;
-  for (auto& job : verification_jobs(*prepared, thresholds, verdicts))
+  for (auto& job : verification_jobs(*prepared, *lights, thresholds, verdicts))
     tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
   const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
   for (auto& task : outputs->tasks_for(writers, page)) tasks.push_back(std::move(task));
@@ -217,6 +220,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   Print2dResult result;
   result.out_dir = out_dir;
   result.verdict = verdicts.judged(recipe.verify.model);
+  result.judged_under = describe_judging(recipe.verify.model, *lights);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const nlohmann::json report =
       make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings());

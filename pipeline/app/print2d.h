@@ -21,7 +21,8 @@ namespace ae::app {
 struct Print2dResult {
   std::filesystem::path out_dir;
   std::vector<std::string> files;     // names written in out_dir
-  optics::Verdict verdict;            // judged with the recipe's model and thresholds
+  optics::Verdict verdict;            // judged with the recipe's model, lights and thresholds
+  std::string judged_under;           // "led: LEDs (630, 525, 460 nm)", or the ideal filters
   double seconds = 0;
 };
 

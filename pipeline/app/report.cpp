@@ -49,12 +49,17 @@ nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<Loade
                           {"meshes", meshes}});
   }
   report["layers"] = layer_list;
+  const optics::LightSet& lights = verdicts.lights;
   report["verification"] = {{"judged_by", recipe.verify.model == optics::InkModelKind::ideal ? "ideal" : "measured"},
+                            {"lights",
+                             {{"name", lights.name},
+                              {"label", lights.label},
+                              {"lights", lights.light_names()},
+                              {"provenance", lights.provenance}}},
                             {"min_iou", recipe.verify.min_iou},
                             {"max_leak", recipe.verify.max_leak},
-                            {"ideal", optics::to_json(verdicts.ideal)},
-                            {"measured", optics::to_json(verdicts.measured_led)},
-                            {"measured_gels", optics::to_json(verdicts.measured_gel)}};
+                            {"measured", optics::to_json(verdicts.measured)},
+                            {"ideal", optics::to_json(verdicts.ideal)}};
   report["files"] = files;
   report["warnings"] = warnings;
   report["seconds"] = seconds;

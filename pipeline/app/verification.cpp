@@ -2,8 +2,8 @@
 #include "pipeline/app/verification.h"
 
 #include "common/parallel/parallel_for.h"
-#include "pipeline/recipe/recipe.h"
 #include "optics/light.h"
+#include "pipeline/recipe/recipe.h"
 
 namespace ae::app {
 
@@ -14,17 +14,23 @@ optics::Thresholds default_thresholds() {
 
 optics::InkModelKind default_model() { return recipe::VerifyRecipe{}.model; }
 
-std::vector<std::string> judging_lights(optics::InkModelKind model) {
-  if (model == optics::InkModelKind::ideal) return {"red", "green", "blue"};
-  return {"red-led", "green-led", "blue-led"};
+const optics::LightSet& judging_set(optics::InkModelKind model, const optics::LightSet& lights) {
+  static const optics::LightSet ideal = [] {
+    auto set = optics::builtin_light_set("ideal");
+    return set ? std::move(set).value() : optics::LightSet{};  // built in: cannot fail
+  }();
+  return model == optics::InkModelKind::ideal ? ideal : lights;
+}
+
+std::string describe_judging(optics::InkModelKind model, const optics::LightSet& lights) {
+  if (model == optics::InkModelKind::ideal) return "ideal model under the ideal block filters";
+  return "measured model under " + lights.name + (lights.label.empty() ? "" : ": " + lights.label);
 }
 
 Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                                     optics::InkModelKind model, const std::vector<std::string>& lights,
+                                     optics::InkModelKind model, const optics::LightSet& lights,
                                      const optics::Thresholds& thresholds) {
-  auto light_map = optics::light_map(lights);
-  if (!light_map) return light_map.error();
-  return optics::verify_print(cmy, layers, *light_map, model, thresholds);
+  return optics::verify_print(cmy, layers, judging_set(model, lights).by_primary, model, thresholds);
 }
 
 Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers) {
@@ -34,19 +40,18 @@ Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy, const std
 }
 
 std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
+                                                       const optics::LightSet& lights,
                                                        const optics::Thresholds& thresholds, Verdicts& out) {
-  struct Run { optics::Verdict* verdict; optics::InkModelKind model; std::vector<std::string> lights; };
-  const Run runs[] = {
-      {&out.ideal, optics::InkModelKind::ideal, judging_lights(optics::InkModelKind::ideal)},
-      {&out.measured_led, optics::InkModelKind::measured, judging_lights(optics::InkModelKind::measured)},
-      {&out.measured_gel, optics::InkModelKind::measured, {"red-gel", "green-gel", "blue-gel"}},
+  out.lights = lights;
+  struct Run {
+    optics::Verdict* verdict;
+    optics::InkModelKind model;
   };
+  const Run runs[] = {{&out.measured, optics::InkModelKind::measured}, {&out.ideal, optics::InkModelKind::ideal}};
   std::vector<std::function<Status()>> jobs;
   for (const Run& run : runs) {
-    jobs.emplace_back([&print, thresholds, run]() -> Status {
-      auto light_map = optics::light_map(run.lights);
-      if (!light_map) return light_map.error();
-      auto verdict = optics::verify_print(print, *light_map, run.model, thresholds);
+    jobs.emplace_back([&print, &lights, thresholds, run]() -> Status {
+      auto verdict = optics::verify_print(print, judging_set(run.model, lights).by_primary, run.model, thresholds);
       if (!verdict) return verdict.error();
       *run.verdict = std::move(verdict).value();
       return ok();
@@ -56,13 +61,13 @@ std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPri
 }
 
 Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                            const optics::Thresholds& thresholds) {
+                            const optics::LightSet& lights, const optics::Thresholds& thresholds) {
   auto prepared = prepare_verification(cmy, layers);
   if (!prepared) return prepared.error();
   Verdicts out;
-  // Two sets at a time: a set's reveals use every core, but its mask figures and SSIM run on
-  // one, which leaves the other core to the next set.
-  if (Status s = parallel::run_tasks(verification_jobs(*prepared, thresholds, out), 2); !s) return s.error();
+  // Both at once: a set's reveals use every core, but its mask figures and SSIM run on one,
+  // which leaves the other core to the other set.
+  if (Status s = parallel::run_tasks(verification_jobs(*prepared, lights, thresholds, out), 2); !s) return s.error();
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "firmware_iface/core/result.h"
+#include "optics/light_set.h"
 #include "optics/verify.h"
 
 namespace ae::app {
@@ -19,27 +20,35 @@ namespace ae::app {
 /// report: a check takes its bars from its own side.
 [[nodiscard]] optics::Thresholds default_thresholds();
 
-/// The model `edutainer verify` judges by unless --model says otherwise (the recipe's default).
+/// The model `edutainer verify` judges by unless --model says otherwise (the recipe's default):
+/// measured, because that is what people will see.
 [[nodiscard]] optics::InkModelKind default_model();
 
-/// The verdicts a print set reports: block dyes under ideal filters, and measured ink cross-talk
-/// under the product's LEDs and under theatre gels.
+/// The verdicts a print set reports: the measured model under the lights the print is made for
+/// (the recipe's `lights`), and the ideal model (block dyes under block filters) beside it for
+/// reference. The gel set is no longer judged alongside: a print made for gels says
+/// `lights = "gel"`, and then the gels judge it.
 struct Verdicts {
-  optics::Verdict ideal;         // ideal red, green, blue block filters
-  optics::Verdict measured_led;  // red-led, green-led, blue-led (the lamps the daemon drives)
-  optics::Verdict measured_gel;  // Lee 106, 139, 119 gels over a white lamp
-  /// The verdict that decides pass or fail: ideal, or measured under the LEDs.
+  optics::Verdict measured;  // measured cross-talk under `lights`
+  optics::Verdict ideal;     // ideal red, green, blue block filters (reference)
+  optics::LightSet lights;   // the set `measured` is judged under ("led", "blink1", a file)
+  /// The verdict that decides pass or fail, the exit code and --strict.
   [[nodiscard]] const optics::Verdict& judged(optics::InkModelKind model) const {
-    return model == optics::InkModelKind::ideal ? ideal : measured_led;
+    return model == optics::InkModelKind::ideal ? ideal : measured;
   }
 };
 
-/// The light set a model is judged under: ideal filters, or the LEDs for the measured model.
-[[nodiscard]] std::vector<std::string> judging_lights(optics::InkModelKind model);
+/// The light set a model is judged under: the ideal block filters for the ideal model, else
+/// `lights` itself.
+[[nodiscard]] const optics::LightSet& judging_set(optics::InkModelKind model, const optics::LightSet& lights);
+
+/// What judged a verdict, for the console: "measured model under led: LEDs (630, 525, 460 nm)"
+/// or "ideal model under the ideal block filters".
+[[nodiscard]] std::string describe_judging(optics::InkModelKind model, const optics::LightSet& lights);
 
 /// Verify a print (C, M, Y image) under one model and light set.
 [[nodiscard]] Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                                                   optics::InkModelKind model, const std::vector<std::string>& lights,
+                                                   optics::InkModelKind model, const optics::LightSet& lights,
                                                    const optics::Thresholds& thresholds);
 
 /// The light-independent part of the Verdicts' checks (optics::prepare_print), keeping only the
@@ -47,14 +56,17 @@ struct Verdicts {
 [[nodiscard]] Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy,
                                                                  const std::vector<optics::LayerSpec>& layers);
 
-/// The three verifications of Verdicts as independent jobs, each filling its member of `out`, for
-/// a caller that runs them alongside other work. `print` and `out` must outlive the jobs.
+/// The two verifications of Verdicts (measured under `lights`, ideal) as independent jobs, each
+/// filling its member of `out`, for a caller that runs them alongside other work. `print`,
+/// `lights` and `out` must outlive the jobs.
 /// @param[in] print  made by prepare_verification
 [[nodiscard]] std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPrint& print,
-                                                                     const optics::Thresholds& thresholds, Verdicts& out);
+                                                                     const optics::LightSet& lights,
+                                                                     const optics::Thresholds& thresholds,
+                                                                     Verdicts& out);
 
-/// Verify a print under every model and light set of Verdicts.
+/// Verify a print under both models of Verdicts.
 [[nodiscard]] Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
-                                          const optics::Thresholds& thresholds);
+                                          const optics::LightSet& lights, const optics::Thresholds& thresholds);
 
 }  // namespace ae::app

@@ -13,6 +13,7 @@
 
 #include "common/files/read_file.h"
 #include "optics/light.h"
+#include "pipeline/app/light_sets.h"
 #include "pipeline/app/print_outputs.h"
 #include "pipeline/app/verification.h"
 #include "pipeline/print/read_cmyk_pdf.h"
@@ -191,6 +192,20 @@ std::vector<std::string> check_listed_files(const nlohmann::json& report, const 
   return problems;
 }
 
+// The lights a sheet says it is for (report.json's verification.lights.name), when that is a
+// name verify can resolve without the folder's help: a built-in set or a device. A file named
+// there may be gone or elsewhere, so such a sheet is checked under the LEDs unless --lights says.
+std::string stated_lights(const nlohmann::json& report) {
+  const auto* verification = report.contains("verification") ? &report["verification"] : nullptr;
+  if (verification == nullptr || !verification->is_object() || !verification->contains("lights")) return {};
+  const auto& lights = (*verification)["lights"];
+  if (!lights.is_object() || !lights.contains("name") || !lights["name"].is_string()) return {};
+  const std::string name = lights["name"].get<std::string>();
+  const LightSpecKind kind = light_spec_kind(name);
+  if (name.empty() || (kind != LightSpecKind::builtin && kind != LightSpecKind::device)) return {};
+  return name;
+}
+
 }  // namespace
 
 Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverrides& overrides) {
@@ -229,7 +244,13 @@ Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverride
   thresholds.min_iou = overrides.min_iou.value_or(thresholds.min_iou);
   thresholds.max_leak = overrides.max_leak.value_or(thresholds.max_leak);
 
-  auto verdict = verify_under(*cmy, specs, outcome.model, judging_lights(outcome.model), thresholds);
+  std::string spec = overrides.lights.value_or(stated_lights(*report));
+  if (spec.empty()) spec = std::string(kDefaultLights);
+  auto lights = resolve_light_set(spec, LightSources{fs::current_path(), overrides.devices_dir, overrides.spectra_dir});
+  if (!lights) return lights.error();
+  outcome.lights = lights->name;
+  outcome.judged_under = describe_judging(outcome.model, *lights);
+  auto verdict = verify_under(*cmy, specs, outcome.model, *lights, thresholds);
   if (!verdict) return verdict.error().context("failed to verify " + dir.string());
   outcome.verdict = std::move(verdict).value();
   for (std::string& p : problems) outcome.verdict.failures.push_back(std::move(p));

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "firmware_iface/core/result.h"
 #include "optics/ink_model.h"
@@ -18,12 +19,22 @@ namespace ae::app {
 
 struct VerifyOverrides {
   std::optional<optics::InkModelKind> model;   // default: default_model()
+  /// The lights to judge under (a resolve_light_set spec; files relative to the working folder).
+  /// Default: the set report.json names, when it is a built-in set or a device family or map
+  /// (which lights a sheet is for is its stated purpose, not a figure verify trusts), else "led".
+  std::optional<std::string> lights;
+  /// Where device families and spectra are found (tests point these at their own folders).
+  std::optional<std::filesystem::path> devices_dir, spectra_dir;
   std::optional<double> min_iou;               // default: default_thresholds()
   std::optional<double> max_leak;
 };
 
 struct VerifyOutcome {
   optics::InkModelKind model = optics::InkModelKind::ideal;
+  /// What judged it: describe_judging ("measured model under led: LEDs (630, 525, 460 nm)").
+  std::string judged_under;
+  /// The name of the light set used.
+  std::string lights;
   /// The reveal verdict, with a failure added for each output that is missing, unreadable or does
   /// not match the page ("print.pdf does not match print.png: ..."); pass only when none.
   optics::Verdict verdict;
@@ -31,7 +42,7 @@ struct VerifyOutcome {
 
 /// @return the outcome (a failed check is an outcome, not an error), or an invalid_input /
 ///         not_found error when `dir` is not a print folder: no or bad report.json, no print.png,
-///         a mask path outside the folder, thresholds outside [0, 1]
+///         a mask path outside the folder, thresholds outside [0, 1], lights that do not resolve
 [[nodiscard]] Result<VerifyOutcome> verify_print_dir(const std::filesystem::path& dir, const VerifyOverrides& overrides);
 
 }  // namespace ae::app

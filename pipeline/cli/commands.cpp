@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "common/exit_codes.h"
+#include "pipeline/app/light_sets.h"
 #include "pipeline/app/print2d.h"
 #include "pipeline/app/verify_dir.h"
 #include "pipeline/camera/camera.h"
@@ -80,12 +81,8 @@ Error bad_choice(const char* flag, const std::string& value, const std::vector<s
   return fail(ErrorKind::invalid_input, fmt::format("{} \"{}\": not one of {}", flag, value, choices_text(choices)));
 }
 
-std::string_view model_name(optics::InkModelKind model) {
-  return model == optics::InkModelKind::ideal ? "ideal" : "measured";
-}
-
-void print_verdict(std::ostream& out, const optics::Verdict& verdict, std::string_view model) {
-  out << fmt::format("reveal check ({} model):\n", model);
+void print_verdict(std::ostream& out, const optics::Verdict& verdict, std::string_view judged_under) {
+  out << fmt::format("reveal check ({}):\n", judged_under);
   for (const optics::LayerFigures& f : verdict.layers) {
     std::string leaks;
     for (const auto& [other, leak] : f.leak_by_layer) leaks += fmt::format(" {}={:.3f}", other, leak);
@@ -136,6 +133,12 @@ Result<recipe::Recipe> recipe_from_flags(const Print2dFlags& f) {
     if (!is_choice(f.backend, backend_choices())) return bad_choice("--backend", f.backend, backend_choices());
     recipe.render.backend = f.backend == "cpu" ? render::RenderOptions::Backend::cpu : render::RenderOptions::Backend::gl;
   }
+  if (!f.lights.empty()) {
+    // A file on the command line is relative to the working folder, not to the recipe's.
+    const auto kind = app::light_spec_kind(f.lights);
+    const bool file = kind == app::LightSpecKind::csv_file || kind == app::LightSpecKind::ink_file;
+    recipe.lights = file ? std::filesystem::absolute(f.lights).string() : f.lights;
+  }
   if (!f.title.empty()) recipe.title = f.title;
   if (!f.attribution.empty()) recipe.attribution = f.attribution;
   if (f.decimate_ratio) recipe.decimate = mesh::DecimateTarget{std::nullopt, *f.decimate_ratio};
@@ -165,10 +168,10 @@ int run_print2d_command(const Print2dFlags& flags, app::Progress& progress, std:
     const std::filesystem::path dir = std::filesystem::absolute(result->out_dir);
     out << fmt::format("wrote {} files in {:.2f} s to {}\n", result->files.size(), result->seconds, dir.string());
     for (const std::string& file : result->files) out << "  " << (dir / file).string() << "\n";
-    print_verdict(out, result->verdict, model_name(recipe->verify.model));
+    print_verdict(out, result->verdict, result->judged_under);
   }
   if (!result->verdict.pass) {
-    if (flags.quiet) print_verdict(err, result->verdict, model_name(recipe->verify.model));  // why, even when quiet
+    if (flags.quiet) print_verdict(err, result->verdict, result->judged_under);  // why, even when quiet
     err << "warning: the print does not pass its reveal check (see above and report.json)\n";
     if (flags.strict) return kExitCheckFailed;
   }
@@ -185,6 +188,7 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
     }
     overrides.model = *model;
   }
+  if (!flags.lights.empty()) overrides.lights = flags.lights;
   overrides.min_iou = flags.min_iou;
   overrides.max_leak = flags.max_leak;
   auto outcome = app::verify_print_dir(flags.dir, overrides);
@@ -192,7 +196,7 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
     err << "edutainer verify: " << outcome.error().message() << "\n";
     return exit_code_for(outcome.error());
   }
-  print_verdict(out, outcome->verdict, model_name(outcome->model));
+  print_verdict(out, outcome->verdict, outcome->judged_under);
   if (!outcome->verdict.pass) {
     err << fmt::format("edutainer verify: {} does not pass: {} problem(s)\n", flags.dir, outcome->verdict.failures.size());
     return kExitCheckFailed;

@@ -31,6 +31,7 @@ struct Print2dFlags {
   std::string out;
   std::vector<std::string> layers;
   std::string view, projection, page, orientation, backend, title, attribution;
+  std::string lights;  // empty: the recipe's (default "led"); a file is relative to the working folder
   std::optional<int> dpi;
   std::optional<double> margin_mm, decimate_ratio;
   bool crop_marks = false;
@@ -40,7 +41,8 @@ struct Print2dFlags {
 
 struct VerifyFlags {
   std::string dir;
-  std::string model;  // empty: verify's default
+  std::string model;   // empty: verify's default
+  std::string lights;  // empty: the set report.json names if built-in or a device, else "led"
   std::optional<double> min_iou, max_leak;
 };
 

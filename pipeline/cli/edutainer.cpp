@@ -62,14 +62,23 @@ int run(int argc, char** argv) {
       ->check(kFinite & CLI::Range(0.001, 1.0));
   print2d->add_option("--title", p.title, "Title printed in the legend");
   print2d->add_option("--attribution", p.attribution, "Data source credit printed in the legend");
-  print2d->add_flag("--strict", p.strict, "Exit with status 3 when the reveal check fails");
+  print2d->add_option("--lights", p.lights,
+                      "Lights the print is made for and judged under: led | gel | ideal | a device "
+                      "family (blink1, ...) | a Modbus map | FILE.csv | FILE.toml (default: the "
+                      "recipe's lights, else led)");
+  print2d->add_flag("--strict", p.strict,
+                    "Exit with status 3 when the reveal check (measured model under the lights) fails");
   print2d->add_flag("--quiet,-q", p.quiet, "No progress output");
 
   cli::VerifyFlags v;
   auto* verify = app.add_subcommand("verify", "Re-check a print folder: reveal figures, PDF and previews; exit 3 when it fails");
   verify->add_option("dir", v.dir, "A folder written by print2d")->required()->check(CLI::ExistingDirectory);
-  verify->add_option("--model", v.model, help("Ink model (default ideal)", cli::model_choices()))
+  verify->add_option("--model", v.model, help("Ink model (default measured)", cli::model_choices()))
       ->check(CLI::IsMember(cli::model_choices()));
+  verify->add_option("--lights", v.lights,
+                     "Lights to judge under: led | gel | ideal | a device family | a Modbus map | "
+                     "FILE.csv | FILE.toml (default: the set report.json names if built-in or a "
+                     "device, else led)");
   verify->add_option("--min-iou", v.min_iou, "Minimum IoU of each revealed layer against its mask (default 0.9)")
       ->check(kFinite & CLI::Range(0.0, 1.0));
   verify->add_option("--max-leak", v.max_leak, "Largest allowed ghost of another layer (default 0.15)")

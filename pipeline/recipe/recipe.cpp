@@ -256,6 +256,14 @@ Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::p
   auto attribution = t.optional_string("attribution");
   if (!attribution) return attribution.error();
   if (attribution->has_value()) recipe.attribution = **attribution;
+  auto lights = t.optional_string("lights");
+  if (!lights) return lights.error();
+  if (lights->has_value()) {
+    if ((*lights)->empty())
+      return t.error_at("lights",
+                        "give the lights the print is made for (\"led\", \"gel\", a device family or a file)");
+    recipe.lights = **lights;
+  }
 
   auto layers = t.tables("layers");
   if (!layers) return layers.error();

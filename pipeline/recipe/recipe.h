@@ -55,7 +55,7 @@ struct LayerRecipe {
 };
 
 struct VerifyRecipe {
-  optics::InkModelKind model = optics::InkModelKind::ideal;  // the model the report is judged by
+  optics::InkModelKind model = optics::InkModelKind::measured;  // the model the report is judged by
   double min_iou = 0.9;
   double max_leak = 0.15;
 };
@@ -71,6 +71,10 @@ struct Recipe {
   render::BrightenOptions brighten;
   std::optional<mesh::DecimateTarget> decimate;  // default for every layer
   VerifyRecipe verify;
+  /// The lights the print is made for and judged under (`lights`): "led" | "gel" | "ideal" | a
+  /// device family or Modbus map | FILE.csv | FILE.toml (relative to base_dir); resolved by
+  /// app::resolve_light_set.
+  std::string lights = "led";
   std::vector<std::string> warnings;        // e.g. mixed inks that need two filters
 };
 

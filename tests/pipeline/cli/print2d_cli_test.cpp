@@ -89,9 +89,14 @@ TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
   EXPECT_EQ(report["layers"].size(), 3u);
   EXPECT_EQ(report["page"]["width_px"], 827);  // A4 at 100 dpi: 210 mm / 25.4 * 100
 
-  const auto verify = run_command(edutainer() + " verify " + quote(out.string()));
+  // The set's integrity under the ideal model: the yellow vessels lie inside the magenta skin, which
+  // the measured LEDs' blue cannot tell apart (issue 7; VerifyCli.GelsAndLedsGiveDifferentVerdicts).
+  const auto verify = run_command(edutainer() + " verify " + quote(out.string()) + " --model ideal");
   EXPECT_EQ(verify.exit_code, 0) << verify.output;
   EXPECT_THAT(verify.output, HasSubstr("passes"));
+  const auto measured = run_command(edutainer() + " verify " + quote(out.string()));  // the default: measured, LEDs
+  EXPECT_EQ(measured.exit_code, 3) << measured.output;
+  EXPECT_THAT(measured.output, HasSubstr("vessels not revealed under blue-led"));
 }
 
 // -q printed the reveal table and the list of written files (10 lines): quiet means nothing at all
@@ -241,7 +246,7 @@ class VerifyCli : public Print2dCli {
 };
 
 TEST_F(VerifyCli, TheUntouchedSetPasses) {
-  const auto run = verify();
+  const auto run = verify(" --model ideal");  // its integrity; the measured verdict: GelsAndLedsGiveDifferentVerdicts
   EXPECT_EQ(run.exit_code, 0) << run.output;
   const auto report = read_json(out / "report.json");
   EXPECT_THAT(report["files"].dump(), HasSubstr("print.pdf"));
@@ -324,6 +329,91 @@ TEST_F(VerifyCli, AMaskThatIsAFolderOrAFifoIsRefused) {
   EXPECT_THAT(run.output, HasSubstr("not a regular file"));
 }
 
+// ---- the lights a print is judged under (issue 7 §1) ----
+
+TEST_F(VerifyCli, TheReportNamesTheLightsThatJudgedIt) {
+  const auto report = read_json(out / "report.json");
+  const auto& verification = report["verification"];
+  EXPECT_EQ(verification["judged_by"], "measured");
+  EXPECT_EQ(verification["lights"]["name"], "led");
+  EXPECT_EQ(verification["lights"]["lights"], nlohmann::json({"red-led", "green-led", "blue-led"}));
+  EXPECT_THAT(verification["lights"]["label"].get<std::string>(), HasSubstr("LEDs"));
+  EXPECT_THAT(verification["measured"].dump(), HasSubstr("\"blue-led\""));  // the figures are the LEDs'
+  EXPECT_TRUE(verification.contains("ideal"));                              // the reference beside the verdict
+  EXPECT_FALSE(verification.contains("measured_gels"));                     // gels judge only a print made for them
+}
+
+TEST_F(VerifyCli, GelsAndLedsGiveDifferentVerdicts) {
+  const auto led = verify(" --lights led");
+  const auto gel = verify(" --lights gel");
+  EXPECT_THAT(led.output, HasSubstr("measured model under led"));
+  EXPECT_THAT(led.output, HasSubstr("blue-led"));
+  EXPECT_THAT(gel.output, HasSubstr("measured model under gel"));
+  EXPECT_THAT(gel.output, HasSubstr("blue-gel"));
+  EXPECT_THAT(gel.output, ::testing::Not(HasSubstr("blue-led")));
+  EXPECT_NE(led.output, gel.output);
+  // Lee 119 makes magenta darker than yellow (color.md §3): the vessels fail under the gels.
+  EXPECT_EQ(gel.exit_code, 3) << gel.output;
+  EXPECT_EQ(verify(" --lights ideal --model ideal").exit_code, 0);
+}
+
+TEST_F(VerifyCli, VerifyDefaultsToTheLightsTheReportNames) {
+  auto report = read_json(out / "report.json");
+  report["verification"]["lights"]["name"] = "gel";
+  write_json(out / "report.json", report);
+  EXPECT_THAT(verify().output, HasSubstr("measured model under gel"));
+  // A file named there is not trusted to be there: the LEDs judge.
+  report["verification"]["lights"]["name"] = "/etc/passwd.toml";
+  write_json(out / "report.json", report);
+  EXPECT_THAT(verify().output, HasSubstr("measured model under led"));
+}
+
+TEST_F(VerifyCli, UnknownOrBrokenLightsAreInputErrors) {
+  const auto unknown = verify(" --lights blink2");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_THAT(unknown.output, HasSubstr("\"blink2\": not a light set (known: led, gel, ideal, blink1"));
+  const auto missing = verify(" --lights " + quote((tmp / "none.toml").string()));
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_THAT(missing.output, HasSubstr("none.toml"));
+  std::ofstream(tmp / "bad.toml") << "version = 1\nname = \"x\"\nprovenance = \"p\"\n[[light]]\nname = \"r\"\n"
+                                     "reveals = \"red\"\nprimaries = { paper = 1, C = nan }\n";
+  const auto bad = verify(" --lights " + quote((tmp / "bad.toml").string()));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("bad.toml:7:"));
+}
+
+TEST_F(Print2dCli, Print2dJudgesUnderTheLightsItIsMadeFor) {
+  const fs::path a = tmp / "a";
+  const auto run =
+      run_command(edutainer() + " print2d" + three_layers() + " --dpi 72 --lights gel --out " + quote(a.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;  // without --strict a failed check is a warning
+  EXPECT_THAT(run.output, HasSubstr("reveal check (measured model under gel"));
+  EXPECT_EQ(read_json(a / "report.json")["verification"]["lights"]["name"], "gel");
+  const auto strict = run_command(edutainer() + " print2d -q --strict" + three_layers() +
+                                  " --dpi 72 --lights gel --out " + quote((tmp / "b").string()));
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;  // --strict follows the measured verdict
+  const auto unknown =
+      run_command(edutainer() + " print2d -q" + three_layers() + " --lights nope --out " + quote((tmp / "c").string()));
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_THAT(unknown.output, HasSubstr("\"nope\""));
+  EXPECT_TRUE(folder_is_empty_or_missing(tmp / "c"));
+}
+
+TEST_F(Print2dCli, ARecipesLightsResolveBesideTheRecipe) {
+  std::ofstream(tmp / "r.toml")
+      << "lights = \"inks.toml\"\n[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"inner.obj\"]\n";
+  const auto none = run_command(edutainer() + " print2d -q " + quote((tmp / "r.toml").string()) + " --dpi 72 --out " +
+                                quote((tmp / "x").string()));
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_THAT(none.output, HasSubstr((tmp / "inks.toml").string()));
+  std::ofstream(tmp / "empty.toml") << "lights = \"\"\n";
+  const auto empty =
+      run_command(edutainer() + " print2d -q " + quote((tmp / "empty.toml").string()) +
+                  " --layer bones:cyan:" + (tmp / "inner.obj").string() + " --out " + quote((tmp / "y").string()));
+  EXPECT_EQ(empty.exit_code, 2) << empty.output;
+  EXPECT_THAT(empty.output, HasSubstr("empty.toml:1:"));
+}
+
 TEST_F(VerifyCli, NotAPrintFolderIsAnInputError) {
   fs::remove(out / "report.json");
   expect_verify(2, "not a print folder");
@@ -337,7 +427,7 @@ TEST_F(VerifyCli, ARerunWithOtherLayersReplacesTheWholeSet) {
   EXPECT_FALSE(fs::exists(out / "mask-bones.png"));
   EXPECT_FALSE(fs::exists(out / "mask-vessels.png"));
   EXPECT_TRUE(fs::exists(out / "mask-organs.png"));
-  EXPECT_EQ(verify().exit_code, 0);
+  EXPECT_EQ(verify(" --model ideal").exit_code, 0);
 }
 
 // ---- the reveal check and the checks before the work ----
