@@ -103,7 +103,11 @@ TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
 // on a run that passes.
 TEST_F(Print2dCli, QuietPrintsNothingOnASuccessfulRun) {
   const fs::path out = tmp / "out";
-  const auto run = run_command(edutainer() + " print2d -q" + three_layers() + " --dpi 72 --out " + quote(out.string()));
+  // Skin and bones pass under the LEDs; the yellow vessels inside the skin would not (quiet still
+  // says why a check fails).
+  const auto run =
+      run_command(edutainer() + " print2d -q --layer skin:magenta:" + (tmp / "outer.obj").string() +
+                  " --layer bones:cyan:" + (tmp / "inner.obj").string() + " --dpi 72 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.output, "");
   EXPECT_TRUE(fs::exists(out / "print.pdf"));
