@@ -91,6 +91,27 @@ max_leak = 0.2
   EXPECT_EQ(r->verify.model, optics::InkModelKind::measured);
 }
 
+TEST(Recipe, LightsAreTheLedsUnlessTheRecipeNamesOthers) {
+  const std::string layer = "[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"a.vtk\"]\n";
+  auto plain = parse(layer);
+  ASSERT_TRUE(plain.ok()) << plain.error().message();
+  EXPECT_EQ(plain->lights, "led");
+  EXPECT_EQ(plain->verify.model, optics::InkModelKind::measured);  // judged by what people will see
+  auto family = parse("lights = \"blink1\"\n" + layer);
+  ASSERT_TRUE(family.ok()) << family.error().message();
+  EXPECT_EQ(family->lights, "blink1");  // resolved (and refused if unknown) by app::resolve_light_set
+  auto file = parse("lights = \"calib/inks.toml\"\n" + layer);
+  ASSERT_TRUE(file.ok());
+  EXPECT_EQ(file->lights, "calib/inks.toml");  // relative to base_dir when resolved
+  auto empty = parse("lights = \"\"\n" + layer);
+  ASSERT_FALSE(empty.ok());
+  EXPECT_THAT(empty.error().message(), HasSubstr("r.toml:1:"));
+  EXPECT_THAT(empty.error().message(), HasSubstr("lights"));
+  auto number = parse("lights = 3\n" + layer);
+  ASSERT_FALSE(number.ok());
+  EXPECT_THAT(number.error().message(), HasSubstr("lights"));
+}
+
 TEST(Recipe, TypoInKeyIsAnErrorWithLineAndSuggestion) {
   auto r = parse("[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"a.vtk\"]\n[camera]\nveiw = \"left\"\n");
   ASSERT_FALSE(r.ok());
