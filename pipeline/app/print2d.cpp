@@ -11,7 +11,6 @@
 #include <set>
 
 #include "pipeline/app/layer_loader.h"
-#include "pipeline/app/light_sets.h"
 #include "pipeline/app/print_outputs.h"
 #include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
@@ -23,6 +22,8 @@
 #include "pipeline/render/render_layers.h"
 #include "pipeline/camera/camera.h"
 #include "optics/ink_model.h"
+
+#include "pipeline/app/light_sets.h"  // the lights a print is judged under
 
 namespace ae::app {
 namespace {

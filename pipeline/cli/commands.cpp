@@ -9,12 +9,13 @@
 #include <ostream>
 
 #include "common/exit_codes.h"
-#include "pipeline/app/light_sets.h"
 #include "pipeline/app/print2d.h"
 #include "pipeline/app/verify_dir.h"
 #include "pipeline/camera/camera.h"
 #include "pipeline/print/page.h"
 #include "optics/ink.h"
+
+#include "pipeline/app/light_sets.h"  // the lights a print is judged under
 
 namespace ae::cli {
 
