@@ -9,9 +9,10 @@ ae_add_module(optics
     spectra.cpp
     light.cpp
     light_set.cpp
+    ink_file.cpp
     lamp_light.cpp
     ink_model.cpp
     separation.cpp
     verify.cpp
     verify_json.cpp
-  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files ae::common_parallel fmt::fmt)
+  DEPS opencv::opencv nlohmann_json::nlohmann_json ae::firmware_iface ae::common_files ae::common_parallel ae::common_config fmt::fmt)

@@ -26,6 +26,8 @@
 #include "pipeline/render/composite.h"
 #include "pipeline/render/render_layers.h"
 
+#include "pipeline/app/light_sets.h"  // the lights a print is judged under
+
 namespace ae::app {
 namespace {
 
@@ -48,8 +50,11 @@ std::string light_words(optics::Ink ink) {
   return "";
 }
 
-// lights: the recipe's set (lead wires it)
-Result<optics::LightSet> print_light_set(const recipe::Recipe& /*recipe*/) { return optics::builtin_light_set("led"); }
+// The lights the print is made for (the recipe's `lights`): the separation is computed for them
+// and the verdict is judged under them.
+Result<optics::LightSet> print_light_set(const recipe::Recipe& recipe) {
+  return resolve_light_set(recipe.lights, LightSources{recipe.base_dir, std::nullopt, std::nullopt});
+}
 
 // The legend without its scale, which needs the camera.
 print::Legend make_legend(const recipe::Recipe& recipe, const optics::LightSet& lights) {
@@ -262,7 +267,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   // first. The verifications' single-threaded parts would otherwise leave a core idle.
   Verdicts verdicts;
   std::vector<std::function<Status()>> tasks;
-  for (auto& job : verification_jobs(*prepared, thresholds, verdicts))
+  for (auto& job : verification_jobs(*prepared, *lights, thresholds, verdicts))
     tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
   const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
   for (auto& task : outputs->tasks_for(writers, page)) tasks.push_back(std::move(task));
@@ -271,6 +276,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   Print2dResult result;
   result.out_dir = out_dir;
   result.verdict = verdicts.judged(recipe.verify.model);
+  result.judged_under = describe_judging(recipe.verify.model, *lights);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const nlohmann::json report =
       make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings(),
