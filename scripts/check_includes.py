@@ -27,6 +27,7 @@ RULES = [
     ("pugixml", r"pugixml\.hpp|pugiconfig\.hpp", "only", ["pipeline/mesh/", "pipeline/volume/"]),
     ("libplist", r"plist/", "only", ["pipeline/mesh/", "pipeline/volume/"]),
     ("libharu", r"hpdf(\.h|_)", "only", ["pipeline/print/"]),
+    ("libjpeg", r"j(peglib|config|morecfg|error)\.h", "only", ["pipeline/calibration/"]),
     ("CLI11", r"CLI/", "only", ["*/cli/"]),
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')

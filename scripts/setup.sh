@@ -18,6 +18,7 @@ packages=(
   # pipeline: meshes, offscreen GL, images, PDF, recipes, CLI
   libopenmesh-dev libosmesa6-dev libopencv-dev libhpdf-dev zlib1g-dev libpng-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libeigen3-dev
+  libjpeg-dev  # phone photos of the calibration chart and of prints (pipeline/calibration)
   libpugixml-dev  # the XML of .vtp meshes and of .inv3 property lists (pipeline/mesh, pipeline/volume)
   # lights: transports
   libhidapi-dev libusb-1.0-0-dev libmodbus-dev

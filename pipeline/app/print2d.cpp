@@ -15,6 +15,7 @@
 #include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
 #include "pipeline/app/verification.h"
+#include "pipeline/print/markers.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/write_cmyk_pdf.h"
 #include "pipeline/render/brighten.h"
@@ -118,6 +119,7 @@ Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe) {
                                                         "[0, 1], got min_iou {} and max_leak {}",
                                                         thresholds.min_iou, thresholds.max_leak));
   AE_TRY(check_view(recipe.view), "failed to check the recipe");
+  if (recipe.page.markers) AE_TRY(print::margin_markers(recipe.page), "failed to check the recipe");
   // The scale bar needs the camera, so it is checked with a stand-in scale; it shrinks to fit.
   print::Legend legend = make_legend(recipe);
   if (recipe.view.projection == camera::Projection::orthographic) legend.mm_per_pixel_of_model = 1;
@@ -191,6 +193,12 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   for (std::size_t i = 0; i < rendered->size(); ++i)
     page.masks.push_back({recipe.layers[i].name, place_on_page((*rendered)[i].mask, *layout, cv::Scalar::all(0))});
   page.cmy = cmy;
+  if (recipe.page.markers) {  // on the sheet only: the verdicts judge the page without them
+    auto markers = print::margin_markers(recipe.page);
+    if (!markers) return markers.error();
+    page.cmy = cmy.clone();
+    AE_TRY(print::draw_markers(page.cmy, *markers, recipe.page.dpi), "failed to make the page");
+  }
   inked.clear();
   rendered->clear();  // page-sized float images: release them before verification allocates more
   progress.end();

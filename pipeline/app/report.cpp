@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "pipeline/app/print_outputs.h"
+#include "pipeline/print/markers.h"
 
 namespace ae::app {
 
@@ -22,6 +23,8 @@ nlohmann::json make_report(const recipe::Recipe& recipe, const std::vector<Loade
                     {"height_px", layout.height_px},
                     {"dpi", recipe.page.dpi},
                     {"image_area_px", {layout.image_area_px.x, layout.image_area_px.y, layout.image_area_px.width, layout.image_area_px.height}}};
+  if (recipe.page.markers)
+    if (auto markers = print::margin_markers(recipe.page)) report["markers"] = print::markers_to_json(*markers);
   report["camera"] = {{"projection", recipe.view.projection == camera::Projection::orthographic ? "orthographic" : "perspective"},
                       {"eye", camera.eye},
                       {"target", camera.target},

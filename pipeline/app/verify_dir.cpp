@@ -15,6 +15,7 @@
 #include "optics/light.h"
 #include "pipeline/app/print_outputs.h"
 #include "pipeline/app/verification.h"
+#include "pipeline/print/markers.h"
 #include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/read_png.h"
 #include "pipeline/render/composite.h"
@@ -229,6 +230,15 @@ Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverride
   thresholds.min_iou = overrides.min_iou.value_or(thresholds.min_iou);
   thresholds.max_leak = overrides.max_leak.value_or(thresholds.max_leak);
 
+  // The sheet's photocheck markers are dark under every light but belong to no layer.
+  if (report->contains("markers")) {
+    auto markers = print::markers_from_json((*report)["markers"]);
+    if (!markers) return markers.error().context("failed to read " + (dir / "report.json").string());
+    const int dpi = report->value("page", nlohmann::json::object()).value("dpi", 0);
+    if (dpi <= 0)
+      return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
+    print::erase_markers(*cmy, *markers, dpi);
+  }
   auto verdict = verify_under(*cmy, specs, outcome.model, judging_lights(outcome.model), thresholds);
   if (!verdict) return verdict.error().context("failed to verify " + dir.string());
   outcome.verdict = std::move(verdict).value();

@@ -132,6 +132,7 @@ Result<recipe::Recipe> recipe_from_flags(const Print2dFlags& f) {
   if (f.dpi) recipe.page.dpi = *f.dpi;
   if (f.margin_mm) recipe.page.margin_mm = *f.margin_mm;
   if (f.crop_marks) recipe.page.crop_marks = true;
+  if (f.markers) recipe.page.markers = true;
   if (!f.backend.empty()) {
     if (!is_choice(f.backend, backend_choices())) return bad_choice("--backend", f.backend, backend_choices());
     recipe.render.backend = f.backend == "cpu" ? render::RenderOptions::Backend::cpu : render::RenderOptions::Backend::gl;

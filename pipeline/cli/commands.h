@@ -34,6 +34,7 @@ struct Print2dFlags {
   std::optional<int> dpi;
   std::optional<double> margin_mm, decimate_ratio;
   bool crop_marks = false;
+  bool markers = false;  // --markers: ArUco markers in the margins, for photocheck
   bool strict = false;
   bool quiet = false;
 };

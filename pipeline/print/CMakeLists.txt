@@ -4,6 +4,7 @@ ae_add_module(print
   SOURCES
     hpdf_doc.cpp
     legend.cpp
+    markers.cpp
     output_set.cpp
     page.cpp
     read_cmyk_pdf.cpp
@@ -11,4 +12,4 @@ ae_add_module(print
     winansi.cpp
     write_cmyk_pdf.cpp
     write_png.cpp
-  DEPS hpdf::hpdf opencv::opencv PNG::PNG ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_files)
+  DEPS hpdf::hpdf opencv::opencv opencv::aruco nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB fmt::fmt ae::firmware_iface ae::common_files)

@@ -35,6 +35,7 @@ struct PageSpec {
   double margin_mm = 10;          ///< white border on every side of the paper, mm
   int dpi = 300;                  ///< raster resolution, 72..1200
   bool crop_marks = false;        ///< K hairlines outside the trim box; enlarges the PDF page
+  bool markers = false;           ///< four ArUco markers in the margins' corners (print/markers.h), for photocheck
   double legend_height_mm = 22;   ///< strip at the bottom, inside the margins; 0 = no legend
 };
 
