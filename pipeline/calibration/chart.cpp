@@ -73,7 +73,8 @@ Result<Chart> make_chart(print::PaperSize size, int dpi) {
   chart.spec.dpi = dpi;
   chart.spec.legend_height_mm = 14;
   auto layout = print::layout_page(chart.spec);
-  if (!layout) return layout.error().context("failed to lay out the calibration chart");
+  if (!layout)
+    return fail(ErrorKind::invalid_input, layout.error().context("failed to lay out the calibration chart").message());
   chart.layout = *layout;
   // In millimetres from the spec, not from the raster: the same chart at any dpi.
   const double left = chart.spec.margin_mm, top = chart.spec.margin_mm;

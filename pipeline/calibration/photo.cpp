@@ -2,16 +2,21 @@
 #include "pipeline/calibration/photo.h"
 
 #include <fmt/format.h>
-// jpeglib.h needs size_t and FILE declared before it.
-#include <jpeglib.h>
+
+// jpeglib.h needs size_t and FILE declared before it, and jerror.h follows it.
 #include <cstddef>
 #include <cstdio>
+
+#include <jpeglib.h>
+
+#include <jerror.h>
 
 #include <array>
 #include <cmath>
 #include <csetjmp>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 
 #include "common/files/read_file.h"
 #include "pipeline/print/read_png.h"
@@ -19,12 +24,13 @@
 namespace ae::calibration {
 namespace {
 
-// libjpeg reports errors through error_exit, which must not return: it jumps back to the decoder
-// (no C++ object with a destructor lives between setjmp and the jump).
+// libjpeg reports errors through error_exit, which must not return: it jumps back to the caller
+// of libjpeg (no C++ object with a destructor lives in the frames the jump leaves).
 struct JpegError {
   jpeg_error_mgr mgr;
   std::jmp_buf jump;
   char message[JMSG_LENGTH_MAX];
+  bool truncated;
 };
 
 void on_jpeg_error(j_common_ptr info) {
@@ -33,37 +39,29 @@ void on_jpeg_error(j_common_ptr info) {
   std::longjmp(error->jump, 1);
 }
 
-void on_jpeg_message(j_common_ptr /*info*/, int /*level*/) {}  // warnings (e.g. extraneous bytes) are not errors
-
-// Returns 0 on success, else fills `message`. `pixels` must hold width * height * 3 bytes after
-// the header step, so decoding runs in two calls: header (sizes) then pixels.
-int jpeg_header(const unsigned char* data, std::size_t size, int* width, int* height, char* message) {
-  jpeg_decompress_struct info{};
-  JpegError error{};
-  info.err = jpeg_std_error(&error.mgr);
-  error.mgr.error_exit = on_jpeg_error;
-  error.mgr.emit_message = on_jpeg_message;
-  if (setjmp(error.jump) != 0) {
-    std::memcpy(message, error.message, sizeof(error.message));
-    jpeg_destroy_decompress(&info);
-    return 1;
-  }
-  jpeg_create_decompress(&info);
-  jpeg_mem_src(&info, data, static_cast<unsigned long>(size));
-  jpeg_read_header(&info, TRUE);
-  *width = static_cast<int>(info.image_width);
-  *height = static_cast<int>(info.image_height);
-  jpeg_destroy_decompress(&info);
-  return 0;
+// Warnings (extraneous bytes, ...) are not errors, except the end of the data before the image's:
+// libjpeg fills the rest with grey, and a truncated photo must not be read as a real one.
+void on_jpeg_message(j_common_ptr info, int level) {
+  if (level < 0 && info->err->msg_code == JWRN_JPEG_EOF) reinterpret_cast<JpegError*>(info->err)->truncated = true;
 }
 
-int jpeg_pixels(const unsigned char* data, std::size_t size, unsigned char* pixels, int width, int height,
-                char* message) {
+// The error manager of one libjpeg object: errors jump back to the caller's setjmp.
+jpeg_error_mgr* error_manager(JpegError& error) {
+  jpeg_error_mgr* mgr = jpeg_std_error(&error.mgr);
+  mgr->error_exit = on_jpeg_error;
+  mgr->emit_message = on_jpeg_message;
+  return mgr;
+}
+
+// Where the decoder puts the pixels once it knows the size: width * height * 3 bytes, or null
+// to refuse (message filled). Called outside any libjpeg call, so it may allocate.
+using PixelSink = unsigned char* (*)(void* context, int width, int height, char* message);
+
+// Returns 0 on success, else fills `message`.
+int jpeg_decode(const unsigned char* data, std::size_t size, PixelSink sink, void* context, char* message) {
   jpeg_decompress_struct info{};
   JpegError error{};
-  info.err = jpeg_std_error(&error.mgr);
-  error.mgr.error_exit = on_jpeg_error;
-  error.mgr.emit_message = on_jpeg_message;
+  info.err = error_manager(error);
   if (setjmp(error.jump) != 0) {
     std::memcpy(message, error.message, sizeof(error.message));
     jpeg_destroy_decompress(&info);
@@ -74,9 +72,10 @@ int jpeg_pixels(const unsigned char* data, std::size_t size, unsigned char* pixe
   jpeg_read_header(&info, TRUE);
   info.out_color_space = JCS_RGB;
   jpeg_start_decompress(&info);
-  if (static_cast<int>(info.output_width) != width || static_cast<int>(info.output_height) != height ||
-      info.output_components != 3) {
-    std::snprintf(message, JMSG_LENGTH_MAX, "unexpected output size");
+  const int width = static_cast<int>(info.output_width), height = static_cast<int>(info.output_height);
+  unsigned char* pixels = info.output_components == 3 ? sink(context, width, height, message) : nullptr;
+  if (pixels == nullptr) {
+    if (info.output_components != 3) std::snprintf(message, JMSG_LENGTH_MAX, "not an RGB image");
     jpeg_destroy_decompress(&info);
     return 1;
   }
@@ -86,6 +85,10 @@ int jpeg_pixels(const unsigned char* data, std::size_t size, unsigned char* pixe
   }
   jpeg_finish_decompress(&info);
   jpeg_destroy_decompress(&info);
+  if (error.truncated) {
+    std::snprintf(message, JMSG_LENGTH_MAX, "the file ends before the image does (truncated)");
+    return 1;
+  }
   return 0;
 }
 
@@ -93,9 +96,7 @@ int jpeg_encode(const unsigned char* pixels, int width, int height, int quality,
                 unsigned long* out_size, char* message) {
   jpeg_compress_struct info{};
   JpegError error{};
-  info.err = jpeg_std_error(&error.mgr);
-  error.mgr.error_exit = on_jpeg_error;
-  error.mgr.emit_message = on_jpeg_message;
+  info.err = error_manager(error);
   if (setjmp(error.jump) != 0) {
     std::memcpy(message, error.message, sizeof(error.message));
     jpeg_destroy_compress(&info);
@@ -127,17 +128,24 @@ bool starts_with(const std::string& bytes, std::string_view magic) {
 }  // namespace
 
 Result<cv::Mat> decode_jpeg(const std::string& bytes, const std::string& what) {
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  cv::Mat rgb;
+  const PixelSink sink = [](void* context, int width, int height, char* message) -> unsigned char* {
+    if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > kMaxPhotoPixels) {
+      std::snprintf(message, JMSG_LENGTH_MAX, "%d x %d pixels (at most %lld megapixels)", width, height,
+                    kMaxPhotoPixels / 1'000'000);
+      return nullptr;
+    }
+    auto* image = static_cast<cv::Mat*>(context);
+    try {
+      image->create(height, width, CV_8UC3);
+    } catch (const std::exception&) {  // no exception may cross libjpeg's frames
+      std::snprintf(message, JMSG_LENGTH_MAX, "out of memory for %d x %d pixels", width, height);
+      return nullptr;
+    }
+    return image->data;
+  };
   std::array<char, JMSG_LENGTH_MAX> message{};
-  int width = 0, height = 0;
-  if (jpeg_header(data, bytes.size(), &width, &height, message.data()) != 0)
-    return fail(ErrorKind::invalid_input, fmt::format("failed to read the JPEG {}: {}", what, message.data()));
-  if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > kMaxPhotoPixels)
-    return fail(ErrorKind::invalid_input,
-                fmt::format("failed to read the JPEG {}: {} x {} pixels (at most {} megapixels)", what, width, height,
-                            kMaxPhotoPixels / 1'000'000));
-  cv::Mat rgb(height, width, CV_8UC3);
-  if (jpeg_pixels(data, bytes.size(), rgb.data, width, height, message.data()) != 0)
+  if (jpeg_decode(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), sink, &rgb, message.data()) != 0)
     return fail(ErrorKind::invalid_input, fmt::format("failed to read the JPEG {}: {}", what, message.data()));
   return rgb;
 }

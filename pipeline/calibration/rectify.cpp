@@ -30,15 +30,10 @@ double median_of(std::vector<float>& values) {
 
 }  // namespace
 
-FoundMarkers find_markers(const cv::Mat& rgb8) {
-  FoundMarkers found;
-  if (rgb8.empty() || rgb8.type() != CV_8UC3) return found;
-  cv::Mat gray = brightest_channel(rgb8);
-  double scale = 1;
-  if (const int side = std::max(gray.cols, gray.rows); side > kDetectMaxSide) {
-    scale = double(kDetectMaxSide) / side;
-    cv::resize(gray, gray, cv::Size(), scale, scale, cv::INTER_AREA);
-  }
+namespace {
+
+// One detection pass over a grey image, corners scaled back by 1 / scale.
+void detect(const cv::Mat& gray, double scale, FoundMarkers& found) {
   const cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
   const cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
   parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
@@ -49,15 +44,36 @@ FoundMarkers find_markers(const cv::Mat& rgb8) {
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
   cv::aruco::detectMarkers(gray, dictionary, corners, ids, parameters);
-  std::set<int> twice;
+  std::set<int> seen, twice;
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (corners[i].size() != 4) continue;
-    if (found.count(ids[i]) != 0) twice.insert(ids[i]);
+    if (corners[i].size() != 4 || found.count(ids[i]) != 0) continue;  // an earlier pass found it already
+    if (!seen.insert(ids[i]).second) twice.insert(ids[i]);
+  }
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (seen.count(ids[i]) == 0 || twice.count(ids[i]) != 0) continue;
     std::array<cv::Point2f, 4> c;
     for (std::size_t k = 0; k < 4; ++k) c[k] = corners[i][k] * static_cast<float>(1 / scale);
     found[ids[i]] = c;
   }
-  for (const int id : twice) found.erase(id);
+}
+
+}  // namespace
+
+FoundMarkers find_markers(const cv::Mat& rgb8) {
+  FoundMarkers found;
+  if (rgb8.empty() || rgb8.type() != CV_8UC3) return found;
+  const cv::Mat full = brightest_channel(rgb8);
+  const int side = std::max(full.cols, full.rows);
+  const double scale = side > kDetectMaxSide ? double(kDetectMaxSide) / side : 1.0;
+  cv::Mat gray = full;
+  if (scale < 1) cv::resize(full, gray, cv::Size(), scale, scale, cv::INTER_AREA);
+  detect(gray, scale, found);
+  // Small markers (under ~8 px a cell) are read far more reliably from an image twice the size.
+  if (found.size() < 4 && side <= kDetectMaxSide) {
+    cv::Mat twice;
+    cv::resize(full, twice, cv::Size(), 2, 2, cv::INTER_CUBIC);
+    detect(twice, 2.0, found);
+  }
   return found;
 }
 

@@ -22,7 +22,8 @@ namespace ae::calibration {
 using FoundMarkers = std::map<int, std::array<cv::Point2f, 4>>;
 
 /// Find DICT_4X4_50 markers in an 8-bit R, G, B photo. Works on the brightest channel, so a sheet
-/// under a deep blue light is as clear as under white; photos over 2000 px are searched downscaled.
+/// under a deep blue light is as clear as under white; photos over 2000 px are searched downscaled,
+/// smaller ones again at twice the size when fewer than four markers were found.
 [[nodiscard]] FoundMarkers find_markers(const cv::Mat& rgb8);
 
 /// The homography from photo pixels to a sheet raster at px_per_mm (pixel (i, j) covers mm

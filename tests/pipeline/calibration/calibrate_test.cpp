@@ -158,6 +158,10 @@ TEST(Calibrate, RefusesFoldersBrokenFilesAndOtherFormats) {
     EXPECT_NE(r.error().message().find(name), std::string::npos) << r.error().message();
     EXPECT_TRUE(r.error().kind() == ErrorKind::invalid_input || r.error().kind() == ErrorKind::not_found) << name;
   }
+  const auto truncated = calibrate({{dir / "truncated.jpg", ""}});
+  EXPECT_NE(truncated.error().message().find("truncated"), std::string::npos) << truncated.error().message();
+  const auto text = calibrate({{dir / "notes.jpg", ""}});
+  EXPECT_NE(text.error().message().find("neither a JPEG nor a PNG"), std::string::npos) << text.error().message();
   EXPECT_FALSE(calibrate({}).ok());
 }
 
