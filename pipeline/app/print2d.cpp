@@ -15,7 +15,6 @@
 #include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
 #include "pipeline/app/verification.h"
-#include "pipeline/print/markers.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/write_cmyk_pdf.h"
 #include "pipeline/render/brighten.h"
@@ -23,6 +22,8 @@
 #include "pipeline/render/render_layers.h"
 #include "pipeline/camera/camera.h"
 #include "optics/ink_model.h"
+
+#include "pipeline/print/markers.h"  // print2d --markers
 
 namespace ae::app {
 namespace {

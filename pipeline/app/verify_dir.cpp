@@ -234,7 +234,9 @@ Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverride
   if (report->contains("markers")) {
     auto markers = print::markers_from_json((*report)["markers"]);
     if (!markers) return markers.error().context("failed to read " + (dir / "report.json").string());
-    const int dpi = report->value("page", nlohmann::json::object()).value("dpi", 0);
+    const nlohmann::json page = report->value("page", nlohmann::json::object());
+    const int dpi =
+        page.is_object() && page.contains("dpi") && page["dpi"].is_number_integer() ? page["dpi"].get<int>() : 0;
     if (dpi <= 0)
       return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
     print::erase_markers(*cmy, *markers, dpi);

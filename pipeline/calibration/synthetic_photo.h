@@ -19,10 +19,10 @@ namespace ae::calibration {
 
 struct PhotoConditions {
   cv::Size photo_size{1200, 1600};  ///< the camera's frame, px
-  cv::Mat homography;              ///< sheet px -> photo px (3 x 3 CV_64F); empty: random_homography(seed)
-  double blur_sigma_px = 1.0;      ///< Gaussian defocus, photo px
-  double noise_sigma = 0.01;       ///< sensor noise, linear units of the paper's level
-  double vignette = 0.25;          ///< fall-off of light at the frame's corners (0 = none)
+  cv::Mat homography;               ///< sheet px -> photo px (3 x 3 CV_64F); empty: random_homography(seed)
+  double blur_sigma_px = 1.0;       ///< Gaussian defocus, photo px
+  double noise_sigma = 0.01;        ///< sensor noise, linear units of the paper's level
+  double vignette = 0.25;           ///< fall-off of light at the frame's corners (0 = none)
   std::array<double, 3> white_balance{1.15, 1.0, 0.85};  ///< gains on linear R, G, B
   double exposure = 0.75;                                ///< the paper's linear level at the frame's centre
   int jpeg_quality = 70;                                 ///< 0 = a lossless PNG-like result is not offered: 1..100

@@ -57,7 +57,8 @@ int run(int argc, char** argv) {
   print2d->add_option("--dpi", p.dpi, "Print resolution (72-1200)");  // ranges: recipe::limits, checked with the recipe
   print2d->add_option("--margin-mm", p.margin_mm, "Page margin in mm (0-100)");
   print2d->add_flag("--crop-marks", p.crop_marks, "Add crop marks outside the trim box");
-  print2d->add_flag("--markers", p.markers, "Add four ArUco markers in the margins' corners, for photocheck (margin >= 10 mm)");
+  print2d->add_flag("--markers", p.markers,
+                    "Add four ArUco markers in the margins' corners, for photocheck (margin >= 10 mm)");
   print2d->add_option("--backend", p.backend, help("Renderer (gl = OSMesa, cpu = reference rasteriser)", cli::backend_choices()))
       ->check(CLI::IsMember(cli::backend_choices()));
   print2d->add_option("--decimate-ratio", p.decimate_ratio, "Reduce every mesh to this fraction of its triangles")
@@ -78,28 +79,36 @@ int run(int argc, char** argv) {
       ->check(kFinite & CLI::Range(0.0, 1.0));
 
   cli::ChartFlags ch;
-  auto* chart = app.add_subcommand("chart", "Make the calibration chart: chart.pdf (CMYK, K = 0) with C, M, Y ramps, "
-                                            "overprints and four markers, chart.png, chart.json");
-  chart->add_option("--out", ch.out, "Output folder (created; the previous chart set is replaced only on success)")->required();
-  chart->add_option("--page", ch.page, help("Paper", cli::page_choices()))->check(CLI::IsMember(cli::page_choices(), CLI::ignore_case));
+  auto* chart = app.add_subcommand("chart",
+                                   "Make the calibration chart: chart.pdf (CMYK, K = 0) with C, M, Y ramps, "
+                                   "overprints and four markers, chart.png, chart.json");
+  chart->add_option("--out", ch.out, "Output folder (created; the previous chart set is replaced only on success)")
+      ->required();
+  chart->add_option("--page", ch.page, help("Paper", cli::page_choices()))
+      ->check(CLI::IsMember(cli::page_choices(), CLI::ignore_case));
   chart->add_option("--dpi", ch.dpi, "Raster resolution of the chart (72-1200, default 300)");
 
   cli::CalibrateFlags cal;
-  auto* calibrate = app.add_subcommand("calibrate", "Fit the measured ink model per light from photos of the printed "
-                                                    "chart; write an ink file for lights = FILE");
-  calibrate->add_option("photos", cal.photos, "Photos (JPEG or PNG) of the chart, each under one coloured light, "
-                                              "which is told from the photo");
-  calibrate->add_option("--light", cal.lights, "NAME=PHOTO: a photo whose light is given (red, green, blue or a light "
-                                               "name such as blue-led); repeatable");
+  auto* calibrate = app.add_subcommand("calibrate",
+                                       "Fit the measured ink model per light from photos of the printed "
+                                       "chart; write an ink file for lights = FILE");
+  calibrate->add_option("photos", cal.photos,
+                        "Photos (JPEG or PNG) of the chart, each under one coloured light, "
+                        "which is told from the photo");
+  calibrate->add_option("--light", cal.lights,
+                        "NAME=PHOTO: a photo whose light is given (red, green, blue or a light "
+                        "name such as blue-led); repeatable");
   calibrate->add_option("--out", cal.out, "The ink file to write (TOML)")->required();
 
   cli::PhotocheckFlags pc;
-  auto* photocheck = app.add_subcommand("photocheck", "Check a photo of a real print (made with print2d --markers) "
-                                                      "under one light against its masks: IoU and leaks; exit 3 when it fails");
+  auto* photocheck = app.add_subcommand("photocheck",
+                                        "Check a photo of a real print (made with print2d --markers) "
+                                        "under one light against its masks: IoU and leaks; exit 3 when it fails");
   photocheck->add_option("print_dir", pc.print_dir, "The folder print2d --markers wrote")->required();
   photocheck->add_option("photo", pc.photo, "A photo (JPEG or PNG) of the print under the light")->required();
   photocheck->add_option("--light", pc.light, "The light of the photo: red, green, blue or a light name")->required();
-  photocheck->add_option("--min-iou", pc.min_iou, "Minimum IoU of each revealed layer (default 0.9)")->check(kFinite & CLI::Range(0.0, 1.0));
+  photocheck->add_option("--min-iou", pc.min_iou, "Minimum IoU of each revealed layer (default 0.9)")
+      ->check(kFinite & CLI::Range(0.0, 1.0));
   photocheck->add_option("--max-leak", pc.max_leak, "Largest allowed ghost of another layer (default 0.15)")
       ->check(kFinite & CLI::Range(0.0, 1.0));
 

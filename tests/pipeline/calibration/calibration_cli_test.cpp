@@ -139,6 +139,22 @@ TEST(Print2dMarkers, SheetCarriesMarkersVerifyIgnoresThemAndPhotocheckPasses) {
   check.photo = dir.path().string();  // a folder
   EXPECT_EQ(run_photocheck_command(check, c_out, c_err), 2);
 
+  // A report whose markers are not markers is an input error of verify, not a crash.
+  for (const nlohmann::json& bad : {nlohmann::json("x"), nlohmann::json::array({{{"id", 99}}})}) {
+    nlohmann::json broken = report;
+    broken["markers"] = bad;
+    std::ofstream(dir / "marked" / "report.json") << broken.dump();
+    std::ostringstream b_out, b_err;
+    EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}}, b_out, b_err), 2);
+    EXPECT_THAT(b_err.str(), HasSubstr("markers"));
+  }
+  nlohmann::json no_dpi = report;
+  no_dpi["page"]["dpi"] = "many";
+  std::ofstream(dir / "marked" / "report.json") << no_dpi.dump();
+  std::ostringstream d_out, d_err;
+  EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}}, d_out, d_err), 2);
+  EXPECT_THAT(d_err.str(), HasSubstr("no page dpi"));
+
   p.margin_mm = 8;  // no room for markers: refused before any work
   p.out = (dir / "narrow").string();
   EXPECT_EQ(run_print2d_command(p, progress, out, err), 2);
