@@ -16,6 +16,7 @@
 #include "pipeline/app/light_sets.h"
 #include "pipeline/app/print_outputs.h"
 #include "pipeline/app/verification.h"
+#include "pipeline/print/markers.h"
 #include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/read_png.h"
 #include "pipeline/render/composite.h"
@@ -244,6 +245,17 @@ Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverride
   thresholds.min_iou = overrides.min_iou.value_or(thresholds.min_iou);
   thresholds.max_leak = overrides.max_leak.value_or(thresholds.max_leak);
 
+  // The sheet's photocheck markers are dark under every light but belong to no layer.
+  if (report->contains("markers")) {
+    auto markers = print::markers_from_json((*report)["markers"]);
+    if (!markers) return markers.error().context("failed to read " + (dir / "report.json").string());
+    const nlohmann::json page = report->value("page", nlohmann::json::object());
+    const int dpi =
+        page.is_object() && page.contains("dpi") && page["dpi"].is_number_integer() ? page["dpi"].get<int>() : 0;
+    if (dpi <= 0)
+      return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
+    print::erase_markers(*cmy, *markers, dpi);
+  }
   std::string spec = overrides.lights.value_or(stated_lights(*report));
   if (spec.empty()) spec = std::string(kDefaultLights);
   auto lights = resolve_light_set(spec, LightSources{fs::current_path(), overrides.devices_dir, overrides.spectra_dir});
