@@ -3,6 +3,7 @@
 ae_add_module(app
   SOURCES
     layer_loader.cpp
+    plan.cpp
     print2d.cpp
     print_outputs.cpp
     progress.cpp

@@ -112,10 +112,15 @@ Status read_layer(Table& t, const std::filesystem::path& base_dir, LayerRecipe& 
 
   auto ink = t.optional_string("ink");
   if (!ink) return ink.error();
-  if (!ink->has_value()) return t.error_at("ink", "missing: cyan, magenta or yellow");
-  const auto parsed = optics::parse_ink(**ink);
-  if (!parsed) return t.error_at("ink", fmt::format("unknown ink \"{}\" (known: cyan, magenta, yellow; mixed: blue, red, green)", **ink));
-  layer.ink = *parsed;
+  if (!ink->has_value()) return t.error_at("ink", "missing: cyan, magenta, yellow or auto");
+  if (**ink == "auto") {
+    layer.ink_auto = true;  // the ink stays a placeholder until print2d's chooser runs
+  } else {
+    const auto parsed = optics::parse_ink(**ink);
+    if (!parsed)
+      return t.error_at("ink", fmt::format("unknown ink \"{}\" (known: cyan, magenta, yellow, auto; mixed: blue, red, green)", **ink));
+    layer.ink = *parsed;
+  }
 
   auto files = t.optional_strings("files");
   if (!files) return files.error();
@@ -357,6 +362,7 @@ Status validate_recipe(Recipe& recipe) {
     if (!names.insert(layer.name).second) return fail(ErrorKind::invalid_input, fmt::format("layer name \"{}\" is used twice", layer.name));
     if (layer.name.find_first_of("/\\ ") != std::string::npos)
       return fail(ErrorKind::invalid_input, fmt::format("layer name \"{}\" must not contain spaces or slashes (it names mask-NAME.png)", layer.name));
+    if (layer.ink_auto) continue;  // its ink is chosen later, and the chooser keeps overlapping ones apart
     if (optics::is_mixed(layer.ink))
       recipe.warnings.push_back(fmt::format(
           "layer \"{}\" uses the mixed ink {}: it needs two filters to read and is dark under both", layer.name,

@@ -49,6 +49,7 @@ struct Inv3Source {
 struct LayerRecipe {
   std::string name;
   optics::Ink ink = optics::Ink::cyan;
+  bool ink_auto = false;  // ink = "auto": print2d's chooser sets `ink` (pipeline/app/plan.h)
   std::vector<std::string> files;          // paths or globs, relative to the recipe's folder
   std::optional<Inv3Source> inv3;
   std::optional<mesh::DecimateTarget> decimate;

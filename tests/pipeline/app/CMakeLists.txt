@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The ink chooser on hand-made scenes: no rendering, each test well under a second.
+ae_add_test(app_plan_test SOURCES plan_test.cpp DEPS ae::app)
