@@ -186,8 +186,22 @@ Result<cv::Mat> direct_separation(const std::vector<InkGroup>& groups, const opt
   return render::composite_cmy(inked);
 }
 
+Separator compensated_separator(const optics::ModelOptions& model, const optics::SeparationOptions& options) {
+  return [model, options](const std::vector<InkGroup>& groups, const optics::LightSet& lights) -> Result<cv::Mat> {
+    auto cmy = direct_separation(groups, lights);
+    if (!cmy) return cmy;
+    auto use = optics::coverage_use(*cmy, options.grid);
+    if (!use) return use.error();
+    auto table = optics::build_separation(lights, optics::InkModelKind::measured, model, options, &*use);
+    if (!table) return table.error().context("failed to compensate the separation");
+    if (auto applied = optics::apply_separation(*table, *cmy); !applied) return applied.error();
+    return cmy;
+  };
+}
+
 Result<PlanFigures> evaluate(const PlanScene& scene, const Assignment& assignment, const optics::LightSet& lights,
-                             Separation separation, const Separator& separate, const PlanTargets& targets) {
+                             Separation separation, const Separator& separate, const PlanTargets& targets,
+                             const optics::ModelOptions& model) {
   AE_TRY(check_scene(scene), "failed to evaluate an assignment");
   if (assignment.ink_of.size() != scene.structures.size())
     return fail(ErrorKind::invalid_input, fmt::format("failed to evaluate an assignment: {} inks for {} structures",
@@ -209,6 +223,7 @@ Result<PlanFigures> evaluate(const PlanScene& scene, const Assignment& assignmen
   for (const InkGroup& g : groups) specs.push_back({g.label, g.ink, g.mask});
   optics::VerifyOptions verify_options;
   verify_options.keep_revealed = false;
+  verify_options.model = model;
   verify_options.ssim_max_side = 128;  // SSIM is not used here
   auto verdict = optics::verify_print(*cmy, specs, lights.by_primary, optics::InkModelKind::measured,
                                       {targets.min_iou, targets.max_leak}, verify_options);
@@ -231,7 +246,7 @@ Result<PlanFigures> evaluate(const PlanScene& scene, const Assignment& assignmen
       const auto light = lights.by_primary.find(primary);
       if (light == lights.by_primary.end())
         return fail(ErrorKind::invalid_input, fmt::format("{}: the light set has no {} light", what, primary));
-      auto seen = optics::reveal(*cmy, light->second, optics::InkModelKind::measured);
+      auto seen = optics::reveal(*cmy, light->second, optics::InkModelKind::measured, model);
       if (!seen) return seen.error().context(what);
       const double structure = median_in(*seen, g.mask).value_or(1.0);  // an empty mask: verify fails it
       const double bg = median_in(*seen, background).value_or(1.0);     // nothing around it: paper
@@ -381,9 +396,10 @@ Result<Plan> make_plan(const PlanScene& scene, const PlanOptions& options) {
              jobs.size(),
              [&](std::size_t k) -> Status {
                const Job& job = jobs[k];
-               auto figures = evaluate(
-                   scene, candidates->assignments[job.assignment], options.light_sets[job.light_set], job.separation,
-                   job.separation == Separation::compensated ? options.compensated : direct, options.targets);
+               auto figures =
+                   evaluate(scene, candidates->assignments[job.assignment], options.light_sets[job.light_set],
+                            job.separation, job.separation == Separation::compensated ? options.compensated : direct,
+                            options.targets, options.model);
                if (!figures) return figures.error();
                rows[k] = std::move(figures).value();
                return ok();

@@ -6,7 +6,8 @@
 // coverage and mask are kept. Every assignment of structures to inks (3! = 6 for three; groups of
 // never-overlapping structures for more) is then composited (and compensated) under every light
 // set and judged under the measured model: each group's contrast (background ÷ structure luminance
-// under its light) and optics::verify_print's figures (IoU, leak). The rows are ranked by the
+// under its light) and optics::verify_print's figures (IoU, leak), all under the model of the
+// printed sheet (optics::printed_sheet_model: FOGRA39 dot gain). The rows are ranked by the
 // reveal score: min over groups of (1 − 1/contrast) − worst leak under that group's light.
 // Everything here but render_plan_scene is pure.
 #pragma once
@@ -23,6 +24,7 @@
 #include "firmware_iface/core/result.h"
 #include "optics/ink.h"
 #include "optics/light_set.h"
+#include "optics/separation.h"
 #include "pipeline/app/layer_loader.h"
 #include "pipeline/app/progress.h"
 #include "pipeline/camera/camera.h"
@@ -78,6 +80,12 @@ using Separator = std::function<Result<cv::Mat>(const std::vector<InkGroup>& gro
 /// render::composite_cmy of the groups (the light set is not needed).
 [[nodiscard]] Result<cv::Mat> direct_separation(const std::vector<InkGroup>& groups, const optics::LightSet& lights);
 
+/// The cross-talk-compensated separation (optics/separation.h) for the groups' direct composite:
+/// the smallest pedestal reaching `options.min_contrast` on the coverages this page uses, under the
+/// light set, for the model of the printed sheet `model`.
+[[nodiscard]] Separator compensated_separator(const optics::ModelOptions& model,
+                                              const optics::SeparationOptions& options = {});
+
 /// The targets of issue 7 §2, which the verdict column reports against.
 struct PlanTargets {
   double min_iou = 0.95, max_leak = 0.05, min_contrast = 2.0;  ///< "meets the target", with:
@@ -109,7 +117,8 @@ struct PlanFigures {
 /// @return the figures, or an error for bad input (sizes, a light set without the lights the inks need)
 [[nodiscard]] Result<PlanFigures> evaluate(const PlanScene& scene, const Assignment& assignment,
                                            const optics::LightSet& lights, Separation separation,
-                                           const Separator& separate, const PlanTargets& targets = {});
+                                           const Separator& separate, const PlanTargets& targets = {},
+                                           const optics::ModelOptions& model = optics::printed_sheet_model());
 
 /// Which structures overlap in the view: masks that touch after a ±2 px dilation. [i][j].
 [[nodiscard]] std::vector<std::vector<bool>> overlap_graph(const PlanScene& scene, int tolerance_px = 2);
@@ -134,7 +143,10 @@ struct Candidates {
 struct PlanOptions {
   std::vector<optics::LightSet> light_sets;  ///< at least one
   std::vector<Separation> separations{Separation::compensated, Separation::direct};
-  Separator compensated;  ///< empty: compensated rows are skipped (noted)
+  /// The model of the printed sheet: separations are made for it and judged under it.
+  optics::ModelOptions model = optics::printed_sheet_model();
+  /// Empty: compensated rows are skipped (noted).
+  Separator compensated = compensated_separator(optics::printed_sheet_model());
   PlanTargets targets;
   unsigned workers = 2;
 };

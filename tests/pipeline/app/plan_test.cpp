@@ -213,7 +213,8 @@ TEST(PlanRanking, SkinOnMagentaLeaksUnderTheBlueLed) {
 TEST(PlanRanking, SeveralLightSetsGetABestRowEach) {
   PlanOptions options;
   options.light_sets = {leds(), optics::builtin_light_set("gel").value()};
-  options.separations = {Separation::compensated, Separation::direct};  // no compensated one given
+  options.separations = {Separation::compensated, Separation::direct};
+  options.compensated = {};  // a build without one
   auto plan = make_plan(head_like(), options);
   ASSERT_TRUE(plan.ok()) << plan.error().message();
   EXPECT_EQ(plan->rows.size(), 12u);
@@ -224,6 +225,19 @@ TEST(PlanRanking, SeveralLightSetsGetABestRowEach) {
   const nlohmann::json j = to_json(*plan);
   EXPECT_EQ(j["rows"].size(), 12u);
   EXPECT_EQ(j["best_per_light_set"].size(), 2u);
+}
+
+TEST(PlanRanking, CompensationTakesTheLeakAwayUnderTheLeds) {
+  const PlanScene scene = head_like();
+  const Assignment recipe_own{{optics::Ink::cyan, optics::Ink::magenta, optics::Ink::yellow}};
+  auto direct = evaluate(scene, recipe_own, leds(), Separation::direct, direct_separation);
+  auto compensated = evaluate(scene, recipe_own, leds(), Separation::compensated,
+                              compensated_separator(optics::printed_sheet_model()));
+  ASSERT_TRUE(direct.ok() && compensated.ok()) << (compensated.ok() ? direct.error() : compensated.error()).message();
+  EXPECT_GT(direct->worst_leak, 0.3);
+  EXPECT_LT(compensated->worst_leak, 0.1) << compensated->worst_leak_where;
+  EXPECT_GT(compensated->score, direct->score);
+  EXPECT_LT(compensated->darkest_background, 1.0);  // the pedestal
 }
 
 TEST(PlanRanking, APluggedSeparatorIsUsedForCompensatedRows) {
