@@ -4,13 +4,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <set>
 
 #include "pipeline/app/layer_loader.h"
+#include "pipeline/app/plan.h"
 #include "pipeline/app/print_outputs.h"
 #include "common/parallel/parallel_for.h"
 #include "pipeline/app/report.h"
@@ -125,8 +128,9 @@ Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe) {
   return layout;
 }
 
-Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::filesystem::path& out_dir,
+Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::filesystem::path& out_dir,
                                   Progress& user_progress) {
+  recipe::Recipe recipe = requested;  // ink = "auto" layers get their ink below, before rendering
   const auto started = std::chrono::steady_clock::now();
   // What can be checked before the work starts is checked first: a bad recipe fails in
   // milliseconds with exit 2, not after rendering.
@@ -161,6 +165,14 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
       !std::isfinite(camera->near) || !std::isfinite(camera->far))
     return fail(ErrorKind::invalid_input, "failed to place the camera: it is not finite (check the view's numbers and the "
                                           "meshes' coordinates)");
+
+  std::optional<InkChoice> ink_choice;
+  if (std::any_of(recipe.layers.begin(), recipe.layers.end(), [](const recipe::LayerRecipe& l) { return l.ink_auto; })) {
+    auto choice = choose_inks(recipe, *layers, *camera, area.size(), progress);
+    if (!choice) return choice.error();
+    for (std::size_t i = 0; i < recipe.layers.size(); ++i) recipe.layers[i].ink = choice->best.assignment.ink_of[i];
+    ink_choice = std::move(choice).value();
+  }
 
   progress.begin(fmt::format("rendering {} layers at {} x {}", geometry.size(), area.width, area.height));
   render::RenderOptions options = recipe.render;
@@ -218,8 +230,9 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& recipe, const std::files
   result.out_dir = out_dir;
   result.verdict = verdicts.judged(recipe.verify.model);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const nlohmann::json report =
+  nlohmann::json report =
       make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings());
+  if (ink_choice) report["ink_choice"] = to_json(*ink_choice);
   AE_TRY(print::write_file_atomically(outputs->stage("report.json"), report.dump(2) + "\n"), "failed to write report.json");
   AE_TRY(outputs->commit(), "failed to publish the outputs in " + out_dir.string());
   progress.end();

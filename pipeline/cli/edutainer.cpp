@@ -18,6 +18,7 @@
 #include "pipeline/app/progress.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/page_image_heap.h"
+#include "pipeline/cli/plan_command.h"
 
 namespace {
 
@@ -75,6 +76,16 @@ int run(int argc, char** argv) {
   verify->add_option("--max-leak", v.max_leak, "Largest allowed ghost of another layer (default 0.15)")
       ->check(kFinite & CLI::Range(0.0, 1.0));
 
+  cli::PlanFlags pl;
+  auto* plan = app.add_subcommand("plan", "Rank the assignments of structures to inks under each light set (docs/plan.md)");
+  plan->add_option("recipe", pl.recipe, "Recipe file (TOML)")->required()->check(CLI::ExistingFile);
+  plan->add_option("--lights", pl.lights, "Light sets to rank, comma-separated (default " +
+                                              cli::choices_text(cli::plan_default_light_sets()) + "; known: " +
+                                              cli::choices_text(optics::builtin_light_set_names()) + ")")
+      ->delimiter(',');
+  plan->add_flag("--json", pl.json, "Print the ranking as JSON");
+  plan->add_flag("--quiet,-q", pl.quiet, "No progress output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +95,10 @@ int run(int argc, char** argv) {
   if (print2d->parsed()) {
     app::StreamProgress progress(stderr, p.quiet);
     return cli::run_print2d_command(p, progress, std::cout, std::cerr);
+  }
+  if (plan->parsed()) {
+    app::StreamProgress progress(stderr, pl.quiet);
+    return cli::run_plan_command(pl, progress, std::cout, std::cerr);
   }
   if (verify->parsed()) return cli::run_verify_command(v, std::cout, std::cerr);
   return kExitUsage;

@@ -6,3 +6,5 @@ ae_add_test(cli_commands_test SOURCES commands_test.cpp DEPS ae::edutainer_cli)
 # Recipe numbers and the flags that set them, refused before any work (exit 2, FILE:LINE:COL).
 ae_add_test(cli_recipe_test SOURCES recipe_cli_test.cpp TIMEOUT 120)
 add_dependencies(cli_recipe_test edutainer)
+# `edutainer plan` and ink = "auto" as functions, on three small spheres (72 dpi, CPU renderer).
+ae_add_test(cli_plan_command_test SOURCES plan_command_test.cpp DEPS ae::edutainer_cli nlohmann_json::nlohmann_json)
