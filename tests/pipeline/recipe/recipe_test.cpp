@@ -137,6 +137,24 @@ TEST(Recipe, MixedInkWarns) {
   EXPECT_THAT(r->warnings[0], HasSubstr("two filters"));
 }
 
+TEST(Recipe, AutoInkIsLeftToTheChooserWithoutWarnings) {
+  auto r = parse("[[layers]]\nname = \"a\"\nink = \"auto\"\nfiles = [\"a.vtk\"]\n"
+                 "[[layers]]\nname = \"b\"\nink = \"auto\"\nfiles = [\"b.vtk\"]\n"
+                 "[[layers]]\nname = \"c\"\nink = \"yellow\"\nfiles = [\"c.vtk\"]\n");
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_TRUE(r->layers[0].ink_auto);
+  EXPECT_TRUE(r->layers[1].ink_auto);
+  EXPECT_FALSE(r->layers[2].ink_auto);
+  EXPECT_EQ(r->layers[2].ink, optics::Ink::yellow);
+  EXPECT_TRUE(r->warnings.empty());  // two auto layers do not "share" their placeholder ink
+  for (const char* bad : {"\"Auto\"", "\"auto \"", "\"\"", "3"}) {
+    SCOPED_TRACE(bad);
+    auto refused = parse(std::string("[[layers]]\nname = \"a\"\nink = ") + bad + "\nfiles = [\"a.vtk\"]\n");
+    ASSERT_FALSE(refused.ok());
+    EXPECT_THAT(refused.error().message(), HasSubstr("r.toml:3:"));
+  }
+}
+
 TEST(Recipe, DuplicateLayerNameIsAnError) {
   auto r = parse("[[layers]]\nname = \"b\"\nink = \"cyan\"\nfiles = [\"a\"]\n[[layers]]\nname = \"b\"\nink = \"yellow\"\nfiles = [\"c\"]\n");
   ASSERT_FALSE(r.ok());
