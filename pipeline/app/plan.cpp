@@ -517,17 +517,15 @@ Result<PlanScene> plan_scene_from_recipe(const recipe::Recipe& recipe, Progress&
 }
 
 Result<InkChoice> choose_inks(const recipe::Recipe& recipe, const std::vector<LoadedLayer>& layers,
-                              const camera::Camera& camera, cv::Size image_area, Progress& progress) {
+                              const camera::Camera& camera, cv::Size image_area, const optics::LightSet& lights,
+                              Progress& progress) {
   const cv::Size size = plan_size_for(image_area, recipe.page.dpi);
   progress.begin(fmt::format("choosing the inks (layers rendered at {} x {})", size.width, size.height));
   auto scene = render_plan_scene(recipe, layers, camera, size);
   if (!scene) return scene.error();
-  // The print is judged under the LEDs (issue 7 §1) with the direct separation print2d makes.
-  auto leds = optics::builtin_light_set("led");
-  if (!leds) return leds.error();
   PlanOptions options;
-  options.light_sets = {std::move(leds).value()};
-  options.separations = {Separation::direct};
+  options.light_sets = {lights};
+  options.separations = {Separation::direct};  // what print2d prints
   auto plan = make_plan(*scene, options);
   if (!plan) return plan.error().context("failed to choose the inks for ink = \"auto\"");
   auto choice = best_choice(*plan);

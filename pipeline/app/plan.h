@@ -33,8 +33,8 @@
 namespace ae::app {
 
 /// The chooser renders the page at this resolution (the page's own when lower): enough for masks
-/// and medians, a small fraction of a print's time (A4: ~ 500 × 700 px image area).
-inline constexpr int kPlanDpi = 72;
+/// and medians, a small fraction of a print's time (A4: ~ 370 × 500 px image area).
+inline constexpr int kPlanDpi = 50;
 
 /// One structure as the chooser sees it, all of one size.
 struct PlanStructure {
@@ -193,8 +193,10 @@ struct InkChoice {
 /// is made for, with the separation it uses, and take the best. Groups that share an ink are
 /// warned about (revealed together).
 /// @param[in] image_area  the print's image area in pixels (the scene is rendered smaller)
+/// @param[in] lights      the print's light set (the recipe's `lights`, resolved)
 [[nodiscard]] Result<InkChoice> choose_inks(const recipe::Recipe& recipe, const std::vector<LoadedLayer>& layers,
-                                            const camera::Camera& camera, cv::Size image_area, Progress& progress);
+                                            const camera::Camera& camera, cv::Size image_area,
+                                            const optics::LightSet& lights, Progress& progress);
 
 /// The image area's size at kPlanDpi (or the page's dpi when lower), at least 16 px a side.
 [[nodiscard]] cv::Size plan_size_for(cv::Size image_area_px, int page_dpi);

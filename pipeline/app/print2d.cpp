@@ -13,6 +13,7 @@
 #include <set>
 
 #include "pipeline/app/layer_loader.h"
+#include "pipeline/app/light_sets.h"
 #include "pipeline/app/plan.h"
 #include "pipeline/app/print_outputs.h"
 #include "common/parallel/parallel_for.h"
@@ -136,6 +137,8 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   // milliseconds with exit 2, not after rendering.
   auto layout = check_print_plan(recipe);
   if (!layout) return layout.error();
+  auto lights = resolve_light_set(recipe.lights, LightSources{recipe.base_dir, std::nullopt, std::nullopt});
+  if (!lights) return lights.error();
   WarningLog progress(user_progress);  // every warning printed also goes into the report
   for (const std::string& w : recipe.warnings) progress.warn(w);
 
@@ -168,7 +171,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
 
   std::optional<InkChoice> ink_choice;
   if (std::any_of(recipe.layers.begin(), recipe.layers.end(), [](const recipe::LayerRecipe& l) { return l.ink_auto; })) {
-    auto choice = choose_inks(recipe, *layers, *camera, area.size(), progress);
+    auto choice = choose_inks(recipe, *layers, *camera, area.size(), *lights, progress);
     if (!choice) return choice.error();
     for (std::size_t i = 0; i < recipe.layers.size(); ++i) recipe.layers[i].ink = choice->best.assignment.ink_of[i];
     ink_choice = std::move(choice).value();
@@ -220,7 +223,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   // first. The verifications' single-threaded parts would otherwise leave a core idle.
   Verdicts verdicts;
   std::vector<std::function<Status()>> tasks;
-  for (auto& job : verification_jobs(*prepared, thresholds, verdicts))
+  for (auto& job : verification_jobs(*prepared, *lights, thresholds, verdicts))
     tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
   const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
   for (auto& task : outputs->tasks_for(writers, page)) tasks.push_back(std::move(task));
@@ -229,6 +232,7 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   Print2dResult result;
   result.out_dir = out_dir;
   result.verdict = verdicts.judged(recipe.verify.model);
+  result.judged_under = describe_judging(recipe.verify.model, *lights);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   nlohmann::json report =
       make_report(recipe, *layers, *camera, *layout, verdicts, result.seconds, files, progress.warnings());

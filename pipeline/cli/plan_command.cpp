@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <ostream>
 #include <set>
 
@@ -30,13 +31,26 @@ std::string recipe_assignment_text(const recipe::Recipe& recipe, const app::Plan
 
 }  // namespace
 
-std::vector<std::string> plan_default_light_sets() { return {"led", "gel"}; }
+std::vector<optics::LightSet> plan_default_light_sets(const app::LightSources& sources, std::string& note) {
+  std::vector<optics::LightSet> sets;
+  for (const char* name : {"led", "gel"}) sets.push_back(optics::builtin_light_set(name).value());
+  auto families = app::catalogue_light_sets(sources);
+  if (!families) {
+    note = "the catalogue's lamps are left out: " + families.error().message();
+    return sets;
+  }
+  for (optics::LightSet& set : *families) sets.push_back(std::move(set));
+  return sets;
+}
 
-Result<optics::LightSet> resolve_plan_light_set(const std::string& name) {
-  if (name.empty())
-    return fail(ErrorKind::invalid_input, fmt::format("--lights: an empty light set name (known: {})",
-                                                      fmt::join(optics::builtin_light_set_names(), ", ")));
-  auto set = optics::builtin_light_set(name);
+Result<optics::LightSet> resolve_plan_light_set(const std::string& spec, const app::LightSources& sources) {
+  if (spec.empty()) {
+    auto known = app::known_light_set_names(sources);
+    return fail(ErrorKind::invalid_input,
+                fmt::format("--lights: an empty light set name (known: {})",
+                            known ? fmt::format("{}", fmt::join(*known, ", ")) : std::string("led, gel, ideal")));
+  }
+  auto set = app::resolve_light_set(spec, sources);
   if (!set) return set.error().context("--lights");
   return set;
 }
@@ -74,17 +88,27 @@ int run_plan_command(const PlanFlags& flags, app::Progress& progress, std::ostre
     return kExitUsage;
   };
   if (flags.recipe.empty()) return usage("give a recipe file");
-  // Light sets first: a typo fails in milliseconds, not after the rendering.
-  app::PlanOptions options;
-  std::set<std::string> seen;
-  for (const std::string& name : flags.lights.empty() ? plan_default_light_sets() : flags.lights) {
-    if (!seen.insert(name).second) continue;  // "--lights led,led" ranks the LEDs once
-    auto set = resolve_plan_light_set(name);
-    if (!set) return usage(set.error().message());
-    options.light_sets.push_back(std::move(set).value());
-  }
   auto recipe = recipe::read_recipe(flags.recipe);
   if (!recipe) return usage(recipe.error().message());
+  // Light sets before the rendering: a typo fails in milliseconds. FILE specs are relative to the
+  // working folder, as for print2d's --lights.
+  const app::LightSources sources{std::filesystem::current_path(), std::nullopt, std::nullopt};
+  app::PlanOptions options;
+  std::string families_note;
+  if (flags.lights.empty()) {
+    options.light_sets = plan_default_light_sets(sources, families_note);
+  } else {
+    std::set<std::string> seen;
+    for (const std::string& spec : flags.lights) {
+      if (!seen.insert(spec).second) continue;  // "--lights led,led" ranks the LEDs once
+      auto set = resolve_plan_light_set(spec, sources);
+      if (!set) {
+        err << "edutainer plan: " << set.error().message() << "\n";
+        return exit_code_for(set.error());
+      }
+      options.light_sets.push_back(std::move(set).value());
+    }
+  }
 
   auto scene = app::plan_scene_from_recipe(*recipe, progress);
   if (!scene) {
@@ -100,6 +124,7 @@ int run_plan_command(const PlanFlags& flags, app::Progress& progress, std::ostre
     err << "edutainer plan: " << plan.error().message() << "\n";
     return exit_code_for(plan.error());
   }
+  if (!families_note.empty()) plan->notes.push_back(families_note);
   if (flags.json) {
     nlohmann::json j = app::to_json(*plan);
     j["recipe"] = flags.recipe;

@@ -9,6 +9,7 @@
 
 #include "firmware_iface/core/result.h"
 #include "optics/light_set.h"
+#include "pipeline/app/light_sets.h"
 #include "pipeline/app/plan.h"
 #include "pipeline/app/progress.h"
 
@@ -16,18 +17,21 @@ namespace ae::cli {
 
 struct PlanFlags {
   std::string recipe;
-  std::vector<std::string> lights;  ///< empty: plan_default_light_sets()
+  std::vector<std::string> lights;  ///< light set specs; empty: plan_default_light_sets()
   bool json = false;
   bool quiet = false;  ///< no progress output (main() reads it)
 };
 
-/// The light sets `plan` ranks when --lights is not given: the built-in LEDs and gels, then
-/// every catalogue family where the build knows them.
-[[nodiscard]] std::vector<std::string> plan_default_light_sets();
+/// The light sets `plan` ranks when --lights is not given: the built-in LEDs and gels, then every
+/// catalogue family with emission data (app::catalogue_light_sets). Without the catalogue or the
+/// ink spectra the families are left out and `note` says why.
+[[nodiscard]] std::vector<optics::LightSet> plan_default_light_sets(const app::LightSources& sources,
+                                                                    std::string& note);
 
-/// A light set by the name a user types (built-in: led, gel, ideal; a catalogue family where
-/// the build knows them). Unknown or empty names: an invalid_input error listing the known ones.
-[[nodiscard]] Result<optics::LightSet> resolve_plan_light_set(const std::string& name);
+/// A light set by the spec a user types (app::resolve_light_set: led, gel, ideal, a device family
+/// or Modbus map, FILE.csv, FILE.toml). Empty or unknown: an invalid_input error listing the known ones.
+[[nodiscard]] Result<optics::LightSet> resolve_plan_light_set(const std::string& spec,
+                                                              const app::LightSources& sources);
 
 /// The two tables (the ranking, then "which lamp should I buy"), as `plan` prints them.
 void print_plan(std::ostream& out, const app::Plan& plan, const std::string& recipe_assignment);

@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
+ae_add_test(app_light_sets_test SOURCES light_sets_test.cpp DEPS ae::app)
 # The ink chooser on hand-made scenes: no rendering, each test well under a second.
 ae_add_test(app_plan_test SOURCES plan_test.cpp DEPS ae::app)

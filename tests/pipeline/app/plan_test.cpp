@@ -323,8 +323,8 @@ TEST(PlanChoice, JsonWritesNonFiniteFiguresAsNull) {
 }
 
 TEST(PlanChoice, PlanSizeScalesThePageDownToThePlanDpi) {
-  EXPECT_EQ(plan_size_for({2000, 3000}, 300), cv::Size(480, 720));
-  EXPECT_EQ(plan_size_for({200, 300}, 72), cv::Size(200, 300));
+  EXPECT_EQ(plan_size_for({2400, 3000}, 300), cv::Size(400, 500));
+  EXPECT_EQ(plan_size_for({200, 300}, 50), cv::Size(200, 300));
   EXPECT_EQ(plan_size_for({20, 30}, 1200), cv::Size(16, 16));
 }
 

@@ -58,7 +58,7 @@ PlanRun plan(const PlanFlags& flags) {
   return r;
 }
 
-TEST(PlanCommand, RanksTheSkinOnYellowFirstAndSaysWhichLampToBuy) {
+TEST(PlanCommand, RanksCompensatedFirstAndTheSkinOnYellowBestOfTheDirectRows) {
   test::TempDir tmp;
   PlanFlags flags;
   flags.recipe = write_scene(tmp.path(), {"cyan", "magenta", "yellow"}).string();
@@ -68,12 +68,15 @@ TEST(PlanCommand, RanksTheSkinOnYellowFirstAndSaysWhichLampToBuy) {
   EXPECT_THAT(r.out, HasSubstr("assignment"));
   EXPECT_THAT(r.out, HasSubstr("which lamp should I buy"));
   EXPECT_THAT(r.out, HasSubstr("bones=cyan skin=magenta airways=yellow *"));  // the recipe's own, marked
-  // The first row after the header puts the skin on yellow.
+  // Compensated rows lose the ghosts, so they come first; among the direct ones the skin on
+  // yellow beats the skin on magenta, whose ghost stays under the blue LED.
   std::istringstream lines(r.out);
-  std::string header, first;
+  std::string header, first, line, first_direct;
   std::getline(lines, header);
   std::getline(lines, first);
-  EXPECT_THAT(first, HasSubstr("skin=yellow"));
+  while (first_direct.empty() && std::getline(lines, line))
+    if (line.find(" direct ") != std::string::npos) first_direct = line;
+  EXPECT_THAT(first_direct, HasSubstr("skin=yellow"));
   EXPECT_THAT(first, HasSubstr("compensated"));
 }
 
@@ -102,7 +105,8 @@ TEST(PlanCommand, HostileInputIsAUsageError) {
     std::string want;
   };
   const std::vector<Case> cases = {
-      {recipe, {"sun"}, "unknown light set \"sun\" (known: led, gel, ideal)"},
+      {recipe, {"sun"}, "\"sun\": not a light set (known: led, gel, ideal"},
+      {recipe, {"nowhere.csv"}, "nowhere.csv"},
       {recipe, {""}, "--lights: an empty light set name"},
       {recipe, {"led", ""}, "--lights: an empty light set name"},
       {"", {}, "give a recipe file"},
