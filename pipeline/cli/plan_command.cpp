@@ -57,25 +57,31 @@ Result<optics::LightSet> resolve_plan_light_set(const std::string& spec, const a
 
 void print_plan(std::ostream& out, const app::Plan& plan, const std::string& recipe_assignment) {
   std::size_t width = std::string_view("assignment").size();
-  for (const app::PlanFigures& row : plan.rows) width = std::max(width, row.assignment_label.size() + 2);
-  out << fmt::format("{:<{}}  {:<8} {:<12} {:>9} {:>6} {:>5} {:>6}  {}\n", "assignment", width, "lights", "separation",
-                     "contrast", "leak", "IoU", "score", "verdict");
+  std::size_t lights_width = std::string_view("lights").size();
+  for (const app::PlanFigures& row : plan.rows) {
+    width = std::max(width, row.assignment_label.size() + 2);
+    lights_width = std::max(lights_width, row.lights.size());
+  }
+  out << fmt::format("{:<{}}  {:<{}} {:<12} {:>9} {:>6} {:>5} {:>6}  {}\n", "assignment", width, "lights", lights_width,
+                     "separation", "contrast", "leak", "IoU", "score", "verdict");
   for (const app::PlanFigures& row : plan.rows) {
     const std::string label = row.assignment_label + (row.assignment_label == recipe_assignment ? " *" : "");
-    out << fmt::format("{:<{}}  {:<8} {:<12} {:>9} {:>6} {:>5} {:>6}  {}\n", label, width, row.lights,
+    out << fmt::format("{:<{}}  {:<{}} {:<12} {:>9} {:>6} {:>5} {:>6}  {}\n", label, width, row.lights, lights_width,
                        app::name(row.separation), figure(row.worst_contrast, "{:.2f}:1"),
                        figure(row.worst_leak, "{:.3f}"), figure(row.worst_iou, "{:.2f}"), figure(row.score, "{:.2f}"),
                        row.verdict);
   }
   if (!recipe_assignment.empty()) out << "* the recipe's own assignment\n";
   out << "\nwhich lamp should I buy (the best assignment under each light set):\n";
-  std::size_t label_width = 0;
-  for (const std::size_t k : plan.best_per_light_set)
+  std::size_t name_width = 0, label_width = 0;
+  for (const std::size_t k : plan.best_per_light_set) {
+    name_width = std::max(name_width, plan.rows[k].lights.size());
     label_width = std::max(label_width, plan.rows[k].lights_label.size());
+  }
   for (const std::size_t k : plan.best_per_light_set) {
     const app::PlanFigures& row = plan.rows[k];
-    out << fmt::format("  {:<8} {:<{}} score {:>5}  contrast {:>8}  leak {:>6}  {}  with {} ({})\n", row.lights,
-                       row.lights_label, label_width, figure(row.score, "{:.2f}"),
+    out << fmt::format("  {:<{}} {:<{}} score {:>5}  contrast {:>8}  leak {:>6}  {}  with {} ({})\n", row.lights,
+                       name_width, row.lights_label, label_width, figure(row.score, "{:.2f}"),
                        figure(row.worst_contrast, "{:.2f}:1"), figure(row.worst_leak, "{:.3f}"), row.verdict,
                        row.assignment_label, app::name(row.separation));
   }
