@@ -4,6 +4,7 @@ ae_add_module(app
   SOURCES
     layer_loader.cpp
     light_sets.cpp
+    plan.cpp
     print2d.cpp
     print_outputs.cpp
     progress.cpp

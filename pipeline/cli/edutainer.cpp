@@ -19,6 +19,7 @@
 #include "pipeline/cli/calibration_commands.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/page_image_heap.h"
+#include "pipeline/cli/plan_command.h"
 
 namespace {
 
@@ -121,6 +122,16 @@ int run(int argc, char** argv) {
   photocheck->add_option("--max-leak", pc.max_leak, "Largest allowed ghost of another layer (default 0.15)")
       ->check(kFinite & CLI::Range(0.0, 1.0));
 
+  cli::PlanFlags pl;
+  auto* plan = app.add_subcommand("plan", "Rank the assignments of structures to inks under each light set (docs/plan.md)");
+  plan->add_option("recipe", pl.recipe, "Recipe file (TOML)")->required()->check(CLI::ExistingFile);
+  plan->add_option("--lights", pl.lights,
+                   "Light sets to rank, comma-separated: led, gel, ideal, a device family or Modbus map, FILE.csv, "
+                   "FILE.toml (default: led, gel and every catalogue family)")
+      ->delimiter(',');
+  plan->add_flag("--json", pl.json, "Print the ranking as JSON");
+  plan->add_flag("--quiet,-q", pl.quiet, "No progress output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -130,6 +141,10 @@ int run(int argc, char** argv) {
   if (print2d->parsed()) {
     app::StreamProgress progress(stderr, p.quiet);
     return cli::run_print2d_command(p, progress, std::cout, std::cerr);
+  }
+  if (plan->parsed()) {
+    app::StreamProgress progress(stderr, pl.quiet);
+    return cli::run_plan_command(pl, progress, std::cout, std::cerr);
   }
   if (verify->parsed()) return cli::run_verify_command(v, std::cout, std::cerr);
   if (chart->parsed()) return cli::run_chart_command(ch, std::cout, std::cerr);
