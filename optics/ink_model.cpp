@@ -74,6 +74,25 @@ ModelOptions printed_sheet_model() {
   return options;
 }
 
+ModelOptions sheet_model(const LightSet& lights) {
+  ModelOptions options = printed_sheet_model();
+  double n_sum = 0;
+  int n_count = 0;
+  std::array<double, 3> tvi_sum{};
+  int tvi_count = 0;
+  for (const auto& [primary, fit] : lights.fit_by_primary) {
+    if (fit.yule_nielsen_n) n_sum += *fit.yule_nielsen_n, ++n_count;
+    if (fit.tvi_at_50) {
+      for (std::size_t k = 0; k < 3; ++k) tvi_sum[k] += (*fit.tvi_at_50)[k];
+      ++tvi_count;
+    }
+  }
+  if (n_count > 0) options.yule_nielsen_n = n_sum / n_count;
+  if (tvi_count > 0)
+    for (std::size_t k = 0; k < 3; ++k) options.tvi_at_50[k] = tvi_sum[k] / tvi_count;
+  return options;
+}
+
 Status check_model_options(const ModelOptions& options) {
   if (!std::isfinite(options.yule_nielsen_n) || options.yule_nielsen_n < 1.0 || options.yule_nielsen_n > 10.0)
     return fail(ErrorKind::invalid_input,

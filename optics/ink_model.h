@@ -12,6 +12,7 @@
 
 #include "firmware_iface/core/result.h"
 #include "optics/light.h"
+#include "optics/light_set.h"
 
 namespace ae::optics {
 
@@ -32,6 +33,11 @@ struct ModelOptions {
 /// The model of the printed sheet that print2d separates for: measured inks with FOGRA39 dot gain
 /// (kFogra39TviAt50), Neugebauer n = 1.
 [[nodiscard]] ModelOptions printed_sheet_model();
+
+/// The model a print made for `lights` is separated, previewed and judged with: the calibration's
+/// fit where the set has one (an ink file's Yule–Nielsen n and dot gain; one model serves the three
+/// lights, so each value is the mean over the lights that give it), else printed_sheet_model().
+[[nodiscard]] ModelOptions sheet_model(const LightSet& lights);
 
 /// Checks a model's numbers: n finite in [1, 10], each tvi finite in [0, 0.25] (above 0.25 the
 /// curve is not monotone). Errors name the value.

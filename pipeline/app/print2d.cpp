@@ -88,7 +88,7 @@ Result<SeparationOutcome> compensate(const recipe::Recipe& recipe, const optics:
   options.max_pedestal = recipe.separation.max_pedestal;
   options.grid = kGrid;
   auto separation =
-      optics::build_separation(lights, optics::InkModelKind::measured, optics::printed_sheet_model(), options, &*use);
+      optics::build_separation(lights, optics::InkModelKind::measured, optics::sheet_model(lights), options, &*use);
   if (!separation) return separation.error().context("failed to separate the print");
   auto applied = optics::apply_separation(*separation, area);
   if (!applied) return applied.error().context("failed to separate the print");
@@ -259,8 +259,15 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   page.spec = recipe.page;
   page.legend = make_legend(recipe, *lights);
   page.legend.mm_per_pixel_of_model = model_scale(recipe, *camera, *layout);
-  for (std::size_t i = 0; i < rendered->size(); ++i)
+  // Each layer's own coverage (8 bits), for the verifier's matched leak: on a compensated page the
+  // printed inks no longer tell where a layer lies at which coverage.
+  std::vector<cv::Mat> coverages;
+  for (std::size_t i = 0; i < rendered->size(); ++i) {
     page.masks.push_back({recipe.layers[i].name, place_on_page((*rendered)[i].mask, *layout, cv::Scalar::all(0))});
+    cv::Mat coverage8;
+    (*rendered)[i].density.convertTo(coverage8, CV_8U, 255.0);
+    coverages.push_back(place_on_page(coverage8, *layout, cv::Scalar::all(0)));
+  }
   page.cmy = cmy;
   if (recipe.page.markers) {  // on the sheet only: the verdicts judge the page without them
     auto markers = print::margin_markers(recipe.page);
@@ -274,9 +281,10 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
 
   progress.begin("verifying under simulated light and writing outputs");
   std::vector<optics::LayerSpec> specs;
-  for (std::size_t i = 0; i < page.masks.size(); ++i) specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, page.masks[i].mask});
+  for (std::size_t i = 0; i < page.masks.size(); ++i)
+    specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, page.masks[i].mask, coverages[i]});
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
-  auto prepared = prepare_verification(cmy, specs);
+  auto prepared = prepare_verification(cmy, specs, *lights);
   if (!prepared) return prepared.error().context("failed to verify the print");
 
   auto outputs = print::OutputSet::open(out_dir);

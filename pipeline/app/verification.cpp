@@ -30,11 +30,15 @@ std::string describe_judging(optics::InkModelKind model, const optics::LightSet&
 Result<optics::Verdict> verify_under(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                                      optics::InkModelKind model, const optics::LightSet& lights,
                                      const optics::Thresholds& thresholds) {
-  return optics::verify_print(cmy, layers, judging_set(model, lights).by_primary, model, thresholds);
+  optics::VerifyOptions options;
+  options.model = optics::sheet_model(lights);  // the ideal model ignores it
+  return optics::verify_print(cmy, layers, judging_set(model, lights).by_primary, model, thresholds, options);
 }
 
-Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers) {
+Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
+                                                   const optics::LightSet& lights) {
   optics::VerifyOptions options;
+  options.model = optics::sheet_model(lights);
   options.keep_revealed = false;  // only the figures go into the report
   return optics::prepare_print(cmy, layers, options);
 }
@@ -62,7 +66,7 @@ std::vector<std::function<Status()>> verification_jobs(const optics::PreparedPri
 
 Result<Verdicts> verify_all(const cv::Mat& cmy, const std::vector<optics::LayerSpec>& layers,
                             const optics::LightSet& lights, const optics::Thresholds& thresholds) {
-  auto prepared = prepare_verification(cmy, layers);
+  auto prepared = prepare_verification(cmy, layers, lights);
   if (!prepared) return prepared.error();
   Verdicts out;
   // Both at once: a set's reveals use every core, but its mask figures and SSIM run on one,

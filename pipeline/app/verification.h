@@ -52,9 +52,11 @@ struct Verdicts {
                                                    const optics::Thresholds& thresholds);
 
 /// The light-independent part of the Verdicts' checks (optics::prepare_print), keeping only the
-/// figures (no revealed images), as verification_jobs wants it.
+/// figures (no revealed images), as verification_jobs wants it. The measured model is the one the
+/// print was separated for (optics::sheet_model of `lights`: dot gain, or the calibration's fit).
 [[nodiscard]] Result<optics::PreparedPrint> prepare_verification(const cv::Mat& cmy,
-                                                                 const std::vector<optics::LayerSpec>& layers);
+                                                                 const std::vector<optics::LayerSpec>& layers,
+                                                                 const optics::LightSet& lights);
 
 /// The two verifications of Verdicts (measured under `lights`, ideal) as independent jobs, each
 /// filling its member of `out`, for a caller that runs them alongside other work. `print`,

@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "optics/light.h"
@@ -108,11 +109,15 @@ TEST(Print2dMarkers, SheetCarriesMarkersVerifyIgnoresThemAndPhotocheckPasses) {
   const nlohmann::json plain = nlohmann::json::parse(plain_file);
   EXPECT_EQ(report["verification"]["measured"], plain["verification"]["measured"]);
   std::ostringstream v_plain, v_marked, v_err;
-  const int plain_code = run_verify_command({(dir / "plain").string(), "measured", {}, {}}, v_plain, v_err);
-  const int marked_code = run_verify_command({(dir / "marked").string(), "measured", {}, {}}, v_marked, v_err);
+  const int plain_code = run_verify_command({(dir / "plain").string(), "measured", {}, {}, {}}, v_plain, v_err);
+  const int marked_code = run_verify_command({(dir / "marked").string(), "measured", {}, {}, {}}, v_marked, v_err);
   EXPECT_EQ(plain_code, marked_code) << v_err.str();
-  EXPECT_EQ(v_plain.str().substr(0, v_plain.str().find(" passes")),
-            v_marked.str().substr(0, v_marked.str().find(" passes")));
+  // SSIM (reported, not judged) is computed on a downscaled crop, which the erased markers may shift
+  // by a pixel: compare the judged figures only.
+  const auto judged = [](const std::string& text) {
+    return std::regex_replace(text.substr(0, text.find('/')), std::regex("SSIM [0-9.]+"), "SSIM");
+  };
+  EXPECT_EQ(judged(v_plain.str()), judged(v_marked.str()));
 
   // A simulated phone photo of the marked sheet under the red LED: the ball shows.
   auto rgb = print::read_png(dir / "marked" / "print.png", print::PngPixels::rgb);
@@ -145,14 +150,14 @@ TEST(Print2dMarkers, SheetCarriesMarkersVerifyIgnoresThemAndPhotocheckPasses) {
     broken["markers"] = bad;
     std::ofstream(dir / "marked" / "report.json") << broken.dump();
     std::ostringstream b_out, b_err;
-    EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}}, b_out, b_err), 2);
+    EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}, {}}, b_out, b_err), 2);
     EXPECT_THAT(b_err.str(), HasSubstr("markers"));
   }
   nlohmann::json no_dpi = report;
   no_dpi["page"]["dpi"] = "many";
   std::ofstream(dir / "marked" / "report.json") << no_dpi.dump();
   std::ostringstream d_out, d_err;
-  EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}}, d_out, d_err), 2);
+  EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}, {}}, d_out, d_err), 2);
   EXPECT_THAT(d_err.str(), HasSubstr("no page dpi"));
 
   p.margin_mm = 8;  // no room for markers: refused before any work

@@ -22,8 +22,8 @@
 namespace ae::test {
 namespace {
 
-/// A copy of an example recipe (absolute or ${AE_SHARED_DATA} paths) printed direct, quoted: the
-/// reveal check still takes a tinted background for dark (issue 7 §1; see direct_recipe).
+/// A copy of an example recipe (absolute or ${AE_SHARED_DATA} paths) printed direct, quoted: for
+/// the checks under the ideal block filters, which a compensated sheet is not made for.
 std::string direct_copy(const std::filesystem::path& recipe, const TempDir& tmp) {
   std::ifstream in(recipe);
   std::string text, line;
@@ -82,16 +82,15 @@ class Print2dCli : public ::testing::Test {
     write_sphere_obj(tmp / "inner.obj", -20, 0, 10, 25);
     write_sphere_obj(tmp / "side.obj", 25, 0, -25, 20);
   }
-  // The layers (name, ink, mesh in tmp) as a recipe printed direct, for tests about something else
-  // than the separation: until the verifier references its dark threshold to the background under
-  // each light (issue 7 §1), a compensated sheet's tinted background fails the reveal check.
-  std::string direct_recipe(const std::vector<std::array<std::string, 3>>& layers = {
+  // The layers (name, ink, mesh in tmp) as a recipe file with the given separation.
+  std::string layers_recipe(const std::vector<std::array<std::string, 3>>& layers = {
                                 {"skin", "magenta", "outer.obj"},
                                 {"bones", "cyan", "inner.obj"},
-                                {"vessels", "yellow", "side.obj"}}) const {
-    const fs::path file = tmp / "direct.toml";
+                                {"vessels", "yellow", "side.obj"}},
+                            const std::string& separation = "compensated") const {
+    const fs::path file = tmp / ("layers-" + separation + ".toml");
     std::ofstream out(file);
-    out << "separation = \"direct\"\n";
+    out << "separation = \"" << separation << "\"\n";
     for (const auto& [name, ink, mesh] : layers)
       out << "[[layers]]\nname = \"" << name << "\"\nink = \"" << ink << "\"\nfiles = [\"" << mesh << "\"]\n";
     return " " + quote(file.string());
@@ -105,7 +104,7 @@ class Print2dCli : public ::testing::Test {
 
 TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
   const fs::path out = tmp / "out";
-  const auto run = run_command(edutainer() + " print2d" + direct_recipe() + " --dpi 100 --out " + quote(out.string()));
+  const auto run = run_command(edutainer() + " print2d" + layers_recipe() + " --dpi 100 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* name : {"print.pdf", "print.png", "preview-red.png", "preview-green.png", "preview-blue.png",
                            "mask-skin.png", "mask-bones.png", "mask-vessels.png", "report.json"})
@@ -118,14 +117,15 @@ TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
   EXPECT_EQ(report["layers"].size(), 3u);
   EXPECT_EQ(report["page"]["width_px"], 827);  // A4 at 100 dpi: 210 mm / 25.4 * 100
 
-  // The set's integrity under the ideal model: the yellow vessels lie inside the magenta skin, which
-  // the measured LEDs' blue cannot tell apart (issue 7; VerifyCli.GelsAndLedsGiveDifferentVerdicts).
-  const auto verify = run_command(edutainer() + " verify " + quote(out.string()) + " --model ideal");
-  EXPECT_EQ(verify.exit_code, 0) << verify.output;
-  EXPECT_THAT(verify.output, HasSubstr("passes"));
+  // Compensated for the LEDs (the default), the yellow vessels inside the magenta skin are revealed
+  // under the blue LED and nothing leaks; under ideal block filters, which it is not made for, the
+  // compensating inks show as ghosts of the other layers (the ideal verdict is a reference only).
   const auto measured = run_command(edutainer() + " verify " + quote(out.string()));  // the default: measured, LEDs
-  EXPECT_EQ(measured.exit_code, 3) << measured.output;
-  EXPECT_THAT(measured.output, HasSubstr("vessels not revealed under blue-led"));
+  EXPECT_EQ(measured.exit_code, 0) << measured.output;
+  EXPECT_THAT(measured.output, HasSubstr("passes"));
+  const auto ideal = run_command(edutainer() + " verify " + quote(out.string()) + " --model ideal");
+  EXPECT_EQ(ideal.exit_code, 3) << ideal.output;
+  EXPECT_THAT(ideal.output, HasSubstr("leaks under blue"));
 }
 
 // -q printed the reveal table and the list of written files (10 lines): quiet means nothing at all
@@ -133,7 +133,7 @@ TEST_F(Print2dCli, NestedSpheresMakeACompletePrintSetThatVerifies) {
 TEST_F(Print2dCli, QuietPrintsNothingOnASuccessfulRun) {
   const fs::path out = tmp / "out";
   const auto run =
-      run_command(edutainer() + " print2d -q" + direct_recipe() + " --dpi 72 --out " + quote(out.string()));
+      run_command(edutainer() + " print2d -q" + layers_recipe() + " --dpi 72 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.output, "");
   EXPECT_TRUE(fs::exists(out / "print.pdf"));
@@ -356,8 +356,12 @@ TEST_F(Print2dCli, CompensatedIsTheDefaultAndReallySeparates) {
 
   // The same scene printed direct: bare paper around the figure, and the leak shows.
   const fs::path direct_out = tmp / "direct";
-  const auto direct =
-      run_command(edutainer() + " print2d -q" + direct_recipe() + " --dpi 72 --out " + quote(direct_out.string()));
+  const auto direct = run_command(edutainer() + " print2d -q" +
+                                  layers_recipe({{"skin", "magenta", "outer.obj"},
+                                                 {"bones", "cyan", "inner.obj"},
+                                                 {"vessels", "yellow", "side.obj"}},
+                                                "direct") +
+                                  " --dpi 72 --out " + quote(direct_out.string()));
   ASSERT_EQ(direct.exit_code, 0) << direct.output;
   const auto direct_report = read_json(direct_out / "report.json");
   EXPECT_EQ(direct_report["separation"]["mode"], "direct");
@@ -373,7 +377,7 @@ class VerifyCli : public Print2dCli {
   void SetUp() override {
     Print2dCli::SetUp();
     const auto run =
-        run_command(edutainer() + " print2d -q" + direct_recipe() + " --dpi 72 --out " + quote(out.string()));
+        run_command(edutainer() + " print2d -q" + layers_recipe() + " --dpi 72 --out " + quote(out.string()));
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
   CommandResult verify(const std::string& flags = "") const {
@@ -389,7 +393,7 @@ class VerifyCli : public Print2dCli {
 };
 
 TEST_F(VerifyCli, TheUntouchedSetPasses) {
-  const auto run = verify(" --model ideal");  // its integrity; the measured verdict: GelsAndLedsGiveDifferentVerdicts
+  const auto run = verify();  // measured, under the LEDs it is compensated for
   EXPECT_EQ(run.exit_code, 0) << run.output;
   const auto report = read_json(out / "report.json");
   EXPECT_THAT(report["files"].dump(), HasSubstr("print.pdf"));
@@ -434,7 +438,7 @@ TEST_F(VerifyCli, ThresholdsInTheReportAreIgnored) {
 }
 
 TEST_F(VerifyCli, FlagsSetTheThresholds) {
-  EXPECT_EQ(verify(" --model ideal").exit_code, 0);
+  EXPECT_EQ(verify(" --model measured").exit_code, 0);
   const auto strict = verify(" --model measured --max-leak 0");  // real inks leak a little
   EXPECT_EQ(strict.exit_code, 3) << strict.output;
   EXPECT_THAT(strict.output, HasSubstr("> 0.00"));
@@ -495,9 +499,9 @@ TEST_F(VerifyCli, GelsAndLedsGiveDifferentVerdicts) {
   EXPECT_THAT(gel.output, HasSubstr("blue-gel"));
   EXPECT_THAT(gel.output, ::testing::Not(HasSubstr("blue-led")));
   EXPECT_NE(led.output, gel.output);
-  // Lee 119 makes magenta darker than yellow (color.md §3): the vessels fail under the gels.
+  // Compensation holds for the lights it was computed for (the LEDs), not for the gels (issue 7 §2).
+  EXPECT_EQ(led.exit_code, 0) << led.output;
   EXPECT_EQ(gel.exit_code, 3) << gel.output;
-  EXPECT_EQ(verify(" --lights ideal --model ideal").exit_code, 0);
 }
 
 TEST_F(VerifyCli, VerifyDefaultsToTheLightsTheReportNames) {
@@ -532,9 +536,11 @@ TEST_F(Print2dCli, Print2dJudgesUnderTheLightsItIsMadeFor) {
   ASSERT_EQ(run.exit_code, 0) << run.output;  // without --strict a failed check is a warning
   EXPECT_THAT(run.output, HasSubstr("reveal check (measured model under gel"));
   EXPECT_EQ(read_json(a / "report.json")["verification"]["lights"]["name"], "gel");
-  const auto strict = run_command(edutainer() + " print2d -q --strict" + three_layers() +
+  // Printed direct, the gels' cross-talk shows: --strict follows the measured verdict.
+  const auto strict = run_command(edutainer() + " print2d -q --strict" + layers_recipe({{"skin", "magenta", "outer.obj"}, {"bones", "cyan", "inner.obj"}, {"vessels", "yellow", "side.obj"}},
+                                                    "direct") +
                                   " --dpi 72 --lights gel --out " + quote((tmp / "b").string()));
-  EXPECT_EQ(strict.exit_code, 3) << strict.output;  // --strict follows the measured verdict
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
   const auto unknown =
       run_command(edutainer() + " print2d -q" + three_layers() + " --lights nope --out " + quote((tmp / "c").string()));
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
@@ -564,13 +570,13 @@ TEST_F(VerifyCli, NotAPrintFolderIsAnInputError) {
 
 TEST_F(VerifyCli, ARerunWithOtherLayersReplacesTheWholeSet) {
   const auto run = run_command(edutainer() + " print2d -q" +
-                               direct_recipe({{"skin", "magenta", "outer.obj"}, {"organs", "cyan", "inner.obj"}}) +
+                               layers_recipe({{"skin", "magenta", "outer.obj"}, {"organs", "cyan", "inner.obj"}}) +
                                " --dpi 72 --out " + quote(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_FALSE(fs::exists(out / "mask-bones.png"));
   EXPECT_FALSE(fs::exists(out / "mask-vessels.png"));
   EXPECT_TRUE(fs::exists(out / "mask-organs.png"));
-  EXPECT_EQ(verify(" --model ideal").exit_code, 0);
+  EXPECT_EQ(verify().exit_code, 0);
 }
 
 // ---- the reveal check and the checks before the work ----
