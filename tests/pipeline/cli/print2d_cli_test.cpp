@@ -83,10 +83,9 @@ class Print2dCli : public ::testing::Test {
     write_sphere_obj(tmp / "side.obj", 25, 0, -25, 20);
   }
   // The layers (name, ink, mesh in tmp) as a recipe file with the given separation.
-  std::string layers_recipe(const std::vector<std::array<std::string, 3>>& layers = {
-                                {"skin", "magenta", "outer.obj"},
-                                {"bones", "cyan", "inner.obj"},
-                                {"vessels", "yellow", "side.obj"}},
+  std::string layers_recipe(const std::vector<std::array<std::string, 3>>& layers = {{"skin", "magenta", "outer.obj"},
+                                                                                     {"bones", "cyan", "inner.obj"},
+                                                                                     {"vessels", "yellow", "side.obj"}},
                             const std::string& separation = "compensated") const {
     const fs::path file = tmp / ("layers-" + separation + ".toml");
     std::ofstream out(file);
@@ -356,12 +355,12 @@ TEST_F(Print2dCli, CompensatedIsTheDefaultAndReallySeparates) {
 
   // The same scene printed direct: bare paper around the figure, and the leak shows.
   const fs::path direct_out = tmp / "direct";
-  const auto direct = run_command(edutainer() + " print2d -q" +
-                                  layers_recipe({{"skin", "magenta", "outer.obj"},
-                                                 {"bones", "cyan", "inner.obj"},
-                                                 {"vessels", "yellow", "side.obj"}},
-                                                "direct") +
-                                  " --dpi 72 --out " + quote(direct_out.string()));
+  const auto direct = run_command(
+      edutainer() + " print2d -q" +
+      layers_recipe(
+          {{"skin", "magenta", "outer.obj"}, {"bones", "cyan", "inner.obj"}, {"vessels", "yellow", "side.obj"}},
+          "direct") +
+      " --dpi 72 --out " + quote(direct_out.string()));
   ASSERT_EQ(direct.exit_code, 0) << direct.output;
   const auto direct_report = read_json(direct_out / "report.json");
   EXPECT_EQ(direct_report["separation"]["mode"], "direct");
@@ -537,9 +536,12 @@ TEST_F(Print2dCli, Print2dJudgesUnderTheLightsItIsMadeFor) {
   EXPECT_THAT(run.output, HasSubstr("reveal check (measured model under gel"));
   EXPECT_EQ(read_json(a / "report.json")["verification"]["lights"]["name"], "gel");
   // Printed direct, the gels' cross-talk shows: --strict follows the measured verdict.
-  const auto strict = run_command(edutainer() + " print2d -q --strict" + layers_recipe({{"skin", "magenta", "outer.obj"}, {"bones", "cyan", "inner.obj"}, {"vessels", "yellow", "side.obj"}},
-                                                    "direct") +
-                                  " --dpi 72 --lights gel --out " + quote((tmp / "b").string()));
+  const auto strict = run_command(
+      edutainer() + " print2d -q --strict" +
+      layers_recipe(
+          {{"skin", "magenta", "outer.obj"}, {"bones", "cyan", "inner.obj"}, {"vessels", "yellow", "side.obj"}},
+          "direct") +
+      " --dpi 72 --lights gel --out " + quote((tmp / "b").string()));
   EXPECT_EQ(strict.exit_code, 3) << strict.output;
   const auto unknown =
       run_command(edutainer() + " print2d -q" + three_layers() + " --lights nope --out " + quote((tmp / "c").string()));
