@@ -525,7 +525,14 @@ Result<InkChoice> choose_inks(const recipe::Recipe& recipe, const std::vector<Lo
   if (!scene) return scene.error();
   PlanOptions options;
   options.light_sets = {lights};
-  options.separations = {Separation::direct};  // what print2d prints
+  // What print2d will print: the recipe's separation, for these lights' printed-sheet model.
+  options.model = optics::sheet_model(lights);
+  if (recipe.separation.mode == recipe::SeparationMode::compensated) {
+    options.separations = {Separation::compensated};
+    options.compensated = compensated_separator(options.model, recipe::separation_options(recipe.separation));
+  } else {
+    options.separations = {Separation::direct};
+  }
   auto plan = make_plan(*scene, options);
   if (!plan) return plan.error().context("failed to choose the inks for ink = \"auto\"");
   auto choice = best_choice(*plan);

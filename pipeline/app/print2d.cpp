@@ -83,9 +83,7 @@ Result<SeparationOutcome> compensate(const recipe::Recipe& recipe, const optics:
   constexpr int kGrid = 33;
   auto use = optics::coverage_use(area, kGrid);
   if (!use) return use.error().context("failed to separate the print");
-  optics::SeparationOptions options;
-  options.min_contrast.fill(recipe.separation.min_contrast);
-  options.max_pedestal = recipe.separation.max_pedestal;
+  optics::SeparationOptions options = recipe::separation_options(recipe.separation);
   options.grid = kGrid;
   auto separation =
       optics::build_separation(lights, optics::InkModelKind::measured, optics::sheet_model(lights), options, &*use);

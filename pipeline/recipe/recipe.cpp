@@ -428,4 +428,11 @@ Result<LayerRecipe> parse_layer_flag(std::string_view flag) {
   return layer;
 }
 
+optics::SeparationOptions separation_options(const SeparationRecipe& separation) {
+  optics::SeparationOptions options;
+  options.min_contrast.fill(separation.min_contrast);
+  options.max_pedestal = separation.max_pedestal;
+  return options;
+}
+
 }  // namespace ae::recipe

@@ -28,6 +28,7 @@
 #include "pipeline/camera/camera.h"
 #include "optics/ink.h"
 #include "optics/ink_model.h"
+#include "optics/separation.h"
 
 namespace ae::recipe {
 
@@ -74,6 +75,10 @@ struct SeparationRecipe {
 };
 
 [[nodiscard]] std::string_view name(SeparationMode mode);
+
+/// The compensated separation's options a recipe asks for (min_contrast on every light, max_pedestal);
+/// print2d and the ink chooser both separate with these.
+[[nodiscard]] optics::SeparationOptions separation_options(const SeparationRecipe& separation);
 
 struct Recipe {
   std::string title = "Anatomical Edutainer print";
