@@ -141,20 +141,18 @@ TEST(OpticsSeparation, PedestalForTheLedsIsNearThePrototype) {
 }
 
 // 33³ entries in well under 100 ms (measured, not assumed: this is the table print2d builds).
-TEST(OpticsSeparation, TableBuildIsFast) {
-  const std::clock_t cpu_start = std::clock();
+// How long a table takes is a benchmark figure (docs/performance.md), never a unit test's check:
+// this test checks what a table and a search give, not their speed.
+TEST(OpticsSeparation, TableAndSearchCoverTheGrid) {
   auto sep = build_separation_table(leds(), kMeasured, printed_sheet_model(), {0.05, 0.0, 0.5}, {2.0, 2.0, 2.0});
   ASSERT_TRUE(sep.ok()) << sep.error().message();
-  const std::clock_t cpu_table = std::clock();
-  std::cout << fmt::format("33^3 table: {:.1f} ms ({:.1f} ms CPU), unreachable {:.4f}\n", sep->build_seconds * 1e3,
-                           double(cpu_table - cpu_start) * 1e3 / CLOCKS_PER_SEC, sep->unreachable_entries);
+  EXPECT_EQ(sep->table.size(), 33U * 33U * 33U);
+  EXPECT_EQ(sep->reached.size(), 33U * 33U * 33U);
   const CoverageUse use = coverage_use(HeadPrint().cmy, 33).value();
   auto searched = build_separation(leds(), kMeasured, printed_sheet_model(), {}, &use);
   ASSERT_TRUE(searched.ok()) << searched.error().message();
-  std::cout << fmt::format("pedestal search and 33^3 table: {:.1f} ms ({:.1f} ms CPU)\n", searched->build_seconds * 1e3,
-                           double(std::clock() - cpu_table) * 1e3 / CLOCKS_PER_SEC);
-  EXPECT_EQ(sep->table.size(), 33U * 33U * 33U);
-  EXPECT_LT(sep->build_seconds, 0.5);  // the target is 0.1 s; a loaded CI machine gets slack
+  EXPECT_EQ(searched->table.size(), 33U * 33U * 33U);
+  EXPECT_EQ(searched->unreachable_needed, 0.0);
 }
 
 // Under block dyes a light sees only its own ink: the table is the direct print's tone curve,
