@@ -498,8 +498,9 @@ Result<PlanScene> render_plan_scene(const recipe::Recipe& recipe, const std::vec
 }
 
 Result<PlanScene> plan_scene_from_recipe(const recipe::Recipe& recipe, Progress& progress) {
-  auto layout = check_print_plan(recipe);
-  if (!layout) return layout.error();
+  auto plan = check_print_plan(recipe);
+  if (!plan) return plan.error();
+  const print::PageLayout* layout = &plan->layout;
   auto layers = load_layers(recipe, progress);
   if (!layers) return layers.error();
   mesh::Box3 box;

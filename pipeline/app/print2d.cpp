@@ -145,7 +145,7 @@ Status check_layer_name(const std::string& name) {
 
 }  // namespace
 
-Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe) {
+Result<PrintPlan> check_print_plan(const recipe::Recipe& recipe) {
   auto layout = print::layout_page(recipe.page);
   if (!layout) return fail(ErrorKind::invalid_input, layout.error().context("failed to lay out the page").message());
   if (recipe.layers.empty()) return fail(ErrorKind::invalid_input, "failed to check the layers: the recipe has none");
@@ -172,7 +172,7 @@ Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe) {
   print::Legend legend = make_legend(recipe, *lights);
   if (recipe.view.projection == camera::Projection::orthographic) legend.mm_per_pixel_of_model = 1;
   AE_TRY(print::check_legend_fits(*layout, recipe.page, legend), "failed to check the recipe");
-  return layout;
+  return PrintPlan{*layout, std::move(lights).value()};
 }
 
 Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::filesystem::path& out_dir,
@@ -181,10 +181,10 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   const auto started = std::chrono::steady_clock::now();
   // What can be checked before the work starts is checked first: a bad recipe fails in
   // milliseconds with exit 2, not after rendering.
-  auto layout = check_print_plan(recipe);
-  if (!layout) return layout.error();
-  auto lights = print_light_set(recipe);
-  if (!lights) return lights.error();
+  auto plan = check_print_plan(recipe);
+  if (!plan) return plan.error();
+  const print::PageLayout* layout = &plan->layout;
+  const optics::LightSet* lights = &plan->lights;
   WarningLog progress(user_progress);  // every warning printed also goes into the report
   for (const std::string& w : recipe.warnings) progress.warn(w);
 

@@ -11,10 +11,11 @@
 #include <vector>
 
 #include "firmware_iface/core/result.h"
+#include "optics/light_set.h"
+#include "optics/verify.h"
 #include "pipeline/app/progress.h"
 #include "pipeline/print/page.h"
 #include "pipeline/recipe/recipe.h"
-#include "optics/verify.h"
 
 namespace ae::app {
 
@@ -28,9 +29,13 @@ struct Print2dResult {
 
 /// What can be checked of a recipe before any work: the page, the layers (names usable as file
 /// names, unique, inked), the verify thresholds, the view's numbers, and that the legend fits its
-/// strip. run_print2d starts with it.
-/// @return the page layout, or an invalid_input error (exit 2)
-[[nodiscard]] Result<print::PageLayout> check_print_plan(const recipe::Recipe& recipe);
+/// strip, and the lights it is made for. run_print2d starts with it.
+struct PrintPlan {
+  print::PageLayout layout;
+  optics::LightSet lights;  ///< the recipe's `lights`, resolved once (files and catalogue read here)
+};
+/// @return the page layout and the lights, or an invalid_input error (exit 2)
+[[nodiscard]] Result<PrintPlan> check_print_plan(const recipe::Recipe& recipe);
 
 /// Make the print set of `recipe` in `out_dir` (created if missing). On failure nothing in
 /// out_dir is changed: earlier outputs stay as they were, no partial file is left. On success the
