@@ -22,11 +22,16 @@ packages=(
   libpugixml-dev  # the XML of .vtp meshes and of .inv3 property lists (pipeline/mesh, pipeline/volume)
   # lights: transports
   libhidapi-dev libusb-1.0-0-dev libmodbus-dev
+  libola-dev ola  # DMX/sACN/Art-Net nodes through the Open Lighting Architecture (ola: address, olad in tests)
+  # daemon: systemd notify and watchdog, the HTTP API and staff page
+  libsystemd-dev libcpp-httplib-dev
   # tests and third-party peers for interoperability tests
   libgtest-dev libgmock-dev googletest python3-pymodbus mbpoll socat
   # pymodbus.client and pymodbus.server import serial_asyncio: only a Recommends of python3-pymodbus,
   # which --no-install-recommends leaves out
   python3-serial-asyncio
+  # the staff page is tested in a real headless browser
+  chromium chromium-driver python3-selenium
   # the built-in example: a head CT with bone and skin surfaces
   invesalius-examples
   # tools the tests and docs use to look at outputs
