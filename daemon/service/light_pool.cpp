@@ -11,14 +11,18 @@ LightPool::LightPool(controller::LinkProvider& links, controller::Catalogue cata
       catalogue_{std::move(catalogue)},
       devices_dir_{std::move(devices_dir)},
       clock_{clock},
-      writer_{writer} {}
+      writer_{writer} {
+  // Device-side watchdogs where they exist (devices.md §7): the blink(1) server tickle, re-armed
+  // by the Writer's keep-alive at half this (Kuando's keep-alive is always on).
+  driver_options_.blink1_tickle = kBlink1Tickle;
+}
 
 LightPool::~LightPool() { stop_all(); }
 
 Result<std::unique_ptr<controller::Driver>> LightPool::make(const std::string& address) const {
   auto parsed = controller::parse_address(address);
   if (!parsed) return parsed.error();
-  const controller::DriverContext context{links_, catalogue_, devices_dir_};
+  const controller::DriverContext context{links_, catalogue_, devices_dir_, driver_options_};
   return controller::make_driver(controller::default_registry(), *parsed, context);
 }
 

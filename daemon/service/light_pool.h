@@ -20,6 +20,9 @@
 
 namespace ae::daemon {
 
+/// The blink(1) watchdog timeout the daemon arms (v204 firmware caps it near 62 s).
+inline constexpr controller::Millis kBlink1Tickle{30000};
+
 class LightPool {
  public:
   /// @param[in] links, clock  must outlive the pool
@@ -51,6 +54,7 @@ class LightPool {
   std::filesystem::path devices_dir_;
   const Clock& clock_;
   controller::WriterConfig writer_;
+  controller::DriverOptions driver_options_;
   std::map<std::string, std::shared_ptr<controller::Light>> lights_;
 };
 

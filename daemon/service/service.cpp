@@ -175,6 +175,7 @@ void Service::frame(ClockTime mono) {
     send_frame_locked({mono, show::local_time_of(std::time(nullptr))});
   }
   check_ready(mono);
+  if (++frames_ % 10 == 0) log_health_changes();
   // The watchdog is fed from here only, so a stuck frame loop gets the daemon restarted.
   if (const auto interval = notifier_.watchdog_interval()) {
     if (!last_watchdog_ || mono - *last_watchdog_ >= *interval) {
@@ -202,6 +203,27 @@ void Service::check_ready(ClockTime mono) {
   const std::string status = std::to_string(online) + "/" + std::to_string(total) + " lights online";
   notifier_.ready(status);
   log_info("ready: " + engine_->show().file.string() + ", " + status);
+}
+
+void Service::log_health_changes() {
+  std::vector<std::pair<std::shared_ptr<controller::Light>, std::string>> lights;
+  {
+    std::unique_lock reload(reload_mutex_, std::try_to_lock);  // an API reload in progress: next time
+    if (!reload.owns_lock()) return;
+    for (const auto& l : pool_.all()) lights.emplace_back(l, l->name());
+  }
+  for (const auto& [light, name] : lights) {
+    const auto health = light->health();
+    auto [it, first] = health_seen_.try_emplace(light.get(), controller::HealthState::disconnected);
+    if (!first && it->second == health.state) continue;
+    if (first && health.state == controller::HealthState::disconnected && health.last_error.empty()) continue;
+    it->second = health.state;
+    const std::string what = "light " + name + ": " + controller::to_string(health.state);
+    if (health.state == controller::HealthState::ok)
+      log_info(what);
+    else
+      log_warning(what + (health.last_error.empty() ? "" : " (" + health.last_error + ")"));
+  }
 }
 
 bool Service::ready() {

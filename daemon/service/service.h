@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -97,6 +98,7 @@ class Service {
   void send_frame_locked(const show::Now& now);  // under mutex_
   void frame(ClockTime now);
   void check_ready(ClockTime now);
+  void log_health_changes();
   void handle_signals(SignalFd& signals, bool& stop);
   [[nodiscard]] ClockTime begin_stop();  // returns the latest time the loop keeps running
   void finish_stop();
@@ -123,6 +125,9 @@ class Service {
   bool stopping_ = false;  // shutdown began: commands are refused, nothing else submits
   ClockTime ready_deadline_{0};
   std::optional<ClockTime> last_watchdog_;
+  // frame loop only: the health each light had when last looked at, so changes are logged once
+  std::map<const controller::Light*, controller::HealthState> health_seen_;
+  std::uint64_t frames_ = 0;
 };
 
 }  // namespace ae::daemon

@@ -181,7 +181,8 @@ TEST_F(DaemonE2e, TheModbusSimKilledAndRestartedMidShowIsReplayed) {
   Child d{daemon_argv(show_), {}, dir_ / "d.err"};
   ASSERT_TRUE(td::eventually([&] { return td::rising_edges(td::read_light_log(log1)).size() >= 2; }, 5s));
   sim->kill();  // the controller loses power mid-show
-  std::this_thread::sleep_for(700ms);
+  EXPECT_TRUE(td::eventually([&] { return d.err().find("<4>light modbus-tcp://") != std::string::npos; }, 3s))
+      << "the lost device is logged as a warning: " << d.err();
   EXPECT_TRUE(d.running()) << d.err();
   sim = std::make_unique<Child>(sim_argv(port, log2), std::filesystem::path{}, dir_ / "sim2.err");
   ASSERT_TRUE(ae::test::wait_for_port(port));
@@ -189,6 +190,9 @@ TEST_F(DaemonE2e, TheModbusSimKilledAndRestartedMidShowIsReplayed) {
   EXPECT_TRUE(td::eventually([&] { return td::rising_edges(td::read_light_log(log2)).size() >= 3; }, 6s))
       << ae::test::read_text(log2) << d.err();
   EXPECT_NE(d.err().find("<6>ready"), std::string::npos);
+  const auto lost = d.err().find("<4>light modbus-tcp://");
+  ASSERT_NE(lost, std::string::npos);
+  EXPECT_NE(d.err().find(": ok", lost), std::string::npos) << "health recovers: " << d.err();
   ::kill(d.pid(), SIGTERM);
   EXPECT_EQ(d.wait(10s), 0) << d.err();
 }
