@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <utility>
 
 #include "daemon/show/fade_curve.h"
 
@@ -135,8 +137,13 @@ std::vector<StationFrame> Engine::frame(Now now) {
     const bool open = is_open(cfg.schedule, now.local);
     if (open && !st.open) st.origin = now.mono;  // a show starts at its defined scene when it opens
     st.open = open;
+    ClockTime event = now.mono;  // when the change (if any) happened: its fade starts there
     for (auto* hold : {&st.trigger, &st.operator_})
-      if (*hold && (*hold)->until && *(*hold)->until <= now.mono) hold->reset();
+      if (*hold && (*hold)->until && *(*hold)->until <= now.mono) {
+        event = *(*hold)->until;
+        hold->reset();
+      }
+    if (st.cycled_at) event = std::min(now.mono, *std::exchange(st.cycled_at, std::nullopt));
 
     const ProgramPoint pt = program_at(program, now.mono - st.origin);
     std::uint64_t key = 0;
@@ -147,10 +154,12 @@ std::vector<StationFrame> Engine::frame(Now now) {
     if (safe_since_) {
       key = kSafeKey;
       target = segment_target = perceptual(show_.safe_state);
+      event = std::min(now.mono, *safe_since_);
       blend_len = show_.safe_fade;
     } else if (const auto& hold = st.operator_ ? st.operator_ : st.trigger) {
       key = hold->id;
       target = segment_target = perceptual(hold->colour);
+      if (key != st.layer_key) event = std::min(now.mono, hold->since);
     } else if (open) {
       key = kShowKey;
       target = pt.colour;
@@ -177,7 +186,7 @@ std::vector<StationFrame> Engine::frame(Now now) {
     } else if (key != st.layer_key) {
       st.layer_key = key;
       st.blend_from = st.shown;
-      st.blend_start = now.mono;
+      st.blend_start = std::max(event, st.blend_start);
       st.blend_len = blend_len;
       st.segment_key = pt.segment;
       st.device_target = drive_of(segment_target);
@@ -273,11 +282,13 @@ Status Engine::reveal(std::string_view station, const RevealRequest& r, Source s
       if (v < 0 || v > 255) return bad(fmt::format("rgb value {} is out of range 0..255", v));
     hold.colour = Colour{"rgb", *r.rgb};
   } else {
-    std::string known;
+    std::set<std::string> structures;
     for (const auto& [light, structure] : cfg.reveals) {
-      known += (known.empty() ? "" : ", ") + structure;
+      structures.insert(structure);
       if (structure == *r.structure) hold.colour = *named_colour(light);
     }
+    std::string known;
+    for (const std::string& name : structures) known += (known.empty() ? "" : ", ") + name;
     if (hold.colour.light == "off") {
       if (cfg.reveals.empty())
         return bad(fmt::format("station \"{}\" has no print report, so no structure \"{}\"", cfg.name, *r.structure));
@@ -289,6 +300,7 @@ Status Engine::reveal(std::string_view station, const RevealRequest& r, Source s
   if (length.count() < 1 || length > show_.max_hold)
     return bad(
         fmt::format("hold {} ms is out of range: must be between 1 and {} ms", length.count(), show_.max_hold.count()));
+  hold.since = now.mono;
   hold.until = now.mono + length;
   std::optional<Hold>& slot = source == Source::operator_ ? state_[index].operator_ : state_[index].trigger;
   // The same colour again only extends the hold: no fade restarts, no flicker from repeated presses.
@@ -297,9 +309,10 @@ Status Engine::reveal(std::string_view station, const RevealRequest& r, Source s
   return ok();
 }
 
-Status Engine::cycle(std::string_view station, Now /*now*/) {
+Status Engine::cycle(std::string_view station, Now now) {
   for (std::size_t i = 0; i < show_.stations.size(); ++i)
     if (show_.stations[i].name == station) {
+      state_[i].cycled_at = now.mono;
       state_[i].trigger.reset();
       state_[i].operator_.reset();
       return ok();
@@ -307,11 +320,12 @@ Status Engine::cycle(std::string_view station, Now /*now*/) {
   return fail(ErrorKind::not_found, fmt::format("unknown station \"{}\"", station));
 }
 
-void Engine::blackout(Now /*now*/) {
+void Engine::blackout(Now now) {
   for (StationState& st : state_) {
     if (st.operator_ && st.operator_->blackout) continue;
     Hold h;
     h.blackout = true;
+    h.since = now.mono;
     h.id = next_id_++ + kFirstHoldId;
     st.operator_ = h;
   }

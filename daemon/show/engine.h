@@ -93,6 +93,7 @@ class Engine {
   struct Hold {
     Colour colour;
     std::string structure;
+    ClockTime since{0};              // when it was asked for (its fade starts there)
     std::optional<ClockTime> until;  // none: until cycle (blackout)
     std::uint64_t id = 0;
     bool blackout = false;
@@ -108,6 +109,7 @@ class Engine {
     std::uint64_t layer_key = 0;        // identity of the winning layer at the last frame
     std::uint64_t segment_key = ~0ULL;  // device-fade bookkeeping: the segment last announced
     fw::Rgbw16 device_target;
+    std::optional<ClockTime> cycled_at;  // cycle() was asked: the fade back starts there
     bool started = false;
   };
 

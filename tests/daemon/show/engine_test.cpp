@@ -110,5 +110,343 @@ TEST(ShowEngine, FadeCurveHasMoreThanTwelveBitsOfResolution) {
   EXPECT_EQ(drive_of(7.0), 65535);
 }
 
+// --- the arbiter: holds, priorities, errors ---------------------------------------------------
+
+TEST(ShowEngine, OperatorRevealHoldsThenReturnsToTheCycle) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  RevealRequest r;
+  r.light = "blue";
+  r.hold = 3000ms;
+  ASSERT_TRUE(e.reveal("knee", r, Source::operator_, at(1000ms)).ok());
+  EXPECT_NE(e.frame(at(1100ms))[0].lights[0].colour, kBlue);  // fading in over override_fade (300 ms)
+  EXPECT_EQ(e.frame(at(1300ms))[0].lights[0].colour, kBlue);
+  auto v = e.view(at(2000ms));
+  EXPECT_EQ(v[0].source, Source::operator_);
+  EXPECT_EQ(v[0].light, "blue");
+  ASSERT_TRUE(v[0].hold_left_s.has_value());
+  EXPECT_DOUBLE_EQ(*v[0].hold_left_s, 2.0);
+  EXPECT_EQ(e.frame(at(3999ms))[0].lights[0].colour, kBlue);
+  (void)e.frame(at(4000ms));  // the hold ends: back to the cycle, which is in step 1 (green)
+  EXPECT_EQ(e.frame(at(4600ms))[0].lights[0].colour, kGreen);
+  v = e.view(at(4600ms));
+  EXPECT_EQ(v[0].source, Source::show);
+  EXPECT_FALSE(v[0].hold_left_s.has_value());
+}
+
+TEST(ShowEngine, OperatorOutranksTriggerAndTriggerOutranksShow) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  RevealRequest blue;
+  blue.light = "blue";
+  blue.hold = 10000ms;
+  RevealRequest green;
+  green.light = "green";
+  green.hold = 2000ms;
+  ASSERT_TRUE(e.reveal("knee", blue, Source::trigger, at(0ms)).ok());
+  ASSERT_TRUE(e.reveal("knee", green, Source::operator_, at(0ms)).ok());
+  EXPECT_EQ(e.frame(at(1000ms))[0].lights[0].colour, kGreen);
+  EXPECT_EQ(e.view(at(1000ms))[0].source, Source::operator_);
+  (void)e.frame(at(2000ms));  // the operator's hold ends: the trigger's is still running
+  EXPECT_EQ(e.frame(at(2500ms))[0].lights[0].colour, kBlue);
+  EXPECT_EQ(e.view(at(2500ms))[0].source, Source::trigger);
+  ASSERT_TRUE(e.cycle("knee", at(3000ms)).ok());
+  (void)e.frame(at(3000ms));
+  EXPECT_EQ(e.frame(at(3400ms))[0].lights[0].colour, kRed);
+  EXPECT_EQ(e.view(at(3400ms))[0].source, Source::show);
+}
+
+TEST(ShowEngine, RefusesBadRevealsWithTheRightKind) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  RevealRequest ok_request;
+  ok_request.light = "red";
+  EXPECT_EQ(e.reveal("ankle", ok_request, Source::operator_, at(0ns)).error().kind(), ErrorKind::not_found);
+  EXPECT_EQ(e.cycle("ankle", at(0ns)).error().kind(), ErrorKind::not_found);
+  const auto refused = [&](RevealRequest r, Source s = Source::operator_) {
+    auto st = e.reveal("knee", r, s, at(0ns));
+    EXPECT_FALSE(st.ok());
+    if (st.ok()) return std::string{};
+    EXPECT_EQ(st.error().kind(), ErrorKind::invalid_input);
+    return st.error().message();
+  };
+  RevealRequest r;
+  r.light = "rde";
+  EXPECT_NE(refused(r).find("unknown light \"rde\""), std::string::npos);
+  r = {};
+  EXPECT_NE(refused(r).find("exactly one"), std::string::npos);  // nothing asked
+  r.light = "red";
+  r.rgb = std::array{1, 2, 3};
+  EXPECT_NE(refused(r).find("exactly one"), std::string::npos);
+  r = {};
+  r.rgb = std::array{256, 0, 0};
+  EXPECT_NE(refused(r).find("256"), std::string::npos);
+  r.rgb = std::array{0, -1, 0};
+  EXPECT_NE(refused(r).find("-1"), std::string::npos);
+  r = {};
+  r.structure = "bones";  // no print report for this station
+  EXPECT_NE(refused(r).find("no print report"), std::string::npos);
+  r = {};
+  r.light = "red";
+  r.hold = 0ms;
+  EXPECT_NE(refused(r).find("hold 0 ms"), std::string::npos);
+  r.hold = -5ms;
+  (void)refused(r);
+  r.hold = 48h;
+  (void)refused(r);
+  r.hold = std::nullopt;
+  (void)refused(r, Source::show);
+  (void)refused(r, Source::schedule);
+  EXPECT_EQ(e.view(at(0ns))[0].source, Source::show);  // nothing of it changed the show
+}
+
+TEST(ShowEngine, RevealsAStructureFromThePrintReport) {
+  ShowConfig show = parse(kMinimal);
+  show.stations[0].reveals = {{"red", "bones"}, {"green", "muscles"}, {"blue", "vessels"}};
+  Engine e{show, {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  EXPECT_EQ(e.view(at(0ns))[0].reveals, "bones");
+  RevealRequest r;
+  r.structure = "vessels";
+  ASSERT_TRUE(e.reveal("knee", r, Source::operator_, at(0ns)).ok());
+  EXPECT_EQ(e.frame(at(500ms))[0].lights[0].colour, kBlue);
+  EXPECT_EQ(e.view(at(500ms))[0].reveals, "vessels");
+  EXPECT_EQ(e.view(at(500ms))[0].hold_left_s, 9.5);  // the show's default hold: 10 s
+  r.structure = "nerves";
+  auto st = e.reveal("knee", r, Source::operator_, at(0ns));
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message().find("bones, muscles, vessels"), std::string::npos) << st.error().message();
+}
+
+TEST(ShowEngine, BlackoutHoldsUntilCycleOrReveal) {
+  const std::string two = std::string{kMinimal} + R"(
+[[station]]
+name = "hip"
+lights = [ { address = "sim:c" } ]
+program = "rgb"
+)";
+  Engine e{parse(two), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  e.blackout(at(1000ms));
+  EXPECT_TRUE(e.blacked_out());
+  for (const auto& f : e.frame(at(1000h)))  // no expiry
+    for (const auto& l : f.lights) EXPECT_EQ(l.colour, fw::Rgbw16{});
+  EXPECT_EQ(e.view(at(1000h))[0].light, "off");
+  EXPECT_EQ(e.view(at(1000h))[0].source, Source::operator_);
+  ASSERT_TRUE(e.cycle("knee", at(1000h)).ok());
+  EXPECT_FALSE(e.blacked_out());
+  const auto f = e.frame(at(1000h + 1s));
+  EXPECT_NE(f[0].lights[0].colour, fw::Rgbw16{});
+  EXPECT_EQ(f[1].lights[0].colour, fw::Rgbw16{});  // the other station stays dark
+}
+
+TEST(ShowEngine, AButtonRevealsItsLightForItsHold) {
+  const std::string text = std::string{kMinimal} + R"(
+[[station]]
+name = "hip"
+lights = [ { address = "sim:c" } ]
+program = "rgb"
+button = "modbus-tcp://127.0.0.1:1502/2?discrete=0"
+button_reveals = "blue"
+hold_ms = 5000
+)";
+  Engine e{parse(text), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  e.button(1, at(1000ms));
+  e.button(0, at(1000ms));   // no button on "knee": ignored
+  e.button(99, at(1000ms));  // no such station: ignored
+  auto f = e.frame(at(1500ms));
+  EXPECT_EQ(f[1].lights[0].colour, kBlue);
+  EXPECT_EQ(f[0].lights[0].colour, kRed);
+  EXPECT_EQ(e.view(at(1500ms))[1].source, Source::trigger);
+  EXPECT_EQ(e.view(at(1500ms))[1].light, "blue");
+  e.button(1, at(4000ms));  // pressed again: the hold is extended, no new fade
+  EXPECT_EQ(e.frame(at(4000ms))[1].lights[0].colour, kBlue);
+  EXPECT_EQ(e.frame(at(8999ms))[1].lights[0].colour, kBlue);
+  (void)e.frame(at(9000ms));
+  EXPECT_EQ(e.view(at(9400ms))[1].source, Source::show);
+}
+
+// --- transitions ------------------------------------------------------------------------------
+
+TEST(ShowEngine, FadeOutInNeverMixesTwoColours) {
+  Engine e{parse(R"(
+[[station]]
+name = "knee"
+lights = [ { address = "sim:a" } ]
+program = "seq"
+[program.seq]
+transition = "fade_out_in"
+steps = [
+  { light = "red", dwell_ms = 4000, fade_ms = 500, dark_ms = 200 },
+  { light = "green", dwell_ms = 4000, fade_ms = 500, dark_ms = 200 },
+]
+)"),
+           {},
+           at(0ns)};
+  bool saw_dark = false;
+  for (long long ms = 0; ms < 16000; ms += 10) {
+    const fw::Rgbw16 c = e.frame(at(std::chrono::milliseconds{ms}))[0].lights[0].colour;
+    EXPECT_TRUE(c.r == 0 || c.g == 0) << "red and green together at " << ms << " ms";
+    EXPECT_EQ(c.b, 0);
+    const long long within = ms % 4000;
+    if (ms >= 4000 && within >= 500 && within < 700) {
+      EXPECT_EQ(c, fw::Rgbw16{}) << ms;
+      saw_dark = true;
+    }
+  }
+  EXPECT_TRUE(saw_dark);
+}
+
+TEST(ShowEngine, DeviceFadesGetOneCommandPerTransitionThenTheTargetHeld) {
+  Engine e{parse(kMinimal), {{false, true}}, at(0ns)};
+  auto f = e.frame(at(0ns));
+  EXPECT_EQ(f[0].lights[1], (LightOutput{kRed, 0ms}));  // the start scene, unfaded
+  EXPECT_EQ(f[0].lights[0].device_fade, 0ms);
+  int announced = 0;
+  for (long long ms = 20; ms < 12000; ms += 20) {
+    f = e.frame(at(std::chrono::milliseconds{ms}));
+    EXPECT_EQ(f[0].lights[0].device_fade, 0ms);  // the host-faded light never gets one
+    const LightOutput& d = f[0].lights[1];
+    if (d.device_fade > 0ms) {
+      ++announced;
+      EXPECT_EQ(d.device_fade, 500ms) << ms;
+      EXPECT_EQ(ms % 4000, 0) << "announced at the transition start";
+    }
+    const long long step = (ms / 4000) % 3;
+    EXPECT_EQ(d.colour, (std::array{kRed, kGreen, kBlue}[static_cast<std::size_t>(step)])) << ms;
+  }
+  EXPECT_EQ(announced, 2);                   // red -> green at 4 s, green -> blue at 8 s
+  const auto mid = e.frame(at(12250ms))[0];  // red again; the host light is mid-fade
+  EXPECT_EQ(mid.lights[1].colour, kRed);
+  EXPECT_NE(mid.lights[0].colour, kRed);
+}
+
+// --- schedules --------------------------------------------------------------------------------
+
+const char* kMuseumDay = R"(
+override_fade_ms = 1000
+[schedule]
+monday = "10:00-18:00"
+tuesday = "closed"
+wednesday = "closed"
+thursday = "closed"
+friday = "closed"
+saturday = "closed"
+sunday = "closed"
+
+[[station]]
+name = "knee"
+lights = [ { address = "sim:a" } ]
+program = "rgb"
+
+[program.rgb]
+steps = [
+  { light = "red", dwell_ms = 5000, fade_ms = 1000 },
+  { light = "green", dwell_ms = 5000, fade_ms = 1000 },
+  { light = "blue", dwell_ms = 5000, fade_ms = 1000 },
+]
+)";
+
+TEST(ShowEngine, A24HourDayOpensAndClosesOnTheMinuteAndShowsOnlyTheIntendedColours) {
+  LocalTime midnight{2026, 12, 21, 0, 0};  // a Monday
+  Engine e{parse(kMuseumDay), {}, Now{0ns, midnight}};
+  int opened_at = -1;
+  int closed_at = -1;
+  bool was_open = false;
+  // Every 250 ms for 24 h (345 600 frames): compressed time, the same engine calls.
+  for (long long q = 0; q < 24LL * 3600 * 4; ++q) {
+    const long long ms = q * 250;
+    const Now now{std::chrono::milliseconds{ms}, advance(midnight, ms / 1000)};
+    const fw::Rgbw16 c = e.frame(now)[0].lights[0].colour;
+    const bool open = e.view(now)[0].open;
+    if (open && !was_open) opened_at = now.local.seconds_of_day;
+    if (!open && was_open) closed_at = now.local.seconds_of_day;
+    was_open = open;
+    const int lit = int{c.r > 0} + int{c.g > 0} + int{c.b > 0};
+    ASSERT_LE(lit, 2) << "three channels at " << ms << " ms";  // only blends of two neighbours
+    ASSERT_EQ(c.w, 0);
+    const int s = now.local.seconds_of_day;
+    if (s < 10 * 3600 || s >= 18 * 3600 + 1) {
+      ASSERT_EQ(c, fw::Rgbw16{}) << "lit while closed at " << s << " s";
+    } else if (s >= 10 * 3600 + 1) {
+      const long long within = (ms - 10LL * 3600 * 1000) % 15000;
+      const long long step = (ms - 10LL * 3600 * 1000) / 5000 % 3;
+      if (within % 5000 >= 1000 || (ms - 10LL * 3600 * 1000) < 5000) {  // steady
+        ASSERT_EQ(c, (std::array{kRed, kGreen, kBlue}[static_cast<std::size_t>(step)])) << ms;
+      }
+    }
+    if (s == 10 * 3600 + 1) {
+      ASSERT_EQ(c, kRed);
+    }  // the defined start scene, one second after opening
+  }
+  EXPECT_EQ(opened_at, 10 * 3600);
+  EXPECT_EQ(closed_at, 18 * 3600);
+}
+
+TEST(ShowEngine, ClosedDatesAndDimmedHours) {
+  auto show = parse(std::string{kMinimal} + R"(
+[schedule]
+monday = "10:00-18:00"
+closed = "dim"
+dim_level = 0.1
+closed_dates = ["2026-12-28"]
+)");
+  const LocalTime monday_noon{2026, 12, 21, 0, 12 * 3600};
+  const LocalTime monday_night{2026, 12, 21, 0, 22 * 3600};
+  const LocalTime closed_monday{2026, 12, 28, 0, 12 * 3600};
+  Engine e{show, {}, Now{0ns, monday_noon}};
+  EXPECT_EQ(e.frame(Now{0ns, monday_noon})[0].lights[0].colour, kRed);
+  EXPECT_TRUE(e.view(Now{0ns, monday_noon})[0].open);
+  (void)e.frame(Now{1000ms, monday_night});
+  const fw::Rgbw16 dim = e.frame(Now{2000ms, monday_night})[0].lights[0].colour;
+  EXPECT_NEAR(dim.r, 0.1 * 65535, 2);  // dim_level is a fraction of the light (drive)
+  EXPECT_EQ(dim.g, 0);
+  EXPECT_EQ(dim.b, 0);
+  EXPECT_FALSE(e.view(Now{2000ms, monday_night})[0].open);
+  EXPECT_EQ(e.view(Now{2000ms, monday_night})[0].source, Source::schedule);
+  EXPECT_FALSE(e.view(Now{2000ms, closed_monday})[0].open);
+}
+
+// --- reload and shutdown ------------------------------------------------------------------------
+
+TEST(ShowEngine, ReplaceStartsTheNewShowAtItsFirstSceneFromWhatIsShown) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  EXPECT_EQ(e.frame(at(5000ms))[0].lights[0].colour, kGreen);
+  std::string blue_first = kMinimal;
+  blue_first.replace(blue_first.find("\"red\""), 5, "\"blue\"");
+  e.replace(parse(blue_first), {}, at(5000ms));
+  EXPECT_EQ(e.frame(at(5000ms))[0].lights[0].colour, kGreen);  // no jump
+  EXPECT_EQ(e.frame(at(5300ms))[0].lights[0].colour, kBlue);   // the new first step
+  const auto v = e.view(at(5300ms));
+  EXPECT_EQ(v[0].step, 0);
+  EXPECT_EQ(v[0].light, "blue");
+}
+
+TEST(ShowEngine, ReplaceKeepsABlackout) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  e.blackout(at(0ns));
+  e.replace(parse(kMinimal), {}, at(1000ms));
+  EXPECT_TRUE(e.blacked_out());
+  EXPECT_EQ(e.frame(at(2000ms))[0].lights[0].colour, fw::Rgbw16{});
+}
+
+TEST(ShowEngine, SafeStateFadesEverythingOffAboveEverySource) {
+  Engine e{parse(kMinimal), {{false, true}}, at(0ns)};
+  (void)e.frame(at(0ns));
+  RevealRequest r;
+  r.light = "white";
+  ASSERT_TRUE(e.reveal("knee", r, Source::operator_, at(0ns)).ok());
+  (void)e.frame(at(500ms));
+  e.begin_safe_state(at(1000ms));
+  const auto start = e.frame(at(1000ms));
+  EXPECT_EQ(start[0].lights[1], (LightOutput{fw::Rgbw16{}, 1000ms}));  // the device fades itself
+  EXPECT_FALSE(e.safe_state_reached(at(1500ms)));
+  EXPECT_NE(e.frame(at(1500ms))[0].lights[0].colour, fw::Rgbw16{});
+  EXPECT_TRUE(e.safe_state_reached(at(2000ms)));
+  EXPECT_EQ(e.frame(at(2000ms))[0].lights[0].colour, fw::Rgbw16{});
+}
+
 }  // namespace
 }  // namespace ae::show
