@@ -418,6 +418,8 @@ Result<ShowConfig> parse_show(std::string_view text, const std::filesystem::path
       st.button = b;
     } else if (reveals->has_value()) {
       return t.error_at("button_reveals", who + ": button_reveals without a button");
+    } else if (t.has("hold_ms")) {
+      return t.error_at("hold_ms", who + ": hold_ms (the button's hold) without a button");
     }
     if (auto done = t.finish(); !done) return done.error();
     show.stations.push_back(std::move(st));
