@@ -62,11 +62,15 @@ std::optional<Date> parse_date(std::string_view s) {
 
 Result<Schedule> parse_schedule(Table t) {
   Schedule s;
+  // Naming any weekday closes the days not named; naming none keeps every day open.
+  bool any_day = false;
+  for (const char* day : kWeekdays) any_day = any_day || t.has(day);
+  if (any_day)
+    for (auto& day : s.week) day.clear();
   for (std::size_t day = 0; day < kWeekdays.size(); ++day) {
     auto hours = t.optional_strings(kWeekdays[day]);
     if (!hours) return hours.error();
     if (!hours->has_value()) continue;
-    s.week[day].clear();
     for (const std::string& h : **hours) {
       if (h == "closed") continue;
       if (h == "open") {

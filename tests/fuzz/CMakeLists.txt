@@ -106,3 +106,4 @@ ae_add_fuzz_targets(GROUP pipeline SOURCES pipeline_targets.cpp MODULES mesh vol
 ae_add_fuzz_targets(GROUP config SOURCES config_targets.cpp MODULES common_config device_configs recipe TARGETS
   config_parse modbus_map_parse catalogue_parse dmx_fixture_profiles recipe_parse)
 ae_add_fuzz_targets(GROUP print SOURCES print_targets.cpp MODULES print TARGETS print_cmyk_pdf)
+ae_add_fuzz_targets(GROUP show SOURCES show_targets.cpp MODULES show TARGETS show_parse)

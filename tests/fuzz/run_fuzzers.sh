@@ -39,6 +39,7 @@ for target in "$build_dir"/fuzz/fuzz_*; do
   seeds=
   case $name in
     fuzz_recipe_parse) seeds="$source_dir/configs/examples" ;;
+    fuzz_show_parse) seeds="$source_dir/configs/shows" ;;
     *_parse|fuzz_dmx_fixture_profiles) seeds="$source_dir/configs/devices" ;;
   esac
   # Parsers of user files start from small examples of their format (tests/fuzz/seeds/<target>/,

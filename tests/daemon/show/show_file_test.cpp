@@ -205,7 +205,10 @@ TEST(ShowFile, SchedulesAreCheckedAtTheirKey) {
                        "show.toml");
   ASSERT_TRUE(ok.ok()) << ok.error().message();
   EXPECT_EQ(ok->stations[0].schedule.week[0][0].close_s, 86400);
-  EXPECT_DOUBLE_EQ(ok->stations[0].schedule.hours_per_week(), 14.0 + 6 * 24.0);
+  EXPECT_DOUBLE_EQ(ok->stations[0].schedule.hours_per_week(), 14.0);  // the days not named are closed
+  auto dates_only = parse_show("[schedule]\nclosed_dates = [\"2028-02-29\"]\n" + kStation + kProgram, "show.toml");
+  ASSERT_TRUE(dates_only.ok()) << dates_only.error().message();
+  EXPECT_DOUBLE_EQ(dates_only->stations[0].schedule.hours_per_week(), 7 * 24.0);
 }
 
 TEST(ShowFile, ButtonsNeedWhatTheyReveal) {
