@@ -1,8 +1,12 @@
-#SPDX - License - Identifier : GPL - 2.0 - or -later
-if (NOT TARGET ae_daemon_service)
-return () endif() ae_add_test(daemon_service_test SOURCES daemon_service_test.cpp DEPS ae::daemon_service LABELS daemon
-                                  TIMEOUT 60) if (AE_WITH_SYSTEMD)
-    target_compile_definitions(daemon_service_test PRIVATE AE_HAVE_SYSTEMD = 1) endif()
-        ae_add_test(daemon_e2e_test SOURCES daemon_e2e_test.cpp DEPS ae::daemon_service LABELS
-                    "daemon;slow" TIMEOUT 120) if (AE_WITH_SYSTEMD)
-            target_compile_definitions(daemon_e2e_test PRIVATE AE_HAVE_SYSTEMD = 1) endif()
+# SPDX-License-Identifier: GPL-2.0-or-later
+# daemon_service_test: the service's parts and a Service in process; daemon_e2e_test: edutainerd
+# as a process against edutainer-sim (over 2 s each for some: label slow).
+if(NOT TARGET ae_daemon_service)
+  return()
+endif()
+ae_add_test(daemon_service_test SOURCES daemon_service_test.cpp DEPS ae::daemon_service LABELS daemon TIMEOUT 60)
+ae_add_test(daemon_e2e_test SOURCES daemon_e2e_test.cpp DEPS ae::daemon_service LABELS "daemon;slow" TIMEOUT 120)
+if(AE_WITH_SYSTEMD)
+  target_compile_definitions(daemon_service_test PRIVATE AE_HAVE_SYSTEMD=1)
+  target_compile_definitions(daemon_e2e_test PRIVATE AE_HAVE_SYSTEMD=1)
+endif()
