@@ -226,6 +226,23 @@ void Service::log_health_changes() {
   }
 }
 
+void Service::record_lateness(ClockTime late) {
+  std::lock_guard lock(lateness_mutex_);
+  if (lateness_.size() < kLatenessSamples)
+    lateness_.push_back(late);
+  else
+    lateness_[lateness_next_] = late;
+  lateness_next_ = (lateness_next_ + 1) % kLatenessSamples;
+}
+
+std::vector<ClockTime> Service::frame_lateness() {
+  std::lock_guard lock(lateness_mutex_);
+  if (lateness_.size() < kLatenessSamples) return lateness_;
+  std::vector<ClockTime> out(lateness_.begin() + static_cast<std::ptrdiff_t>(lateness_next_), lateness_.end());
+  out.insert(out.end(), lateness_.begin(), lateness_.begin() + static_cast<std::ptrdiff_t>(lateness_next_));
+  return out;
+}
+
 bool Service::ready() {
   std::lock_guard lock(mutex_);
   return ready_;
@@ -254,7 +271,8 @@ int Service::run(SignalFd* signals) {
     period = period_of(frame_hz_);
     frame_hz_changed_ = false;
   }
-  if (auto armed = timer->arm(next_frame(start, period, start)); !armed) {
+  ClockTime deadline = next_frame(start, period, start);
+  if (auto armed = timer->arm(deadline); !armed) {
     log_error(armed.error().message());
     return 1;
   }
@@ -273,6 +291,7 @@ int Service::run(SignalFd* signals) {
     if ((fds[0].revents & POLLIN) == 0) continue;
     timer->acknowledge();
     const ClockTime mono = clock_.now();
+    record_lateness(mono - deadline);
     frame(mono);
     if (stop_deadline) {
       std::lock_guard lock(mutex_);
@@ -287,7 +306,8 @@ int Service::run(SignalFd* signals) {
       }
     }
     // Absolute deadlines on one grid: a late frame skips to the next slot, nothing drifts.
-    if (auto armed = timer->arm(next_frame(start, period, clock_.now())); !armed) {
+    deadline = next_frame(start, period, clock_.now());
+    if (auto armed = timer->arm(deadline); !armed) {
       log_error(armed.error().message());
       break;
     }

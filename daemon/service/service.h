@@ -75,6 +75,11 @@ class Service {
 
   /// The API address of the show running now (the HTTP server reads it at start).
   [[nodiscard]] show::ApiConfig api_config();
+  /// How late each of the last frames (up to kLatenessSamples) woke after its deadline, oldest
+  /// first: the frame jitter the benchmark reports.
+  [[nodiscard]] std::vector<ClockTime> frame_lateness();
+  static constexpr std::size_t kLatenessSamples = 8192;
+
   /// Whether READY=1 has been sent (every reachable light shows the start scene, or the bound passed).
   [[nodiscard]] bool ready();
 
@@ -99,6 +104,7 @@ class Service {
   void frame(ClockTime now);
   void check_ready(ClockTime now);
   void log_health_changes();
+  void record_lateness(ClockTime late);
   void handle_signals(SignalFd& signals, bool& stop);
   [[nodiscard]] ClockTime begin_stop();  // returns the latest time the loop keeps running
   void finish_stop();
@@ -128,6 +134,9 @@ class Service {
   // frame loop only: the health each light had when last looked at, so changes are logged once
   std::map<const controller::Light*, controller::HealthState> health_seen_;
   std::uint64_t frames_ = 0;
+  std::mutex lateness_mutex_;
+  std::vector<ClockTime> lateness_;  // ring of kLatenessSamples
+  std::size_t lateness_next_ = 0;
 };
 
 }  // namespace ae::daemon
