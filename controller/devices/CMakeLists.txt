@@ -4,6 +4,7 @@ ae_add_module(devices
   SOURCES
     address.cpp
     backoff.cpp
+    button.cpp
     catalogue.cpp
     families/blink1_driver.cpp
     families/blinkstick_driver.cpp

@@ -11,6 +11,8 @@ namespace ae::controller {
 
 namespace {
 
+using Options = ModbusAddressParts::Options;
+
 // Every form but the first (FAMILY[:SERIAL], whose names are the catalogue's).
 constexpr std::array<std::string_view, 5> kOtherForms{
     "hid:VID:PID[:SERIAL]", "udmx[:SERIAL]/CHANNEL", "modbus-tcp://HOST:PORT/UNIT?map=NAME",
@@ -50,8 +52,16 @@ std::optional<std::uint16_t> parse_hex16(std::string_view s) {
 }
 
 // "a=1&b=2" -> map; duplicate or empty keys are errors.
-Result<std::map<std::string, std::string, std::less<>>> parse_query(std::string_view q) {
-  std::map<std::string, std::string, std::less<>> out;
+std::optional<std::string> take_option(Options& opts, std::string_view key) {
+  auto it = opts.find(key);
+  if (it == opts.end()) return std::nullopt;
+  std::string v = it->second;
+  opts.erase(it);
+  return v;
+}
+
+Result<Options> parse_query(std::string_view q) {
+  Options out;
   while (!q.empty()) {
     const auto amp = q.find('&');
     const std::string_view item = q.substr(0, amp);
@@ -64,60 +74,50 @@ Result<std::map<std::string, std::string, std::less<>>> parse_query(std::string_
   return out;
 }
 
-Status parse_modbus_options(std::map<std::string, std::string, std::less<>>& opts, DeviceAddress& a, bool rtu) {
-  auto take = [&](const char* key) -> std::optional<std::string> {
-    auto it = opts.find(key);
-    if (it == opts.end()) return std::nullopt;
-    std::string v = it->second;
-    opts.erase(it);
-    return v;
-  };
-  const auto map = take("map");
-  if (!map) return fail("missing ?map=NAME (the register map in configs/devices/NAME.toml)");
-  if (!valid_name(*map)) return fail("map name \"" + *map + "\" may hold only letters, digits, '-', '_' and '.'");
-  a.map = *map;
+// The transport keys of a Modbus address (timeout; RTU: unit, baud, parity, data, stop) are read
+// into `e` and removed from `opts`; the keys of what sits on the unit (map=, discrete=...) stay.
+Status take_transport_options(Options& opts, ModbusEndpoint& e) {
+  auto take = [&](const char* key) { return take_option(opts, key); };
   if (const auto t = take("timeout")) {
     const auto ms = parse_int<int>(*t);
     if (!ms || *ms < 10 || *ms > 10000) return fail("timeout=" + *t + " must be 10-10000 (milliseconds)");
-    a.modbus.response_timeout = std::chrono::milliseconds(*ms);
+    e.response_timeout = std::chrono::milliseconds(*ms);
   }
-  if (rtu) {
-    if (const auto u = take("unit")) {
-      const auto unit = parse_int<int>(*u);
-      if (!unit || *unit < 1 || *unit > 247) return fail("unit=" + *u + " must be 1-247");
-      a.modbus.unit = *unit;
-    }
-    if (const auto b = take("baud")) {
-      const auto baud = parse_int<int>(*b);
-      if (!baud || *baud < 300 || *baud > 4000000) return fail("baud=" + *b + " is not a baud rate");
-      a.modbus.baud = *baud;
-    }
-    if (const auto p = take("parity")) {
-      if (*p != "N" && *p != "E" && *p != "O") return fail("parity=" + *p + " must be N, E or O");
-      a.modbus.parity = (*p)[0];
-    }
-    if (const auto d = take("data")) {
-      const auto bits = parse_int<int>(*d);
-      if (!bits || *bits < 5 || *bits > 8) return fail("data=" + *d + " must be 5-8");
-      a.modbus.data_bits = *bits;
-    }
-    if (const auto s = take("stop")) {
-      const auto bits = parse_int<int>(*s);
-      if (!bits || *bits < 1 || *bits > 2) return fail("stop=" + *s + " must be 1 or 2");
-      a.modbus.stop_bits = *bits;
-    }
+  if (e.kind != ModbusEndpoint::Kind::rtu) return ok();
+  if (const auto u = take("unit")) {
+    const auto unit = parse_int<int>(*u);
+    if (!unit || *unit < 1 || *unit > 247) return fail("unit=" + *u + " must be 1-247");
+    e.unit = *unit;
   }
-  if (!opts.empty()) return fail("unknown option " + opts.begin()->first);
+  if (const auto b = take("baud")) {
+    const auto baud = parse_int<int>(*b);
+    if (!baud || *baud < 300 || *baud > 4000000) return fail("baud=" + *b + " is not a baud rate");
+    e.baud = *baud;
+  }
+  if (const auto p = take("parity")) {
+    if (*p != "N" && *p != "E" && *p != "O") return fail("parity=" + *p + " must be N, E or O");
+    e.parity = (*p)[0];
+  }
+  if (const auto d = take("data")) {
+    const auto bits = parse_int<int>(*d);
+    if (!bits || *bits < 5 || *bits > 8) return fail("data=" + *d + " must be 5-8");
+    e.data_bits = *bits;
+  }
+  if (const auto st = take("stop")) {
+    const auto bits = parse_int<int>(*st);
+    if (!bits || *bits < 1 || *bits > 2) return fail("stop=" + *st + " must be 1 or 2");
+    e.stop_bits = *bits;
+  }
   return ok();
 }
 
-Result<DeviceAddress> parse_modbus_tcp(std::string_view rest, DeviceAddress a) {
+Result<ModbusAddressParts> split_modbus_tcp(std::string_view rest) {
   // HOST:PORT/UNIT?opts, HOST may be [v6]
   const auto qpos = rest.find('?');
   const std::string_view query = qpos == std::string_view::npos ? std::string_view{} : rest.substr(qpos + 1);
   std::string_view hostport = rest.substr(0, qpos);
   const auto slash = hostport.find('/');
-  if (slash == std::string_view::npos) return fail("missing /UNIT (modbus-tcp://HOST:PORT/UNIT?map=NAME)");
+  if (slash == std::string_view::npos) return fail("missing /UNIT (modbus-tcp://HOST:PORT/UNIT?...)");
   const std::string_view unit_text = hostport.substr(slash + 1);
   hostport = hostport.substr(0, slash);
   std::string_view host;
@@ -140,42 +140,54 @@ Result<DeviceAddress> parse_modbus_tcp(std::string_view rest, DeviceAddress a) {
   if (!port || *port < 1 || *port > 65535) return fail("port \"" + std::string(port_text) + "\" must be 1-65535");
   const auto unit = parse_int<int>(unit_text);
   if (!unit || *unit < 0 || *unit > 255) return fail("unit \"" + std::string(unit_text) + "\" must be 0-255");
-  a.kind = DeviceAddress::Kind::modbus_tcp;
-  a.family = "modbus";
-  a.modbus.kind = ModbusEndpoint::Kind::tcp;
-  a.modbus.host = std::string(host);
-  a.modbus.port = std::uint16_t(*port);
-  a.modbus.unit = *unit;
+  ModbusAddressParts parts;
+  parts.endpoint.kind = ModbusEndpoint::Kind::tcp;
+  parts.endpoint.host = std::string(host);
+  parts.endpoint.port = std::uint16_t(*port);
+  parts.endpoint.unit = *unit;
   auto opts = parse_query(query);
   if (!opts) return opts.error();
-  AE_TRY(parse_modbus_options(*opts, a, false), "bad option");
-  return a;
+  parts.options = std::move(*opts);
+  return parts;
 }
 
-Result<DeviceAddress> parse_modbus_rtu(std::string_view rest, DeviceAddress a) {
+Result<ModbusAddressParts> split_modbus_rtu(std::string_view rest) {
   // /dev/ttyX?opts (the URL has an empty authority: modbus-rtu:///dev/ttyX)
   const auto qpos = rest.find('?');
   const std::string_view device = rest.substr(0, qpos);
   const std::string_view query = qpos == std::string_view::npos ? std::string_view{} : rest.substr(qpos + 1);
   if (!device.starts_with('/') || device.size() < 2)
     return fail("the serial port must be an absolute path (modbus-rtu:///dev/ttyUSB0?...)");
-  a.kind = DeviceAddress::Kind::modbus_rtu;
-  a.family = "modbus";
-  a.modbus.kind = ModbusEndpoint::Kind::rtu;
-  a.modbus.device = std::string(device);
-  a.modbus.parity = 'N';
+  ModbusAddressParts parts;
+  parts.endpoint.kind = ModbusEndpoint::Kind::rtu;
+  parts.endpoint.device = std::string(device);
+  parts.endpoint.parity = 'N';
   auto opts = parse_query(query);
   if (!opts) return opts.error();
-  AE_TRY(parse_modbus_options(*opts, a, true), "bad option");
+  parts.options = std::move(*opts);
+  return parts;
+}
+
+Result<DeviceAddress> parse_modbus_light(std::string_view text, DeviceAddress a) {
+  auto parts = parse_modbus_parts(text);
+  if (!parts) return parts.error();
+  a.kind = parts->endpoint.kind == ModbusEndpoint::Kind::tcp ? DeviceAddress::Kind::modbus_tcp
+                                                             : DeviceAddress::Kind::modbus_rtu;
+  a.family = "modbus";
+  a.modbus = parts->endpoint;
+  const auto map = take_option(parts->options, "map");
+  if (!map) return fail("bad option: missing ?map=NAME (the register map in configs/devices/NAME.toml)");
+  if (!valid_name(*map))
+    return fail("bad option: map name \"" + *map + "\" may hold only letters, digits, '-', '_' and '.'");
+  a.map = *map;
+  if (!parts->options.empty()) return fail("bad option: unknown option " + parts->options.begin()->first);
   return a;
 }
 
 Result<DeviceAddress> parse_inner(std::string_view text) {
   DeviceAddress a;
   a.text = std::string(text);
-  if (text.starts_with("modbus-tcp://")) return parse_modbus_tcp(text.substr(13), std::move(a));
-  if (text.starts_with("modbus-rtu://")) return parse_modbus_rtu(text.substr(13), std::move(a));
-  if (text.starts_with("modbus")) return fail("modbus addresses start with modbus-tcp:// or modbus-rtu://");
+  if (text.starts_with("modbus")) return parse_modbus_light(text, std::move(a));
   if (text.starts_with("sim:")) {
     const std::string_view name = text.substr(4);
     if (!valid_name(name)) return fail("sim:NAME needs a name of letters, digits, '-', '_' and '.'");
@@ -238,6 +250,16 @@ Result<DeviceAddress> parse_inner(std::string_view text) {
 
 }  // namespace
 
+Result<ModbusAddressParts> parse_modbus_parts(std::string_view text) {
+  Result<ModbusAddressParts> parts = text.starts_with("modbus-tcp://") ? split_modbus_tcp(text.substr(13))
+                                     : text.starts_with("modbus-rtu://")
+                                         ? split_modbus_rtu(text.substr(13))
+                                         : fail("modbus addresses start with modbus-tcp:// or modbus-rtu://");
+  if (!parts) return parts;
+  AE_TRY(take_transport_options(parts->options, parts->endpoint), "bad option");
+  return parts;
+}
+
 std::string address_forms(std::span<const std::string> families) {
   std::string out = "FAMILY[:SERIAL]";
   for (std::size_t i = 0; i < families.size(); ++i) out += (i ? ", " : " (") + families[i];
@@ -266,8 +288,8 @@ std::string display_name(const DeviceAddress& a) {
       return "udmx" + (a.serial ? " " + *a.serial : std::string{}) + "/" + std::to_string(a.channel);
     case DeviceAddress::Kind::modbus_tcp: {
       const bool v6 = a.modbus.host.find(':') != std::string::npos;
-      return "modbus-tcp://" + (v6 ? "[" + a.modbus.host + "]" : a.modbus.host) + ":" +
-             std::to_string(a.modbus.port) + "/" + std::to_string(a.modbus.unit);
+      return "modbus-tcp://" + (v6 ? "[" + a.modbus.host + "]" : a.modbus.host) + ":" + std::to_string(a.modbus.port) +
+             "/" + std::to_string(a.modbus.unit);
     }
     case DeviceAddress::Kind::modbus_rtu:
       return "modbus-rtu://" + a.modbus.device + "/" + std::to_string(a.modbus.unit);

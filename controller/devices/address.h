@@ -10,14 +10,16 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "firmware_iface/core/result.h"
 #include "firmware_iface/link/modbus_endpoint.h"
 #include "firmware_iface/link/usb_id.h"
-#include "firmware_iface/core/result.h"
 
 namespace ae::controller {
 
@@ -25,13 +27,13 @@ struct DeviceAddress {
   enum class Kind { hid_family, hid_lamp, udmx, modbus_tcp, modbus_rtu, sim };
   Kind kind = Kind::hid_family;
   std::string family;  // hid_family: the name as written ("blynclight"); else "edutainer_lamp", "udmx", "modbus", "sim"
-  std::optional<std::string> serial;   // hid_family, hid_lamp, udmx
-  std::optional<UsbId> usb_id;         // hid_lamp
-  int channel = 0;                     // udmx: first DMX channel 1..510 (R, G, B follow)
-  ModbusEndpoint modbus;               // modbus_tcp / modbus_rtu (unit included)
-  std::string map;                     // modbus: register map name (configs/devices/NAME.toml)
-  std::string sim_name;                // sim
-  std::string text;                    // the address as given, trimmed
+  std::optional<std::string> serial;  // hid_family, hid_lamp, udmx
+  std::optional<UsbId> usb_id;        // hid_lamp
+  int channel = 0;                    // udmx: first DMX channel 1..510 (R, G, B follow)
+  ModbusEndpoint modbus;              // modbus_tcp / modbus_rtu (unit included)
+  std::string map;                    // modbus: register map name (configs/devices/NAME.toml)
+  std::string sim_name;               // sim
+  std::string text;                   // the address as given, trimmed
 };
 
 /// Every accepted address form, for help texts and errors (the one list both use):
@@ -42,6 +44,17 @@ struct DeviceAddress {
 /// Parse an address. Errors (ErrorKind::invalid_input) say what is wrong and show the expected form, e.g.
 /// "failed to parse device address "udmx:1234": missing /CHANNEL (udmx[:SERIAL]/CHANNEL)".
 [[nodiscard]] Result<DeviceAddress> parse_address(std::string_view text);
+
+/// The Modbus part that lights and buttons (button.h) share: "modbus-tcp://HOST:PORT/UNIT?..." or
+/// "modbus-rtu:///dev/ttyX?...". The transport keys (timeout; RTU: unit, baud, parity, data,
+/// stop) are read into `endpoint`; every other key is left in `options` for the caller, which
+/// refuses the ones it does not know. Errors are plain (the caller adds the address as context).
+struct ModbusAddressParts {
+  using Options = std::map<std::string, std::string, std::less<>>;
+  ModbusEndpoint endpoint;
+  Options options;
+};
+[[nodiscard]] Result<ModbusAddressParts> parse_modbus_parts(std::string_view text);
 
 /// The name used in messages: "blink1 2000ab12", "blink1" (first found), "hid 1209:0001 AE0001",
 /// "udmx 0042/1", "modbus-tcp://127.0.0.1:1502/1", "modbus-rtu:///dev/ttyUSB0/1", "sim:desk".

@@ -10,6 +10,7 @@ namespace {
 using Calls = std::shared_ptr<std::vector<RecordedCall>>;
 using HidReplies = std::shared_ptr<std::vector<Bytes>>;
 using RegReplies = std::shared_ptr<std::vector<std::vector<std::uint16_t>>>;
+using BitReplies = std::shared_ptr<std::vector<Bits>>;
 
 RecordedCall call(RecordedCall::Op op, Bytes bytes) {
   RecordedCall c;
@@ -78,7 +79,14 @@ class RecordingUsb final : public UsbLink {
 
 class RecordingModbus final : public ModbusLink {
  public:
-  RecordingModbus(Calls c, RegReplies r) : calls_{std::move(c)}, replies_{std::move(r)} {}
+  RecordingModbus(Calls c, RegReplies r, BitReplies b)
+      : calls_{std::move(c)}, replies_{std::move(r)}, bit_replies_{std::move(b)} {}
+  Result<Bits> read_coils(std::uint16_t address, std::uint16_t count) override {
+    return read_bits(RecordedCall::Op::modbus_read_coils, address, count);
+  }
+  Result<Bits> read_discrete_inputs(std::uint16_t address, std::uint16_t count) override {
+    return read_bits(RecordedCall::Op::modbus_read_discrete, address, count);
+  }
   Result<Registers> read_holding(std::uint16_t address, std::uint16_t count) override {
     return read(RecordedCall::Op::modbus_read_holding, address, count);
   }
@@ -111,8 +119,19 @@ class RecordingModbus final : public ModbusLink {
     replies_->erase(replies_->begin());
     return r;
   }
+  Result<Bits> read_bits(RecordedCall::Op op, std::uint16_t address, std::uint16_t count) {
+    RecordedCall c = call(op, {});
+    c.address = address;
+    c.size = count;
+    calls_->push_back(c);
+    if (bit_replies_->empty()) return fail("no reply (nothing is sent)");
+    Bits b = std::move(bit_replies_->front());
+    bit_replies_->erase(bit_replies_->begin());
+    return b;
+  }
   Calls calls_;
   RegReplies replies_;
+  BitReplies bit_replies_;
 };
 
 std::string hex16(std::uint16_t v) {
@@ -153,6 +172,10 @@ std::string describe(const RecordedCall& c) {
       return "fc03 read " + std::to_string(c.address) + " count " + std::to_string(c.size);
     case RecordedCall::Op::modbus_read_input:
       return "fc04 read " + std::to_string(c.address) + " count " + std::to_string(c.size);
+    case RecordedCall::Op::modbus_read_coils:
+      return "fc01 read " + std::to_string(c.address) + " count " + std::to_string(c.size);
+    case RecordedCall::Op::modbus_read_discrete:
+      return "fc02 read " + std::to_string(c.address) + " count " + std::to_string(c.size);
     case RecordedCall::Op::modbus_write_holding:
       return "fc16 write " + std::to_string(c.address) + " = " + join(c.registers);
     case RecordedCall::Op::modbus_write_single:
@@ -172,9 +195,9 @@ Result<Opened<UsbLink>> RecordingLinks::open_usb(const UsbTarget& /*target*/, co
 }
 
 Result<Opened<ModbusLink>> RecordingLinks::open_modbus(const ModbusEndpoint& /*endpoint*/,
-                                                        const std::string& /*name*/) {
+                                                       const std::string& /*name*/) {
   ++opens_;
-  return Opened<ModbusLink>{std::make_unique<RecordingModbus>(calls_, modbus_replies_)};
+  return Opened<ModbusLink>{std::make_unique<RecordingModbus>(calls_, modbus_replies_, bit_replies_)};
 }
 
 }  // namespace ae::controller

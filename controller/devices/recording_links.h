@@ -12,14 +12,26 @@
 namespace ae::controller {
 
 struct RecordedCall {
-  enum class Op { hid_feature, hid_get_feature, hid_output, hid_read, usb_control_out, usb_control_in,
-                  modbus_read_holding, modbus_read_input, modbus_write_holding, modbus_write_single };
+  enum class Op {
+    hid_feature,
+    hid_get_feature,
+    hid_output,
+    hid_read,
+    usb_control_out,
+    usb_control_in,
+    modbus_read_holding,
+    modbus_read_input,
+    modbus_write_holding,
+    modbus_write_single,
+    modbus_read_coils,
+    modbus_read_discrete
+  };
   Op op = Op::hid_feature;
-  Bytes bytes;                 // HID report / USB data stage
-  ControlSetup setup{};        // USB
-  std::uint16_t address = 0;   // Modbus
+  Bytes bytes;                           // HID report / USB data stage
+  ControlSetup setup{};                  // USB
+  std::uint16_t address = 0;             // Modbus
   std::vector<std::uint16_t> registers;  // Modbus values written
-  std::size_t size = 0;        // reads: requested size / count
+  std::size_t size = 0;                  // reads: requested size / count
   friend bool operator==(const RecordedCall&, const RecordedCall&) = default;
 };
 
@@ -32,7 +44,7 @@ class RecordingLinks final : public LinkProvider {
   [[nodiscard]] Result<Opened<HidLink>> open_hid(const HidTarget& target, const std::string& name) override;
   [[nodiscard]] Result<Opened<UsbLink>> open_usb(const UsbTarget& target, const std::string& name) override;
   [[nodiscard]] Result<Opened<ModbusLink>> open_modbus(const ModbusEndpoint& endpoint,
-                                                        const std::string& name) override;
+                                                       const std::string& name) override;
 
   /// Every call on every link opened here, in order (shared with the links).
   [[nodiscard]] const std::vector<RecordedCall>& calls() const { return *calls_; }
@@ -41,6 +53,8 @@ class RecordingLinks final : public LinkProvider {
   /// a read with no queued reply fails with "no reply (nothing is sent)".
   void queue_reply(Bytes reply) { hid_replies_->push_back(std::move(reply)); }
   void queue_registers(std::vector<std::uint16_t> regs) { modbus_replies_->push_back(std::move(regs)); }
+  /// Replies for coil / discrete-input reads (one queue for both), in order.
+  void queue_bits(Bits bits) { bit_replies_->push_back(std::move(bits)); }
   int opens() const { return opens_; }
 
  private:
@@ -48,6 +62,7 @@ class RecordingLinks final : public LinkProvider {
   std::shared_ptr<std::vector<Bytes>> hid_replies_ = std::make_shared<std::vector<Bytes>>();
   std::shared_ptr<std::vector<std::vector<std::uint16_t>>> modbus_replies_ =
       std::make_shared<std::vector<std::vector<std::uint16_t>>>();
+  std::shared_ptr<std::vector<Bits>> bit_replies_ = std::make_shared<std::vector<Bits>>();
   int opens_ = 0;
 };
 

@@ -14,6 +14,7 @@ namespace {
 
 constexpr std::uint16_t kMaxReadRegisters = 125;   // MODBUS_MAX_READ_REGISTERS
 constexpr std::uint16_t kMaxWriteRegisters = 123;  // MODBUS_MAX_WRITE_REGISTERS
+constexpr std::uint16_t kMaxReadBits = 2000;       // MODBUS_MAX_READ_BITS
 
 std::string registers_phrase(std::size_t count, std::uint16_t address, const char* kind) {
   return std::to_string(count) + " " + kind + (count == 1 ? " register" : " registers") + " at " +
@@ -59,7 +60,8 @@ std::string modbus_reason(int err) {
 
 Result<std::unique_ptr<LibmodbusLink>> LibmodbusLink::create(const ModbusEndpoint& e, std::string name) {
   const std::string what = "failed to set up " + name;
-  if (e.unit < 0 || e.unit > 255) return fail(ErrorKind::invalid_input, what + ": unit " + std::to_string(e.unit) + " is not in 0-255");
+  if (e.unit < 0 || e.unit > 255)
+    return fail(ErrorKind::invalid_input, what + ": unit " + std::to_string(e.unit) + " is not in 0-255");
   modbus_t* ctx = nullptr;
   if (e.kind == ModbusEndpoint::Kind::tcp) {
     const std::string port = std::to_string(e.port);
@@ -127,7 +129,8 @@ Error LibmodbusLink::call_error(const std::string& what, int err) {
 Result<Registers> LibmodbusLink::read(bool holding, std::uint16_t address, std::uint16_t count) {
   const std::string what = "read " + registers_phrase(count, address, holding ? "holding" : "input") + " from";
   if (count == 0 || count > kMaxReadRegisters)
-    return fail(ErrorKind::invalid_input, "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxReadRegisters));
+    return fail(ErrorKind::invalid_input,
+                "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxReadRegisters));
   if (!connected_) return fail(ErrorKind::device_gone, "failed to " + what + " " + name_ + ": not connected");
   Registers out(count, 0);
   errno = 0;
@@ -149,17 +152,48 @@ Result<Registers> LibmodbusLink::read_input(std::uint16_t address, std::uint16_t
   return read(false, address, count);
 }
 
+Result<Bits> LibmodbusLink::read_bits(bool coils, std::uint16_t address, std::uint16_t count) {
+  const std::string what = "read " + std::to_string(count) + (coils ? " coils" : " discrete inputs") + " at " +
+                           std::to_string(address) + " from";
+  if (count == 0 || count > kMaxReadBits)
+    return fail(ErrorKind::invalid_input,
+                "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxReadBits));
+  if (!connected_) return fail(ErrorKind::device_gone, "failed to " + what + " " + name_ + ": not connected");
+  std::vector<std::uint8_t> raw(count, 0);
+  errno = 0;
+  const int n = coils ? modbus_read_bits(ctx_, address, count, raw.data())
+                      : modbus_read_input_bits(ctx_, address, count, raw.data());
+  if (n < 0) return call_error(what, errno);
+  if (n != count) {
+    close();
+    return fail(ErrorKind::io, "failed to " + what + " " + name_ + ": reply holds " + std::to_string(n) + " bits");
+  }
+  Bits out(count, false);
+  for (std::size_t i = 0; i < raw.size(); ++i) out[i] = raw[i] != 0;
+  return out;
+}
+
+Result<Bits> LibmodbusLink::read_coils(std::uint16_t address, std::uint16_t count) {
+  return read_bits(true, address, count);
+}
+
+Result<Bits> LibmodbusLink::read_discrete_inputs(std::uint16_t address, std::uint16_t count) {
+  return read_bits(false, address, count);
+}
+
 Status LibmodbusLink::write_holding(std::uint16_t address, std::span<const std::uint16_t> values) {
   const std::string what = "write " + registers_phrase(values.size(), address, "holding") + " to";
   if (values.empty() || values.size() > kMaxWriteRegisters)
-    return fail(ErrorKind::invalid_input, "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxWriteRegisters));
+    return fail(ErrorKind::invalid_input,
+                "failed to " + what + " " + name_ + ": count must be 1-" + std::to_string(kMaxWriteRegisters));
   if (!connected_) return fail(ErrorKind::device_gone, "failed to " + what + " " + name_ + ": not connected");
   errno = 0;
   const int n = modbus_write_registers(ctx_, address, int(values.size()), values.data());
   if (n < 0) return call_error(what, errno);
   if (n != int(values.size())) {
     close();
-    return fail(ErrorKind::io, "failed to " + what + " " + name_ + ": unit confirmed " + std::to_string(n) + " registers");
+    return fail(ErrorKind::io,
+                "failed to " + what + " " + name_ + ": unit confirmed " + std::to_string(n) + " registers");
   }
   return ok();
 }

@@ -37,8 +37,7 @@ class LibmodbusLink final : public ModbusLink {
   /// Create the libmodbus context (nothing is opened yet).
   /// @param[in] endpoint  where and how to talk
   /// @param[in] name      the device address in every error, e.g. "modbus-tcp://127.0.0.1:1502/1"
-  [[nodiscard]] static Result<std::unique_ptr<LibmodbusLink>> create(const ModbusEndpoint& endpoint,
-                                                                     std::string name);
+  [[nodiscard]] static Result<std::unique_ptr<LibmodbusLink>> create(const ModbusEndpoint& endpoint, std::string name);
   ~LibmodbusLink() override;
   LibmodbusLink(const LibmodbusLink&) = delete;
   LibmodbusLink& operator=(const LibmodbusLink&) = delete;
@@ -51,6 +50,8 @@ class LibmodbusLink final : public ModbusLink {
 
   [[nodiscard]] Result<Registers> read_holding(std::uint16_t address, std::uint16_t count) override;
   [[nodiscard]] Result<Registers> read_input(std::uint16_t address, std::uint16_t count) override;
+  [[nodiscard]] Result<Bits> read_coils(std::uint16_t address, std::uint16_t count) override;
+  [[nodiscard]] Result<Bits> read_discrete_inputs(std::uint16_t address, std::uint16_t count) override;
   [[nodiscard]] Status write_holding(std::uint16_t address, std::span<const std::uint16_t> values) override;
   [[nodiscard]] Status write_single(std::uint16_t address, std::uint16_t value) override;
 
@@ -58,6 +59,7 @@ class LibmodbusLink final : public ModbusLink {
   LibmodbusLink(_modbus* ctx, ModbusEndpoint endpoint, std::string name);
   [[nodiscard]] Error call_error(const std::string& what, int err);
   [[nodiscard]] Result<Registers> read(bool holding, std::uint16_t address, std::uint16_t count);
+  [[nodiscard]] Result<Bits> read_bits(bool coils, std::uint16_t address, std::uint16_t count);
 
   _modbus* ctx_ = nullptr;
   ModbusEndpoint endpoint_;

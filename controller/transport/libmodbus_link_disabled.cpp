@@ -44,6 +44,15 @@ Result<Registers> LibmodbusLink::read_holding(std::uint16_t address, std::uint16
 Result<Registers> LibmodbusLink::read_input(std::uint16_t address, std::uint16_t count) {
   return read(false, address, count);
 }
+Result<Bits> LibmodbusLink::read_bits(bool /*coils*/, std::uint16_t /*address*/, std::uint16_t /*count*/) {
+  return call_error("failed to read bits of " + name_, 0);
+}
+Result<Bits> LibmodbusLink::read_coils(std::uint16_t address, std::uint16_t count) {
+  return read_bits(true, address, count);
+}
+Result<Bits> LibmodbusLink::read_discrete_inputs(std::uint16_t address, std::uint16_t count) {
+  return read_bits(false, address, count);
+}
 Status LibmodbusLink::write_holding(std::uint16_t /*address*/, std::span<const std::uint16_t> /*values*/) {
   return call_error("failed to write registers of " + name_, 0);
 }

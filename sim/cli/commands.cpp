@@ -9,8 +9,8 @@
 #include <ostream>
 #include <utility>
 
-#include "common/exit_codes.h"
 #include "common/clock/clock.h"
+#include "common/exit_codes.h"
 #include "sim/devices/map_library.h"
 #include "sim/server/modbus_sim.h"
 
@@ -102,6 +102,7 @@ Status validate(const ModbusArgs& a) {
                                               std::to_string(static_cast<long>(kMaxDurationS)) + " seconds");
   }
   for (const std::string& item : a.set) AE_TRY(parse_register_setting(item), "failed to start");
+  for (const int input : a.press) AE_TRY(check_range("--press", input, kBitAddresses), "failed to start");
   return ok();
 }
 
@@ -112,8 +113,10 @@ int run_list_maps(const ListMapsArgs& args, std::ostream& out, std::ostream& err
   if (!maps) return report(err, maps.error());
   for (const auto& m : *maps) {
     char line[512];
-    if (m.error.empty()) std::snprintf(line, sizeof line, "%-28s %s\n", m.id.c_str(), m.name.c_str());
-    else std::snprintf(line, sizeof line, "%-28s (invalid: %s)\n", m.id.c_str(), m.error.c_str());
+    if (m.error.empty())
+      std::snprintf(line, sizeof line, "%-28s %s\n", m.id.c_str(), m.name.c_str());
+    else
+      std::snprintf(line, sizeof line, "%-28s (invalid: %s)\n", m.id.c_str(), m.error.c_str());
     out << line;
   }
   return out ? kExitOk : kExitFailure;
@@ -133,8 +136,13 @@ int run_modbus(const ModbusArgs& args, const volatile std::sig_atomic_t& stop, s
   dimmer.response = args.response == "gamma22" ? Response::gamma22 : Response::linear;
   SteadyClock clock;
   auto device = make_modbus_emulator(*map, clock, dimmer);
-  if (Status applied = apply_register_settings(*device, *map, settings); !applied)
-    return report(err, applied.error());
+  if (Status applied = apply_register_settings(*device, *map, settings); !applied) return report(err, applied.error());
+  for (const int input : args.press)
+    if (const ModbusException e = device->set_discrete_input(static_cast<std::uint16_t>(input), true);
+        e != ModbusException::none)
+      return report(err, Error{ErrorKind::invalid_input, "failed to apply --press " + std::to_string(input) + ": " +
+                                                             device->name() + " has no such discrete input (" +
+                                                             to_string(e) + ")"});
 
   LogFile log;
   if (Status opened = log.open(args.log); !opened) return report(err, opened.error());

@@ -31,6 +31,7 @@ inline constexpr IntRange kUnits{1, 247};
 inline constexpr IntRange kBauds{1200, 921600};
 inline constexpr IntRange kStopBits{1, 2};
 inline constexpr IntRange kLogIntervalsMs{1, 10000};
+inline constexpr IntRange kBitAddresses{0, 65535};
 /// --duration: 0 (run until SIGINT/SIGTERM) up to a year, in seconds.
 inline constexpr double kMaxDurationS = 366.0 * 24 * 3600;
 
@@ -42,20 +43,21 @@ struct ListMapsArgs {
 };
 
 struct ModbusArgs {
-  std::string tcp;                 // HOST:PORT, or
-  std::string rtu;                 // a serial device
-  std::string map;                 // NAME of configs/devices/NAME.toml, or a .toml path
+  std::string tcp;  // HOST:PORT, or
+  std::string rtu;  // a serial device
+  std::string map;  // NAME of configs/devices/NAME.toml, or a .toml path
   std::optional<std::filesystem::path> maps_dir;
   int unit = 1;
   int baud = 19200;
   std::string parity = "N";
   int stop_bits = 1;
-  std::string log = "-";           // FILE, "-" = stdout, "" = no log
+  std::string log = "-";  // FILE, "-" = stdout, "" = no log
   int log_interval_ms = 50;
   std::string response = "linear";
-  std::vector<std::string> set;    // ADDRESS=VALUE, power-on register values
-  double duration_s = 0.0;         // 0 = until SIGINT/SIGTERM
-  bool quiet = false;              // no "listening" line on `err`
+  std::vector<std::string> set;  // ADDRESS=VALUE, power-on register values
+  std::vector<int> press;        // discrete inputs that read 1 (held visitor buttons)
+  double duration_s = 0.0;       // 0 = until SIGINT/SIGTERM
+  bool quiet = false;            // no "listening" line on `err`
 };
 
 /// Every value of `args` in its accepted range; errors are invalid_input naming the option.

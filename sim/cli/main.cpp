@@ -49,12 +49,15 @@ int main(int argc, char** argv) {
   cli::ListMapsArgs list_args;
   auto* list = app.add_subcommand("list-maps", "list the Modbus register maps edutainer-sim can serve");
   list->add_option("--maps-dir", list_args.maps_dir,
-                   "folder of map files (default: $EDUTAINER_CONFIG_DIR/devices, /etc/edutainer/devices, the source tree's configs/devices)");
+                   "folder of map files (default: $EDUTAINER_CONFIG_DIR/devices, /etc/edutainer/devices, the source "
+                   "tree's configs/devices)");
 
   cli::ModbusArgs m;
-  auto* modbus = app.add_subcommand("modbus", "serve an emulated Modbus RGB(W) controller and log its light as JSON lines");
-  auto* tcp_opt = modbus->add_option("--tcp", m.tcp, "listen on HOST:PORT, [IPV6]:PORT (PORT 0 = any free port; the "
-                                                     "bound address is printed on stderr)");
+  auto* modbus =
+      app.add_subcommand("modbus", "serve an emulated Modbus RGB(W) controller and log its light as JSON lines");
+  auto* tcp_opt = modbus->add_option("--tcp", m.tcp,
+                                     "listen on HOST:PORT, [IPV6]:PORT (PORT 0 = any free port; the "
+                                     "bound address is printed on stderr)");
   auto* rtu_opt = modbus->add_option("--rtu", m.rtu, "serve RTU on this serial device (e.g. a socat pty)");
   tcp_opt->excludes(rtu_opt);
   modbus->add_option("--map", m.map, "register map: NAME of configs/devices/NAME.toml, or a .toml path")->required();
@@ -67,13 +70,18 @@ int main(int argc, char** argv) {
   modbus->add_option("--log", m.log, "JSON-lines light log: FILE, or - for stdout (default -)");
   modbus->add_option("--log-interval-ms", m.log_interval_ms, "log interval while the light changes")
       ->check(range(cli::kLogIntervalsMs));
-  modbus->add_option("--response", m.response,
-                     "how register levels become light: " + cli::join(cli::kResponses) +
-                         " (gamma22 models the Wiren Board log curve)")
+  modbus
+      ->add_option("--response", m.response,
+                   "how register levels become light: " + cli::join(cli::kResponses) +
+                       " (gamma22 models the Wiren Board log curve)")
       ->check(CLI::IsMember(strings(cli::kResponses)));
   modbus->add_option("--set", m.set,
                      "power-on value of a holding register the map has, ADDRESS=VALUE (repeatable; refused like a "
                      "master's write if the unit would refuse it)");
+  modbus
+      ->add_option("--press", m.press,
+                   "discrete input N (0-based) reads 1, a held visitor button (repeatable; the dimmer has input 0)")
+      ->check(range(cli::kBitAddresses));
   modbus->add_option("--duration", m.duration_s,
                      "stop by itself after this many seconds (0 = run until SIGINT/SIGTERM; at most a year)");
   modbus->add_flag("-q,--quiet", m.quiet, "no \"listening\" line on stderr (errors only)");

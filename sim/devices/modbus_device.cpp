@@ -36,10 +36,40 @@ Result<Registers> ModbusDevice::read_input(std::uint16_t address, std::uint16_t 
   return out;
 }
 
+ModbusException ModbusDevice::read_bits(BitTable /*table*/, std::uint16_t /*address*/, std::uint16_t count, Bits& out) {
+  out.assign(count, false);
+  return ModbusException::illegal_data_address;
+}
+
+ModbusException ModbusDevice::write_coils(std::uint16_t /*address*/, const Bits& /*values*/) {
+  return ModbusException::illegal_data_address;
+}
+
+ModbusException ModbusDevice::set_discrete_input(std::uint16_t /*address*/, bool /*on*/) {
+  return ModbusException::illegal_data_address;
+}
+
+Result<Bits> ModbusDevice::read_coils(std::uint16_t address, std::uint16_t count) {
+  AE_TRY(plug_.check(name(), "read coils"), "modbus fc01");
+  Bits out;
+  if (const auto e = read_bits(BitTable::coils, address, count, out); e != ModbusException::none)
+    return fail("failed to read coils " + range(address, count) + " of " + name() + ": " + to_string(e));
+  return out;
+}
+
+Result<Bits> ModbusDevice::read_discrete_inputs(std::uint16_t address, std::uint16_t count) {
+  AE_TRY(plug_.check(name(), "read discrete inputs"), "modbus fc02");
+  Bits out;
+  if (const auto e = read_bits(BitTable::discrete_inputs, address, count, out); e != ModbusException::none)
+    return fail("failed to read discrete inputs " + range(address, count) + " of " + name() + ": " + to_string(e));
+  return out;
+}
+
 Status ModbusDevice::write_holding(std::uint16_t address, std::span<const std::uint16_t> values) {
   AE_TRY(plug_.check(name(), "write holding registers"), "modbus fc16");
   if (const auto e = write_registers(address, values, false); e != ModbusException::none)
-    return fail("failed to write holding registers " + range(address, values.size()) + " of " + name() + ": " + to_string(e));
+    return fail("failed to write holding registers " + range(address, values.size()) + " of " + name() + ": " +
+                to_string(e));
   return ok();
 }
 

@@ -20,7 +20,9 @@ void ModbusDimmerEmulator::replug() {
   for (const auto& [address, value] : options_.extra_holding) holding_[address] = value;
   for (const auto& c : map_.constants) holding_[c.address] = 0;  // e.g. a mode register: plain storage
   for (const auto& c : map_.channels) holding_[c.address] = 0;
-  if (map_.fade) holding_[map_.fade->address] = std::clamp(options_.fade_default.value_or(map_.fade->min), map_.fade->min, map_.fade->max);
+  if (map_.fade)
+    holding_[map_.fade->address] =
+        std::clamp(options_.fade_default.value_or(map_.fade->min), map_.fade->min, map_.fade->max);
   if (map_.latch) holding_[map_.latch->address] = map_.latch->arm.value_or(0);
   if (map_.signature) {
     // One ASCII character per register in the low byte, or two per register high byte first.
@@ -28,11 +30,36 @@ void ModbusDimmerEmulator::replug() {
     const std::size_t per = sig.chars_per_register == 2 ? 2 : 1;
     for (std::size_t i = 0; i < sig.text.size(); i += per) {
       std::uint16_t v = static_cast<unsigned char>(sig.text[i]);
-      if (per == 2) v = static_cast<std::uint16_t>((v << 8) | (i + 1 < sig.text.size() ? static_cast<unsigned char>(sig.text[i + 1]) : 0));
+      if (per == 2)
+        v = static_cast<std::uint16_t>((v << 8) |
+                                       (i + 1 < sig.text.size() ? static_cast<unsigned char>(sig.text[i + 1]) : 0));
       input_[static_cast<std::uint16_t>(sig.address + i / per)] = v;
     }
   }
+  coils_.assign(options_.buttons, false);
+  discrete_.assign(options_.buttons, false);
   output_ = Fade{};
+}
+
+ModbusException ModbusDimmerEmulator::read_bits(BitTable table, std::uint16_t address, std::uint16_t count, Bits& out) {
+  if (count == 0 || count > kMaxReadBits) return ModbusException::illegal_data_value;
+  const auto& bank = table == BitTable::coils ? coils_ : discrete_;
+  if (std::size_t{address} + count > bank.size()) return ModbusException::illegal_data_address;
+  out.assign(bank.begin() + address, bank.begin() + address + count);
+  return ModbusException::none;
+}
+
+ModbusException ModbusDimmerEmulator::write_coils(std::uint16_t address, const Bits& values) {
+  if (values.empty() || values.size() > kMaxWriteBits) return ModbusException::illegal_data_value;
+  if (std::size_t{address} + values.size() > coils_.size()) return ModbusException::illegal_data_address;
+  std::copy(values.begin(), values.end(), coils_.begin() + address);
+  return ModbusException::none;
+}
+
+ModbusException ModbusDimmerEmulator::set_discrete_input(std::uint16_t address, bool on) {
+  if (address >= discrete_.size()) return ModbusException::illegal_data_address;
+  discrete_[address] = on;
+  return ModbusException::none;
 }
 
 std::optional<std::size_t> ModbusDimmerEmulator::channel_index(std::uint16_t address) const {
@@ -100,7 +127,8 @@ ModbusException ModbusDimmerEmulator::write_registers(std::uint16_t address, std
 void ModbusDimmerEmulator::apply(ClockTime now) {
   Levels target = output_.target();
   for (const auto& c : map_.channels)
-    target[static_cast<std::size_t>(c.channel)] = static_cast<double>(holding_[c.address]) / static_cast<double>(map_.scale);
+    target[static_cast<std::size_t>(c.channel)] =
+        static_cast<double>(holding_[c.address]) / static_cast<double>(map_.scale);
   ClockTime length{0};
   if (map_.fade) length = std::chrono::milliseconds{std::int64_t{holding_[map_.fade->address]} * map_.fade->unit_ms};
   output_.start_fade(now, target, length);

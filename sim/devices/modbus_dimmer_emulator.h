@@ -32,6 +32,9 @@ struct ModbusDimmerOptions {
   /// Power-on value of the fade register (else its minimum), e.g. WB register 13 = 100.
   std::optional<std::uint16_t> fade_default;
   bool accept_fc06 = true;
+  /// Visitor buttons: discrete inputs and coils 0..buttons-1 (released at power-on). A test
+  /// presses a discrete input with set_discrete_input(); a master presses a coil with FC05.
+  std::uint16_t buttons = 1;
 };
 
 class ModbusDimmerEmulator final : public ModbusDevice {
@@ -44,7 +47,12 @@ class ModbusDimmerEmulator final : public ModbusDevice {
                                                Registers& out) override;
   [[nodiscard]] ModbusException write_registers(std::uint16_t address, std::span<const std::uint16_t> values,
                                                 bool single) override;
+  [[nodiscard]] ModbusException read_bits(BitTable table, std::uint16_t address, std::uint16_t count,
+                                          Bits& out) override;
+  [[nodiscard]] ModbusException write_coils(std::uint16_t address, const Bits& values) override;
   [[nodiscard]] std::uint16_t table_size(RegisterTable table) const override;
+
+  [[nodiscard]] ModbusException set_discrete_input(std::uint16_t address, bool on) override;
 
   [[nodiscard]] LightState light_at(ClockTime t) const override;
   [[nodiscard]] std::string name() const override { return "modbus dimmer emulator (" + map_.name + ")"; }
@@ -68,6 +76,8 @@ class ModbusDimmerEmulator final : public ModbusDevice {
   ModbusDimmerOptions options_;
   std::map<std::uint16_t, std::uint16_t> holding_;
   std::map<std::uint16_t, std::uint16_t> input_;
+  std::vector<bool> coils_;
+  std::vector<bool> discrete_;
   Fade output_;
 };
 

@@ -20,7 +20,8 @@ class Handle {
       : presence_{std::move(presence)}, generation_{presence_->generation}, name_{std::move(name)} {}
   [[nodiscard]] Status check(const char* what) const {
     if (presence_->present && presence_->generation == generation_) return ok();
-    return fail(ErrorKind::device_gone, std::string("failed to ") + what + " on " + name_ + ": device gone (unplugged)");
+    return fail(ErrorKind::device_gone,
+                std::string("failed to ") + what + " on " + name_ + ": device gone (unplugged)");
   }
 
  private:
@@ -81,6 +82,12 @@ class EmulatedModbus final : public ModbusLink {
   Result<Registers> read_input(std::uint16_t address, std::uint16_t count) override {
     return guarded(handle_, "read input registers", [&] { return target_.read_input(address, count); });
   }
+  Result<Bits> read_coils(std::uint16_t address, std::uint16_t count) override {
+    return guarded(handle_, "read coils", [&] { return target_.read_coils(address, count); });
+  }
+  Result<Bits> read_discrete_inputs(std::uint16_t address, std::uint16_t count) override {
+    return guarded(handle_, "read discrete inputs", [&] { return target_.read_discrete_inputs(address, count); });
+  }
   Status write_holding(std::uint16_t address, std::span<const std::uint16_t> values) override {
     return guarded(handle_, "write holding registers", [&] { return target_.write_holding(address, values); });
   }
@@ -102,9 +109,8 @@ std::string describe_ids(const std::vector<UsbId>& ids, const std::optional<std:
 }
 
 std::string describe(const ModbusEndpoint& e) {
-  const std::string where = e.kind == ModbusEndpoint::Kind::tcp
-                                ? "tcp " + e.host + ":" + std::to_string(e.port)
-                                : "rtu " + e.device;
+  const std::string where =
+      e.kind == ModbusEndpoint::Kind::tcp ? "tcp " + e.host + ":" + std::to_string(e.port) : "rtu " + e.device;
   return where + " unit " + std::to_string(e.unit);
 }
 
@@ -125,8 +131,7 @@ Error not_plugged(const std::string& name, const std::string& what) {
 
 }  // namespace
 
-void EmulatorLinks::add_hid(UsbId id, std::optional<std::string> serial, HidLink& link,
-                            EmulatedDevice& device) {
+void EmulatorLinks::add_hid(UsbId id, std::optional<std::string> serial, HidLink& link, EmulatedDevice& device) {
   Entry e;
   e.kind = Entry::Kind::hid;
   e.id = id;
@@ -136,8 +141,7 @@ void EmulatorLinks::add_hid(UsbId id, std::optional<std::string> serial, HidLink
   entries_.push_back(std::move(e));
 }
 
-void EmulatorLinks::add_usb(UsbId id, std::optional<std::string> serial, UsbLink& link,
-                            EmulatedDevice& device) {
+void EmulatorLinks::add_usb(UsbId id, std::optional<std::string> serial, UsbLink& link, EmulatedDevice& device) {
   Entry e;
   e.kind = Entry::Kind::usb;
   e.id = id;

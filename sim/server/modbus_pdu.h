@@ -21,7 +21,8 @@ inline constexpr std::uint8_t kGatewayTargetFailed = 0x0B;
 /// The exception PDU for `function`: {function | 0x80, code}.
 [[nodiscard]] Bytes exception_pdu(std::uint8_t function, std::uint8_t code);
 
-/// Answer one request PDU with `device`: FC03/FC04 reads, FC06/FC16 writes; any other function
+/// Answer one request PDU with `device`: FC01/FC02 bit reads, FC03/FC04 register reads, FC05/FC15
+/// coil writes, FC06/FC16 register writes; any other function
 /// (0x80 and above included, which are exception codes and never requests) is exception 1, a
 /// malformed request exception 3, and the device's own refusals their code. An empty request
 /// gets an empty reply (nothing to answer).
@@ -32,8 +33,8 @@ inline constexpr std::uint8_t kGatewayTargetFailed = 0x0B;
   return !reply.empty() && (reply[0] & kExceptionBit) != 0;
 }
 
-inline constexpr std::size_t kMbapHeader = 7;        // transaction, protocol, length, unit
-inline constexpr std::size_t kMaxMbapLength = 254;   // unit id + the longest PDU (253)
+inline constexpr std::size_t kMbapHeader = 7;       // transaction, protocol, length, unit
+inline constexpr std::size_t kMaxMbapLength = 254;  // unit id + the longest PDU (253)
 
 struct MbapHeader {
   std::uint16_t transaction = 0;

@@ -5,8 +5,8 @@
 // log that cannot be written (/dev/full) ends the run with exit 1 and a message.
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <sstream>
@@ -54,7 +54,7 @@ TEST(SimcliSet, SettingsAreWritesTheUnitAccepts) {
   ASSERT_TRUE(apply_register_settings(dev, *map, settings).ok());
   EXPECT_EQ(dev.holding(1), 200);  // was ignored: the channel registers were reset after --set
   EXPECT_EQ(dev.holding(13), 100);
-  clock.advance(20ms);             // the fade minimum, not the 1 s set for later writes
+  clock.advance(20ms);  // the fade minimum, not the 1 s set for later writes
   EXPECT_NEAR(dev.light_at(clock.now()).r, 200 / 255.0, 1e-9);
 }
 
@@ -80,6 +80,24 @@ TEST(SimcliSet, WhatTheUnitRefusesIsAnError) {
     EXPECT_EQ(run(a, err), kExitUsage) << item << ": " << err;
     EXPECT_NE(err.find("--set"), std::string::npos) << err;
   }
+}
+
+TEST(SimcliPress, AHeldButtonIsAnInputTheUnitHas) {
+  auto a = wb_args();
+  a.press = {0};
+  std::string err;
+  EXPECT_EQ(run(a, err), kExitOk) << err;
+  for (const int input : {-1, 65536, 1, 9999}) {  // out of range, or an input the dimmer does not have
+    auto b = wb_args();
+    b.press = {input};
+    EXPECT_EQ(run(b, err), kExitUsage) << input << ": " << err;
+    EXPECT_NE(err.find("--press"), std::string::npos) << err;
+  }
+  auto lamp = wb_args();
+  lamp.map = "edutainer-lamp-modbus";  // the lamp has no discrete inputs at all
+  lamp.press = {0};
+  EXPECT_EQ(run(lamp, err), kExitUsage) << err;
+  EXPECT_NE(err.find("has no such discrete input"), std::string::npos) << err;
 }
 
 TEST(SimcliDuration, NonFiniteHugeAndNegativeAreRefused) {

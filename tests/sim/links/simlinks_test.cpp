@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "controller/devices/address.h"
+#include "controller/devices/button.h"
 #include "controller/devices/catalogue.h"
 #include "controller/devices/light.h"
 #include "controller/devices/registry.h"
@@ -109,9 +110,9 @@ void set_unplug_replug(Rig& rig, EmulatedDevice& emulator, const std::string& ad
 
   rig.links.unplug(emulator);
   light.set(kRed);  // the next write finds the device gone (an idle writer with no refresh sends nothing)
-  ASSERT_TRUE(tick_until(light, rig.clock, now,
-                         [&] { return light.health().state == controller::HealthState::disconnected; }))
-      << address;
+  ASSERT_TRUE(tick_until(light, rig.clock, now, [&] {
+    return light.health().state == controller::HealthState::disconnected;
+  })) << address;
   // The write failed (device gone: "unplugged"), then reopens find nothing ("plugged in").
   EXPECT_NE(light.health().last_error.find("plugged"), std::string::npos) << light.health().last_error;
 
@@ -149,6 +150,55 @@ TEST(SimLinks, WirenBoardModbusMap) {
   at.unit = 1;
   rig.links.add_modbus(at, dimmer);
   set_unplug_replug(rig, dimmer, "modbus-tcp://10.0.0.7:502/1?map=wirenboard-mrgb");
+}
+
+// A visitor button wired to the dimmer's discrete input 0 (and its coil 0): press and release
+// show in poll(), an unplug is a lost link and after the replug the button reopens by itself.
+TEST(SimLinks, ButtonOnTheDimmer) {
+  Rig rig;
+  ModbusDimmerEmulator dimmer{wirenboard_mrgbw_map(), rig.clock, {}};
+  ModbusEndpoint at;
+  at.host = "10.0.0.7";
+  at.port = 502;
+  at.unit = 1;
+  rig.links.add_modbus(at, dimmer);
+  auto address = controller::parse_button_address("modbus-tcp://10.0.0.7:502/1?discrete=0");
+  ASSERT_TRUE(address.ok()) << address.error().message();
+  controller::Button button{*address, rig.links, rig.clock};
+  auto up = button.poll();
+  ASSERT_TRUE(up.ok()) << up.error().message();
+  EXPECT_FALSE(*up);
+  ASSERT_EQ(dimmer.set_discrete_input(0, true), ModbusException::none);
+  auto down = button.poll();
+  ASSERT_TRUE(down.ok()) << down.error().message();
+  EXPECT_TRUE(*down);
+
+  rig.links.unplug(dimmer);
+  auto gone = button.poll();
+  ASSERT_FALSE(gone.ok());
+  EXPECT_EQ(gone.error().kind(), ErrorKind::device_gone);
+  EXPECT_FALSE(button.is_open());
+  rig.links.replug(dimmer);  // a power cycle: released
+  rig.clock.advance(1s);     // past the first reconnect delay
+  auto back = button.poll();
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  EXPECT_FALSE(*back);
+
+  // The coil of the same unit, written as a master would (FC05 through the PDU path is in
+  // tests/sim/server); an input the unit does not have is an exception, and the link stays.
+  ASSERT_EQ(dimmer.write_coils(0, Bits{true}), ModbusException::none);
+  controller::Button coil{*controller::parse_button_address("modbus-tcp://10.0.0.7:502/1?coil=0"), rig.links,
+                          rig.clock};
+  auto latched = coil.poll();
+  ASSERT_TRUE(latched.ok()) << latched.error().message();
+  EXPECT_TRUE(*latched);
+  controller::Button missing{*controller::parse_button_address("modbus-tcp://10.0.0.7:502/1?discrete=5"), rig.links,
+                             rig.clock};
+  auto none = missing.poll();
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().message().find("exception 2 (illegal data address)"), std::string::npos)
+      << none.error().message();
+  EXPECT_TRUE(missing.is_open());
 }
 
 TEST(SimLinks, NothingPluggedInIsNotFoundNamingWhatWasAsked) {
