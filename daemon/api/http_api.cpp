@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "daemon/api/http_api.h"
+
+#include <httplib.h>
+#include <sys/socket.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <optional>
+#include <thread>
+#include <utility>
+
+#include "daemon/api/access.h"
+#include "daemon/api/routes.h"
+#include "daemon/api/staff_page.h"
+
+namespace ae::daemon {
+namespace {
+
+/// httplib's server with the listen backlog widened: the library's compiled-in backlog is 5, so
+/// a burst of connections (200 clients at once) would see SYNs dropped and retried a second later.
+class Server : public httplib::Server {
+ public:
+  void widen_backlog(int backlog) { ::listen(svr_sock_, backlog); }
+};
+
+void fill(httplib::Response& res, const ApiResponse& answer) {
+  res.status = answer.status;
+  res.set_content(answer.body, answer.content_type.c_str());
+  res.set_header("Cache-Control", "no-store");
+  res.set_header("X-Content-Type-Options", "nosniff");
+  if (!answer.allow.empty()) res.set_header("Allow", answer.allow);
+  if (answer.want_credentials) res.set_header("WWW-Authenticate", "Bearer");
+}
+
+std::string reason_for(int status) {
+  switch (status) {
+    case 400:
+      return "bad request";
+    case 404:
+      return "no such route";
+    case 413:
+      return "request body over " + std::to_string(kMaxBodyBytes / 1024) + " kB";
+    case 414:
+      return "request URI too long";
+    case 415:
+      return "unsupported content encoding";
+    default:
+      return "HTTP error " + std::to_string(status);
+  }
+}
+
+}  // namespace
+
+struct HttpApi::Impl {
+  Control& control;
+  show::ApiConfig config;
+  HttpLimits limits;
+  std::optional<Router> router;
+  Server server;
+  std::thread thread;
+  std::atomic<bool> finished{false};
+  std::string address;
+
+  Impl(Control& c, show::ApiConfig cfg, HttpLimits l) : control{c}, config{std::move(cfg)}, limits{l} {}
+
+  void handle(const httplib::Request& req, httplib::Response& res) const {
+    ApiRequest request;
+    request.method = req.method == "HEAD" ? "GET" : req.method;  // httplib drops the body for HEAD
+    request.path = req.path;
+    request.authorization = req.get_header_value("Authorization");
+    request.origin = req.get_header_value("Origin");
+    request.host = req.get_header_value("Host");
+    request.body = req.body;
+    fill(res, router->handle(request));
+  }
+
+  void install_handlers() {
+    const size_t workers = limits.workers;
+    server.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
+    server.set_payload_max_length(kMaxBodyBytes);
+    server.set_read_timeout(limits.read_timeout_s, 0);
+    server.set_write_timeout(limits.write_timeout_s, 0);
+    server.set_keep_alive_timeout(limits.keep_alive_timeout_s);
+    server.set_keep_alive_max_count(limits.keep_alive_max);
+    server.set_tcp_nodelay(true);  // answers are one small write: no Nagle delay on a command
+    const auto h = [this](const httplib::Request& req, httplib::Response& res) { handle(req, res); };
+    for (auto add : {&httplib::Server::Get, &httplib::Server::Put, &httplib::Server::Delete,
+                     &httplib::Server::Patch})
+      (server.*add)(".*", h);
+    server.Post(".*", httplib::Server::Handler{h});
+    server.Options(".*", h);
+    // A chunked body has no length to check before reading it, and httplib 0.11 reads chunked
+    // bodies without its payload limit: refuse them (every client of this API sends a length).
+    server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+      if (!req.has_header("Transfer-Encoding")) return httplib::Server::HandlerResponse::Unhandled;
+      fill(res, error_response(411, "send the body with a Content-Length (no Transfer-Encoding)"));
+      res.set_header("Connection", "close");
+      return httplib::Server::HandlerResponse::Handled;
+    });
+    // httplib's own refusals (413 over the payload limit, 400 unparsable, 414) get a JSON body too.
+    server.set_error_handler(
+        httplib::Server::HandlerWithResponse{[](const httplib::Request&, httplib::Response& res) {
+          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+          fill(res, error_response(res.status, reason_for(res.status)));
+          return httplib::Server::HandlerResponse::Handled;
+        }});
+    server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+      fill(res, error_response(500, "internal error"));
+    });
+  }
+};
+
+HttpApi::HttpApi(Control& control, show::ApiConfig config, HttpLimits limits)
+    : impl_{std::make_unique<Impl>(control, std::move(config), limits)} {}
+
+HttpApi::~HttpApi() { stop(); }
+
+Status HttpApi::start() {
+  Impl& s = *impl_;
+  if (s.thread.joinable()) return fail("the API is already serving on " + s.address);
+  auto listen = parse_listen(s.config.listen);
+  if (!listen) return listen.error().context("[api] listen");
+  auto token = required_token(*listen, s.config.token_file);
+  if (!token) return token.error().context("[api]");
+  s.router.emplace(s.control, *token, staff_page());
+  s.install_handlers();
+
+  errno = 0;
+  int port = listen->port;
+  if (port == 0) {
+    port = s.server.bind_to_any_port(listen->host);
+  } else if (!s.server.bind_to_port(listen->host, port)) {
+    port = -1;
+  }
+  const std::string shown = listen->host.find(':') != std::string::npos ? "[" + listen->host + "]" : listen->host;
+  if (port < 0)
+    return fail(ErrorKind::io, "the API cannot listen on " + shown + ":" + std::to_string(listen->port) +
+                                   (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()) +
+                                   " (another edutainerd running? a wrong address?)");
+  s.server.widen_backlog(s.limits.backlog);
+  s.address = shown + ":" + std::to_string(port);
+  s.finished = false;
+  s.thread = std::thread([&s] {
+    s.server.listen_after_bind();
+    s.finished = true;
+  });
+  // The socket already queues connections; wait for the accept loop so stop() can always end it.
+  for (int i = 0; i < 2000 && !s.server.is_running() && !s.finished; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds{1});
+  return ok();
+}
+
+std::string HttpApi::address() const { return impl_->address; }
+
+void HttpApi::stop() {
+  Impl& s = *impl_;
+  if (!s.thread.joinable()) return;
+  // httplib's stop() only acts once its accept loop runs: repeat until the thread has ended.
+  while (!s.finished) {
+    if (s.server.is_running()) s.server.stop();
+    std::this_thread::sleep_for(std::chrono::milliseconds{1});
+  }
+  s.thread.join();
+}
+
+}  // namespace ae::daemon

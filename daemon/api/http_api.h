@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The HTTP server of the API and staff page (cpp-httplib): carries requests to Router (routes.h)
+// and its answers back. A bounded pool of worker threads, keep-alive limits, read and write
+// timeouts and a 64 kB body limit (413 from the Content-Length, before the body is read), so a
+// flood or a slow client costs the show nothing: the workers call Control, never the lights.
+// Built without AE_WITH_HTTP, start() fails saying so and the daemon runs without its API.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "daemon/api/control.h"
+#include "daemon/api/show_types.h"
+#include "firmware_iface/core/result.h"
+
+namespace ae::daemon {
+
+/// The largest request body taken (413 above it).
+inline constexpr std::size_t kMaxBodyBytes = 64 * 1024;
+
+struct HttpLimits {
+  std::size_t workers = 16;           // threads serving connections; more connections queue
+  int backlog = 512;                  // pending connections the kernel holds before accept
+  int read_timeout_s = 5;             // a client silent this long mid-request is dropped
+  int write_timeout_s = 5;            // ... or not reading its answer
+  int keep_alive_timeout_s = 2;       // an idle kept-alive connection holds a worker this long
+  std::size_t keep_alive_max = 100;   // requests on one connection before it is closed
+};
+
+class HttpApi {
+ public:
+  HttpApi(Control& control, show::ApiConfig config, HttpLimits limits = {});
+  ~HttpApi();  // stops
+  HttpApi(const HttpApi&) = delete;
+  HttpApi& operator=(const HttpApi&) = delete;
+
+  /// Read the token (if required), bind and serve on a thread of its own.
+  /// @return an error naming the address (bad listen, missing token file, port taken) and the
+  ///         server is not running; once ok, address() is the bound address
+  [[nodiscard]] Status start();
+  /// "HOST:PORT" as bound (the real port when config.listen asked for port 0); "" before start.
+  [[nodiscard]] std::string address() const;
+  /// Stop serving and join the threads (idempotent; waits for requests in flight).
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ae::daemon

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+ae_add_test(api_routes_test SOURCES reveal_json_test.cpp routes_test.cpp access_test.cpp DEPS ae::daemon_api_routes)
