@@ -5,6 +5,9 @@
 #include <sys/socket.h>
 
 #include <atomic>
+#include <charconv>
+#include <cstdint>
+#include <limits>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -52,6 +55,23 @@ std::string reason_for(int status) {
   }
 }
 
+/// The Content-Length a request announces (0 when none; past any limit when unreadable).
+std::uint64_t declared_length(const httplib::Request& req) {
+  if (!req.has_header("Content-Length")) return 0;
+  const std::string v = req.get_header_value("Content-Length");
+  std::uint64_t n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (ec != std::errc{} || end != v.data() + v.size()) return std::numeric_limits<std::uint64_t>::max();
+  return n;
+}
+
+/// SO_REUSEADDR (a restarted daemon binds at once) but not httplib's default SO_REUSEPORT, with
+/// which a second edutainerd would share the port silently instead of failing to start.
+void reuse_address_only(socket_t sock) {
+  int yes = 1;
+  ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+}
+
 }  // namespace
 
 struct HttpApi::Impl {
@@ -85,6 +105,7 @@ struct HttpApi::Impl {
     server.set_write_timeout(limits.write_timeout_s, 0);
     server.set_keep_alive_timeout(limits.keep_alive_timeout_s);
     server.set_keep_alive_max_count(limits.keep_alive_max);
+    server.set_socket_options(reuse_address_only);
     server.set_tcp_nodelay(true);  // answers are one small write: no Nagle delay on a command
     const auto h = [this](const httplib::Request& req, httplib::Response& res) { handle(req, res); };
     for (auto add : {&httplib::Server::Get, &httplib::Server::Put, &httplib::Server::Delete,
@@ -92,11 +113,17 @@ struct HttpApi::Impl {
       (server.*add)(".*", h);
     server.Post(".*", httplib::Server::Handler{h});
     server.Options(".*", h);
-    // A chunked body has no length to check before reading it, and httplib 0.11 reads chunked
-    // bodies without its payload limit: refuse them (every client of this API sends a length).
+    // Refused from the headers, before any of the body is read: httplib 0.11 would read (and drop)
+    // a whole oversized body before its own 413, and reads chunked bodies without its payload
+    // limit. Every client of this API sends a Content-Length. The connection is closed after.
     server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
-      if (!req.has_header("Transfer-Encoding")) return httplib::Server::HandlerResponse::Unhandled;
-      fill(res, error_response(411, "send the body with a Content-Length (no Transfer-Encoding)"));
+      std::optional<ApiResponse> refusal;
+      if (req.has_header("Transfer-Encoding"))
+        refusal = error_response(411, "send the body with a Content-Length (no Transfer-Encoding)");
+      else if (declared_length(req) > kMaxBodyBytes)
+        refusal = error_response(413, reason_for(413));
+      if (!refusal) return httplib::Server::HandlerResponse::Unhandled;
+      fill(res, *refusal);
       res.set_header("Connection", "close");
       return httplib::Server::HandlerResponse::Handled;
     });

@@ -1,2 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 ae_add_test(api_routes_test SOURCES reveal_json_test.cpp routes_test.cpp access_test.cpp DEPS ae::daemon_api_routes)
+if(AE_WITH_HTTP)
+  ae_add_test(api_http_test SOURCES http_api_test.cpp DEPS ae::daemon_api httplib::httplib)
+endif()
