@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// edutainerctl: bring-up tool for the exhibition lights, without the daemon. Thin main, the
+// edutainerctl: bring-up tool for the exhibition lights (devices, set, get, encode, udev-rules,
+// without the daemon) and a client of a running edutainerd (status, reveal, cycle, blackout,
+// through its HTTP API: daemon_commands.h). Thin main, the
 // shape of every executable here: parse arguments with CLI11 (a parse error exits 2), call the
 // subcommand's run_*() (commands.h), catch at the edge. Exit codes: common/exit_codes.h.
 // CLI11 2.1's inlined string splitting trips GCC 12's -Wnull-dereference (a false positive in
@@ -16,6 +18,7 @@
 
 #include "common/exit_codes.h"
 #include "controller/cli/commands.h"
+#include "controller/cli/daemon_commands.h"
 #include "controller/devices/address.h"
 #include "controller/devices/catalogue.h"
 #include "controller/devices/udev_rules.h"
@@ -44,11 +47,18 @@ std::string device_help(int argc, char** argv, const std::string& devices_dir) {
   return ae::controller::address_forms(catalogue->families());
 }
 
+/// --api and --token-file, on each daemon command.
+void add_daemon_options(CLI::App* cmd, ae::controller::cli::DaemonArgs& args) {
+  cmd->add_option("--api", args.api, "edutainerd's API, http://HOST:PORT (its [api] listen)")->capture_default_str();
+  cmd->add_option("--token-file", args.token_file,
+                  "file holding the bearer token, for a daemon listening beyond 127.0.0.1 ([api] token_file)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace ae::controller;
-  CLI::App app{"edutainerctl: list, set, read and encode Edutainer exhibition lights"};
+  CLI::App app{"edutainerctl: list, set, read and encode Edutainer exhibition lights; command a running edutainerd"};
   app.require_subcommand(1);
   cli::Common common;
   std::string devices_dir = default_devices_dir().string();
@@ -89,6 +99,32 @@ int main(int argc, char** argv) {
   rules->add_option("--output", udev.output, "write to this file instead of stdout");
   rules->add_option("--check", udev.check, "exit 3 if this file is not what would be generated");
 
+  cli::DaemonArgs daemon;
+  auto* status = app.add_subcommand("status", "edutainerd's stations: light, what it reveals, source, device health");
+  add_daemon_options(status, daemon);
+
+  cli::RevealArgs reveal;
+  auto* reveal_cmd = app.add_subcommand("reveal", "show one light or structure on a station now, then back to its program");
+  reveal_cmd->add_option("STATION", reveal.station, "the station's name in the show file")->required();
+  auto* light_opt = reveal_cmd->add_option("--light", reveal.light, "red, green, blue, white or off");
+  auto* rgb_opt = reveal_cmd->add_option("--rgb", reveal.rgb, "R,G,B, 0-255 each");
+  auto* structure_opt =
+      reveal_cmd->add_option("--structure", reveal.structure, "a structure of the station's print, e.g. vessels");
+  light_opt->excludes(rgb_opt)->excludes(structure_opt);
+  rgb_opt->excludes(structure_opt);
+  reveal_cmd->add_option("--hold-ms", reveal.hold_ms,
+                         "how long before the program resumes, 1-" + std::to_string(cli::kMaxHoldMs) +
+                             " ms (default: the show's hold)");
+  add_daemon_options(reveal_cmd, daemon);
+
+  std::string cycle_station;
+  auto* cycle = app.add_subcommand("cycle", "a station back to its program (ends a reveal or blackout there)");
+  cycle->add_option("STATION", cycle_station, "the station's name in the show file")->required();
+  add_daemon_options(cycle, daemon);
+
+  auto* blackout = app.add_subcommand("blackout", "every station off until cycle or reveal");
+  add_daemon_options(blackout, daemon);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -102,6 +138,10 @@ int main(int argc, char** argv) {
     if (*get) return cli::run_get(common, get_device, std::cout, std::cerr);
     if (*encode) return cli::run_encode(common, enc, std::cout, std::cerr);
     if (*rules) return cli::run_udev_rules(common, udev, std::cout, std::cerr);
+    if (*status) return cli::run_status(daemon, std::cout, std::cerr);
+    if (*reveal_cmd) return cli::run_reveal(daemon, reveal, std::cout, std::cerr);
+    if (*cycle) return cli::run_cycle(daemon, cycle_station, std::cout, std::cerr);
+    if (*blackout) return cli::run_blackout(daemon, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "edutainerctl: unexpected error: " << e.what() << "\n";
     return ae::kExitFailure;

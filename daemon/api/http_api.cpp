@@ -89,7 +89,7 @@ struct HttpApi::Impl {
   void handle(const httplib::Request& req, httplib::Response& res) const {
     ApiRequest request;
     request.method = req.method == "HEAD" ? "GET" : req.method;  // httplib drops the body for HEAD
-    request.path = req.path;
+    request.path = req.target.substr(0, req.target.find('?'));  // undecoded: routes.h
     request.authorization = req.get_header_value("Authorization");
     request.origin = req.get_header_value("Origin");
     request.host = req.get_header_value("Host");

@@ -39,12 +39,31 @@ std::optional<StationRoute> station_route(std::string_view path) {
   path.remove_prefix(kStationsPrefix.size());
   const auto slash = path.find('/');
   if (slash == std::string_view::npos || slash == 0) return std::nullopt;
-  StationRoute r{std::string(path.substr(0, slash)), std::string(path.substr(slash + 1))};
+  StationRoute r{percent_decode(path.substr(0, slash)), std::string(path.substr(slash + 1))};
   if (r.action.find('/') != std::string::npos) return std::nullopt;
   return r;
 }
 
 }  // namespace
+
+std::string percent_decode(std::string_view segment) {
+  const auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  std::string out;
+  for (std::size_t i = 0; i < segment.size(); ++i) {
+    if (segment[i] == '%' && i + 2 < segment.size() && hex(segment[i + 1]) >= 0 && hex(segment[i + 2]) >= 0) {
+      out += static_cast<char>(hex(segment[i + 1]) * 16 + hex(segment[i + 2]));
+      i += 2;
+    } else {
+      out += segment[i];
+    }
+  }
+  return out;
+}
 
 int http_status_for(ErrorKind kind) {
   switch (kind) {

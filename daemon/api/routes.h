@@ -20,7 +20,8 @@ namespace ae::daemon {
 
 struct ApiRequest {
   std::string method;         // "GET", "POST", ... (HEAD is answered as GET by the server)
-  std::string path;           // percent-decoded, without the query
+  std::string path;           // as sent, still percent-encoded, without the query: a station
+                              // name may hold "/" (%2F), so segments are decoded after splitting
   std::string authorization;  // the Authorization header, "" when absent
   std::string origin;         // the Origin header a browser sends, "" when absent
   std::string host;           // the Host header ("127.0.0.1:8470")
@@ -37,6 +38,10 @@ struct ApiResponse {
 
 /// ErrorKind -> HTTP status: not_found 404, invalid_input 400, anything else 500.
 [[nodiscard]] int http_status_for(ErrorKind kind);
+
+/// A percent-encoded path segment decoded ("kn%2Fee" -> "kn/ee"); a "%" not followed by two
+/// hex digits stays as it is.
+[[nodiscard]] std::string percent_decode(std::string_view segment);
 
 /// {"error": message} as a response (invalid UTF-8 in the message is replaced, never thrown on).
 [[nodiscard]] ApiResponse error_response(int status, std::string_view message);

@@ -3,3 +3,6 @@ ae_add_test(api_routes_test SOURCES reveal_json_test.cpp routes_test.cpp access_
 if(AE_WITH_HTTP)
   ae_add_test(api_http_test SOURCES http_api_test.cpp DEPS ae::daemon_api httplib::httplib)
 endif()
+if(AE_WITH_HTTP)
+  ae_add_test(api_ctl_test SOURCES ctl_daemon_commands_test.cpp DEPS ae::daemon_api ae::ctl_daemon_commands)
+endif()

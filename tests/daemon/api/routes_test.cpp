@@ -132,6 +132,18 @@ TEST_F(Routes, HostileBytesInPathsStillGiveJson) {
   EXPECT_TRUE(nlohmann::json::accept(r.body)) << r.body;
 }
 
+TEST_F(Routes, StationNamesArePercentDecodedAfterSplitting) {
+  EXPECT_EQ(router.handle(req("POST", "/api/v1/stations/kn%2Fee%20x/cycle")).status, 404);
+  EXPECT_EQ(router.handle(req("POST", "/api/v1/stations/kn%65e/cycle")).status, 200);
+  const auto calls = control.calls();
+  ASSERT_EQ(calls.size(), 2u);
+  EXPECT_EQ(calls[0].station, "kn/ee x");
+  EXPECT_EQ(calls[1].station, "knee");
+  EXPECT_EQ(percent_decode("100%"), "100%");
+  EXPECT_EQ(percent_decode("%zz%4"), "%zz%4");
+  EXPECT_EQ(percent_decode("%41%62"), "Ab");
+}
+
 struct ThrowingControl : FakeControl {
   nlohmann::json state() override { throw std::runtime_error("boom"); }
 };
