@@ -6,3 +6,7 @@ endif()
 if(AE_WITH_HTTP)
   ae_add_test(api_ctl_test SOURCES ctl_daemon_commands_test.cpp DEPS ae::daemon_api ae::ctl_daemon_commands)
 endif()
+if(AE_WITH_HTTP)
+  # Starts a headless chromium: some seconds, so labelled slow.
+  ae_add_test(api_staff_page_test SOURCES staff_page_test.cpp DEPS ae::daemon_api LABELS slow)
+endif()
