@@ -3,7 +3,7 @@
 # listen address and token file), no HTTP library, fuzzed. daemon_api: the HTTP server and the
 # staff page around it (cpp-httplib; without AE_WITH_HTTP a stub whose start() says so).
 ae_add_module(daemon_api_routes SOURCES reveal_json.cpp routes.cpp access.cpp
-  DEPS ae::firmware_iface ae::common_files nlohmann_json::nlohmann_json)
+  DEPS ae::show ae::firmware_iface ae::common_files nlohmann_json::nlohmann_json)
 
 # The staff page, embedded as a raw string: edit staff/index.html, the build regenerates the source.
 set(_staff_html ${CMAKE_CURRENT_SOURCE_DIR}/staff/index.html)

@@ -10,3 +10,7 @@ if(AE_WITH_SYSTEMD)
   target_compile_definitions(daemon_service_test PRIVATE AE_HAVE_SYSTEMD=1)
   target_compile_definitions(daemon_e2e_test PRIVATE AE_HAVE_SYSTEMD=1)
 endif()
+if(AE_WITH_HTTP AND TARGET httplib::httplib)
+  ae_add_test(daemon_api_e2e_test SOURCES daemon_api_e2e_test.cpp DEPS httplib::httplib nlohmann_json::nlohmann_json
+    LABELS "daemon;slow" TIMEOUT 120)
+endif()
