@@ -207,6 +207,33 @@ TEST_F(DaemonE2e, AnUnreachableLightDoesNotHoldReadyOrShutdownBack) {
   EXPECT_EQ(d.wait(10s), 0) << d.err();
 }
 
+TEST_F(DaemonE2e, AVisitorButtonHeldOnTheSimRevealsItsLight) {
+  const int port = ae::test::free_tcp_port();
+  ASSERT_GT(port, 0);
+  const auto log = dir_ / "light.jsonl";
+  auto argv = sim_argv(port, log);
+  argv.insert(argv.end(), {"--press", "0"});  // discrete input 0 reads 1: a visitor holds the button
+  Child sim{argv, {}, dir_ / "sim.err"};
+  ASSERT_TRUE(ae::test::wait_for_port(port)) << sim.err();
+  auto text = td::rgb_show(td::modbus_address(port), 400, 50);
+  const std::string button = "button = \"modbus-tcp://127.0.0.1:" + std::to_string(port) +
+                             "/1?discrete=0\"\nbutton_reveals = \"blue\"\nhold_ms = 5000\n";
+  text.replace(text.find("program = \"rgb\"\n"), 0, button);
+  td::write_file(show_, text);
+  Child d{daemon_argv(show_), {}, dir_ / "d.err"};
+  ASSERT_TRUE(td::eventually([&] { return d.err().find("visitor button pressed") != std::string::npos; }, 5s))
+      << d.err();
+  std::this_thread::sleep_for(1500ms);  // longer than a whole red-green-blue cycle
+  const auto lines = td::read_light_log(log);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().b, 1.0) << ae::test::read_text(log);
+  EXPECT_EQ(lines.back().r + lines.back().g, 0.0) << ae::test::read_text(log);
+  EXPECT_EQ(d.err().find("visitor button pressed"), d.err().rfind("visitor button pressed"))
+      << "a held button fires once: " << d.err();
+  ::kill(d.pid(), SIGTERM);
+  EXPECT_EQ(d.wait(10s), 0) << d.err();
+}
+
 TEST(DaemonUnit, TheShippedServiceFileVerifies) {
   AE_REQUIRE_PROGRAM("systemd-analyze");
   ae::test::TempDir dir;
