@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // edutainerd with 8 stations, each on its own `edutainer-sim modbus` over loopback TCP (issue 8 §8):
 //   1. in process (the daemon's Service): operator command -> device write acknowledged, p50/p99
-//      over N reveals; frame lateness at 50 Hz (wake-up after the absolute deadline), p50/p99/max;
+//      over N reveals, called on Control and sent as HTTP requests to the API; frame lateness at 50 Hz (wake-up after
+//      the absolute deadline), p50/p99/max;
 //   2. the edutainerd process on the same show: CPU over a steady stretch (% of one core), RSS.
 //   bench_daemon [--reveals N] [--idle-s S]
 #include <sys/resource.h>
@@ -21,6 +22,13 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#if AE_BENCH_HTTP
+#include <httplib.h>
+
+#include "daemon/api/http_api.h"
+#include "daemon/service/service_control.h"
+#endif
 
 #include "controller/devices/system_links.h"
 #include "daemon/service/service.h"
@@ -136,6 +144,37 @@ int main(int argc, char** argv) {
     latency_ms.push_back(std::chrono::duration<double, std::milli>(Steady::now() - t0).count());
     std::this_thread::sleep_for(5ms);
   }
+  std::vector<double> http_ms;
+#if AE_BENCH_HTTP
+  ae::daemon::ServiceControl control{service};
+  ae::show::ApiConfig api_config;
+  api_config.listen = "127.0.0.1:0";
+  ae::daemon::HttpApi api{control, api_config};
+  if (auto started = api.start(); !started) {
+    std::fprintf(stderr, "%s\n", started.error().message().c_str());
+    return 1;
+  }
+  const auto colon = api.address().rfind(':');
+  httplib::Client client("127.0.0.1", std::atoi(api.address().c_str() + colon + 1));
+  client.set_keep_alive(true);
+  client.set_tcp_nodelay(true);
+  for (int i = 0; i < reveals; ++i) {
+    const int station = i % kStations;
+    const std::string body =
+        std::string(R"({"hold_ms": 600000, "light": ")") + ((i / kStations) % 2 == 0 ? "blue" : "red") + "\"}";
+    const auto before = writes_of(service, station);
+    const auto t0 = Steady::now();
+    auto r = client.Post("/api/v1/stations/s" + std::to_string(station) + "/reveal", body, "application/json");
+    if (!r || r->status != 200) {
+      std::fprintf(stderr, "reveal over HTTP failed\n");
+      return 1;
+    }
+    while (writes_of(service, station) == before && Steady::now() - t0 < 1s) std::this_thread::sleep_for(20us);
+    http_ms.push_back(std::chrono::duration<double, std::milli>(Steady::now() - t0).count());
+    std::this_thread::sleep_for(5ms);
+  }
+  api.stop();
+#endif
   std::this_thread::sleep_for(std::chrono::duration<double>(idle_s));
   std::vector<double> late_ms;
   for (const auto l : service.frame_lateness()) late_ms.push_back(std::chrono::duration<double, std::milli>(l).count());
@@ -161,6 +200,10 @@ int main(int argc, char** argv) {
   std::printf("command -> device write acknowledged: p50 %.3f ms, p99 %.3f ms, max %.3f ms (%zu reveals)\n",
               percentile(latency_ms, 0.5), percentile(latency_ms, 0.99),
               *std::max_element(latency_ms.begin(), latency_ms.end()), latency_ms.size());
+  if (!http_ms.empty())
+    std::printf("HTTP reveal -> device write acknowledged: p50 %.3f ms, p99 %.3f ms, max %.3f ms (%zu requests)\n",
+                percentile(http_ms, 0.5), percentile(http_ms, 0.99), *std::max_element(http_ms.begin(), http_ms.end()),
+                http_ms.size());
   std::printf("frame lateness at 50 Hz: p50 %.3f ms, p99 %.3f ms, max %.3f ms (%zu frames)\n", percentile(late_ms, 0.5),
               percentile(late_ms, 0.99), late_ms.empty() ? NAN : *std::max_element(late_ms.begin(), late_ms.end()),
               late_ms.size());
