@@ -37,6 +37,27 @@ float encode_srgb_fast(const std::vector<float>& table, double linear) {
   return static_cast<float>((1.0 - t) * table[i] + t * table[i + 1]);
 }
 
+// The value of the last ink mix seen: pages come in long runs of one mix (bare paper, the
+// compensated pedestal, solid ink), and an exact repeat needs no model evaluation. Starts as
+// bare paper (0, 0, 0).
+template <typename Value>
+class RunCache {
+ public:
+  explicit RunCache(Value paper) : value_(paper) {}
+  [[nodiscard]] const Value* find(const cv::Vec3f& mix) const {
+    return mix[0] == mix_[0] && mix[1] == mix_[1] && mix[2] == mix_[2] ? &value_ : nullptr;
+  }
+  const Value& put(const cv::Vec3f& mix, const Value& value) {
+    mix_ = mix;
+    value_ = value;
+    return value_;
+  }
+
+ private:
+  cv::Vec3f mix_{0.0F, 0.0F, 0.0F};
+  Value value_;
+};
+
 Status check_print(const cv::Mat& cmy) {
   if (cmy.empty()) return fail("print is empty");
   if (cmy.type() != CV_32FC3)
@@ -130,6 +151,12 @@ double luminance(double c, double m, double y, const Light& light, InkModelKind 
 
 Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
   if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to reveal under {}", light.name));
+  return reveal_finite(cmy, light, kind, options);
+}
+
+Result<cv::Mat> reveal_finite(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
+  if (cmy.empty() || cmy.type() != CV_32FC3)
+    return fail(fmt::format("failed to reveal under {}: print must be a non-empty CV_32FC3 image", light.name));
   if (auto s = check_model_options(options); !s.ok() && kind == InkModelKind::measured)
     return s.error().context(fmt::format("failed to reveal under {}", light.name));
   const Primaries primaries = model_primaries(light, kind);
@@ -142,13 +169,17 @@ Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind
     for (int r = rows.start; r < rows.end; ++r) {
       const auto* in = cmy.ptr<cv::Vec3f>(r);
       auto* dst = out.ptr<float>(r);
+      RunCache<float> last(paper);  // a page is mostly runs of one ink mix (paper, a pedestal, solid ink)
       for (int col = 0; col < cmy.cols; ++col) {
         const cv::Vec3f& p = in[col];
-        // Bare paper is most of a page: its value is the first primary, no mixing needed.
-        dst[col] =
-            p[0] <= 0.0F && p[1] <= 0.0F && p[2] <= 0.0F
-                ? paper
-                : static_cast<float>(printed_mix(primaries, clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), n, tvi));
+        if (const float* hit = last.find(p)) {
+          dst[col] = *hit;
+          continue;
+        }
+        dst[col] = last.put(
+            p, p[0] <= 0.0F && p[1] <= 0.0F && p[2] <= 0.0F
+                   ? paper
+                   : static_cast<float>(printed_mix(primaries, clamp01(p[0]), clamp01(p[1]), clamp01(p[2]), n, tvi)));
       }
     }
   });
@@ -183,22 +214,34 @@ cv::Vec3f PreviewPainter::pixel(double c, double m, double y) const {
 }
 
 void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, cv::Vec3f* rgb) const {
-  for (int i = 0; i < count; ++i)
-    rgb[i] = cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F  // bare paper: most of a page
-                 ? paper_
-                 : pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
+  RunCache<cv::Vec3f> last(paper_);
+  for (int i = 0; i < count; ++i) {
+    if (const cv::Vec3f* hit = last.find(cmy[i])) {
+      rgb[i] = *hit;
+      continue;
+    }
+    rgb[i] = last.put(cmy[i], cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F  // bare paper
+                                  ? paper_
+                                  : pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2])));
+  }
 }
 
 void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, std::uint8_t* rgb8) const {
   const auto to8 = [](float v) { return cv::saturate_cast<std::uint8_t>(v * 255.0F); };  // as convertTo rounds
-  const std::array<std::uint8_t, 3> paper8 = {to8(paper_[0]), to8(paper_[1]), to8(paper_[2])};
+  using Rgb8 = std::array<std::uint8_t, 3>;
+  const Rgb8 paper8 = {to8(paper_[0]), to8(paper_[1]), to8(paper_[2])};
+  RunCache<Rgb8> last(paper8);
   for (int i = 0; i < count; ++i, rgb8 += 3) {
-    if (cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F) {
-      rgb8[0] = paper8[0], rgb8[1] = paper8[1], rgb8[2] = paper8[2];
-      continue;
+    const Rgb8* v = last.find(cmy[i]);
+    if (v == nullptr) {
+      Rgb8 painted = paper8;
+      if (!(cmy[i][0] <= 0.0F && cmy[i][1] <= 0.0F && cmy[i][2] <= 0.0F)) {
+        const cv::Vec3f f = pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
+        painted = {to8(f[0]), to8(f[1]), to8(f[2])};
+      }
+      v = &last.put(cmy[i], painted);
     }
-    const cv::Vec3f v = pixel(clamp01(cmy[i][0]), clamp01(cmy[i][1]), clamp01(cmy[i][2]));
-    rgb8[0] = to8(v[0]), rgb8[1] = to8(v[1]), rgb8[2] = to8(v[2]);
+    rgb8[0] = (*v)[0], rgb8[1] = (*v)[1], rgb8[2] = (*v)[2];
   }
 }
 

@@ -68,6 +68,11 @@ struct ModelOptions {
 [[nodiscard]] Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind,
                                      const ModelOptions& options = {});
 
+/// reveal() for a print known to hold finite ink amounts (optics::prepare_print has checked it):
+/// the same image, without a second pass over the page for NaN.
+[[nodiscard]] Result<cv::Mat> reveal_finite(const cv::Mat& cmy, const Light& light, InkModelKind kind,
+                                            const ModelOptions& options = {});
+
 /// How the sheet looks to the eye under the light, for preview-<light>.png.
 /// A coloured light gives its tint × luminance (a red light is black to red); white light gives
 /// the colours of the print: ideal (1−C, 1−M, 1−Y), measured the luminance under the ideal red,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <set>
 #include <unordered_map>
 
@@ -35,19 +36,50 @@ cv::Mat binary(const cv::Mat& mask) {
   return out;
 }
 
-// Median of a CV_32FC1 channel over the non-zero pixels of a mask (0 for an empty mask).
-double median_in(const cv::Mat& channel, const cv::Mat& mask) {
-  std::vector<float> values;
-  for (int r = 0; r < channel.rows; ++r) {
-    const auto* v = channel.ptr<float>(r);
-    const auto* m = mask.ptr<std::uint8_t>(r);
-    for (int c = 0; c < channel.cols; ++c)
-      if (m[c] != 0) values.push_back(std::clamp(v[c], 0.0F, 1.0F));
-  }
-  if (values.empty()) return 0.0;
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
+// Median of channel `ch` of a CV_32F image (one or three channels) over the non-zero pixels of a
+// mask, clamped to [0, 1] (0 for an empty mask): the (n/2)-th smallest value, exactly, by counting
+// the values' bit patterns in two rounds (the high bits, then the low bits within the median's
+// bucket) instead of copying them out (a page-sized copy is fresh memory and a sort).
+double median_in(const cv::Mat& image, const cv::Mat& mask, int ch = 0) {
+  static constexpr int kLowBits = 14;
+  static constexpr std::uint32_t kOne = 0x3F800000U;  // the bits of 1.0F; non-negative floats order as their bits
+  const int step = image.channels();
+  // The bits of a value clamped to [0, 1] (-0 and NaN, which compare false, go to 0 and 1).
+  const auto bits_of = [](float v) {
+    std::uint32_t b = 0;
+    const float c = std::clamp(v, 0.0F, 1.0F);
+    std::memcpy(&b, &c, sizeof b);
+    if (b >> 31U) return std::uint32_t{0};
+    return std::min(b, kOne);
+  };
+  const auto for_each_bits = [&](auto&& f) {
+    for (int r = 0; r < image.rows; ++r) {
+      const auto* v = image.ptr<float>(r) + ch;
+      const auto* m = mask.ptr<std::uint8_t>(r);
+      for (int c = 0; c < image.cols; ++c)
+        if (m[c] != 0) f(bits_of(v[c * step]));
+    }
+  };
+  std::vector<std::uint32_t> high((kOne >> kLowBits) + 1, 0);
+  std::uint64_t n = 0;
+  for_each_bits([&](std::uint32_t b) {
+    ++high[b >> kLowBits];
+    ++n;
+  });
+  if (n == 0) return 0.0;
+  std::uint64_t k = n / 2;  // what nth_element at values.begin() + n / 2 picks
+  std::size_t bucket = 0;
+  while (k >= high[bucket]) k -= high[bucket++];
+  std::vector<std::uint32_t> low(std::size_t{1} << kLowBits, 0);
+  for_each_bits([&](std::uint32_t b) {
+    if ((b >> kLowBits) == bucket) ++low[b & ((1U << kLowBits) - 1U)];
+  });
+  std::size_t sub = 0;
+  while (k >= low[sub]) k -= low[sub++];
+  const std::uint32_t bits = (static_cast<std::uint32_t>(bucket) << kLowBits) | static_cast<std::uint32_t>(sub);
+  float value = 0;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
 }
 
 std::size_t channel_of(const std::string& primary) { return primary == "red" ? 0 : (primary == "green" ? 1 : 2); }
@@ -362,6 +394,20 @@ double median_or(const cv::Mat& image, const cv::Mat& mask, double none) {
   return cv::countNonZero(mask) > 0 ? median_in(image, mask) : none;
 }
 
+// tolerant_overlap of binary (0 / 255) masks a and b, with b's ±1 px dilation and its pixel count
+// already known (a prepared layer's): one dilation instead of two, no binarising copies.
+Overlap overlap_with(const cv::Mat& a, const cv::Mat& b, const cv::Mat& wide_b, int count_b) {
+  const int count_a = cv::countNonZero(a);
+  if (count_a + count_b == 0) return {1.0, 1.0};
+  cv::Mat both;
+  cv::bitwise_and(a, wide_b, both);
+  int hits = cv::countNonZero(both);
+  cv::bitwise_and(b, dilated(a), both);
+  hits += cv::countNonZero(both);
+  const double dice = static_cast<double>(hits) / static_cast<double>(count_a + count_b);
+  return {dice / (2.0 - dice), dice};
+}
+
 }  // namespace
 
 std::vector<std::string> revealing_primaries(Ink ink) {
@@ -374,12 +420,8 @@ std::vector<std::string> revealing_primaries(Ink ink) {
 }
 
 Overlap tolerant_overlap(const cv::Mat& a, const cv::Mat& b) {
-  const cv::Mat ab = binary(a), bb = binary(b);
-  const int na = cv::countNonZero(ab), nb = cv::countNonZero(bb);
-  if (na + nb == 0) return {1.0, 1.0};
-  const int hits = cv::countNonZero(ab & dilated(bb)) + cv::countNonZero(bb & dilated(ab));
-  const double dice = static_cast<double>(hits) / (na + nb);
-  return {dice / (2.0 - dice), dice};
+  const cv::Mat bb = binary(b);
+  return overlap_with(binary(a), bb, dilated(bb), cv::countNonZero(bb));
 }
 
 double ssim01(const cv::Mat& reference, const cv::Mat& image, int max_side) {
@@ -400,8 +442,6 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
   p.cmy = cmy_page(p.box);
   p.options = options;
   p.ssim_size = ssim_size(p.box.size(), options.ssim_max_side);
-  std::vector<cv::Mat> channels;
-  cv::split(p.cmy, channels);
   cv::Mat any = cv::Mat::zeros(p.box.size(), CV_8UC1);
   for (const LayerSpec& page_layer : layers_page) {
     LayerSpec layer = page_layer;
@@ -413,7 +453,7 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
     const auto comps = process_components(layer.ink);
     std::array<double, 3> cov{};
     for (std::size_t ch = 0; ch < 3; ++ch)
-      if (comps[ch] > 0) cov[ch] = median_in(channels[ch], p.masks.back());
+      if (comps[ch] > 0) cov[ch] = median_in(p.cmy, p.masks.back(), static_cast<int>(ch));
     p.coverage.push_back(cov);
     // The ideal revealed image is the background outside the mask and the structure inside, so its
     // area-downscaled copy is background + (structure − background) × (the mask's downscaled fill).
@@ -446,17 +486,39 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
   Verdict verdict;
   verdict.model = std::string(name(kind));
   verdict.thresholds = thresholds;
-  std::map<std::string, cv::Mat> by_primary;                     // revealed image per primary
-  std::map<std::string, cv::Mat> by_primary_small;               // the same at SSIM's size
+  // One light at a time: its revealed image gives every figure that needs it and is then let go
+  // (kept only for keep_revealed), so a verdict holds one page-sized float image, not three.
+  struct LightRow {             // a layer under one of the lights that reveal it
+    double structure = 1;       // median L inside the mask
+    double threshold = 0;       // what counts as dark
+    cv::Mat dark;               // L < threshold (0 / 255)
+    double ssim = 0;
+    std::map<std::string, double> matched;  // matched ghosts of the other layers
+  };
   std::map<std::string, double> background;                      // measured background per primary
   std::map<std::string, std::map<std::string, double>> outside;  // ghosts outside, per primary
+  std::vector<std::map<std::string, LightRow>> light_rows(layers.size());  // [layer][primary]
   for (const auto& [primary, light] : light_for_primary) {
-    auto image = reveal(cmy, light, kind, options.model);
+    auto image = reveal_finite(cmy, light, kind, options.model);  // prepare_print checked it
     if (!image) return image.error().context("failed to verify print");
-    by_primary[primary] = *image;
-    by_primary_small[primary] = resized_to(*image, prepared.ssim_size);
-    background[primary] = median_or(*image, prepared.background, 1.0);
-    outside[primary] = ghosts_outside(primary, *image, background[primary], prepared);
+    const cv::Mat small = resized_to(*image, prepared.ssim_size);
+    const double bg = median_or(*image, prepared.background, 1.0);
+    background[primary] = bg;
+    outside[primary] = ghosts_outside(primary, *image, bg, prepared);
+    for (std::size_t li = 0; li < layers.size(); ++li) {
+      if (!reveals(primary, layers[li].ink)) continue;
+      LightRow row;
+      // Midway in density between the structure and what surrounds it, both as measured, so a
+      // tinted background is not dark and any separation is judged alike. A structure no darker
+      // than its background has no dark region at all.
+      row.structure = median_or(*image, masks[li], 1.0);
+      row.threshold = row.structure < bg ? std::sqrt(bg * std::max(row.structure, kBlackest)) : 0.0;
+      cv::compare(*image, row.threshold, row.dark, cv::CMP_LT);
+      const cv::Mat expected_small = prepared.ssim_fill[li] * (row.structure - bg) + bg;
+      row.ssim = ssim255(expected_small, small);
+      row.matched = ghosts_matched(primary, *image, li, prepared);
+      light_rows[li][primary] = std::move(row);
+    }
     if (options.keep_revealed) verdict.revealed[light.name] = *image;
   }
 
@@ -472,54 +534,48 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
     const cv::Mat& mask = masks[li];
     // An empty mask would compare equal to an empty dark region (IoU 1): a structure that covers
     // nothing in the view is not revealed.
-    const bool covers_nothing = cv::countNonZero(mask) == 0;
+    const int mask_count = cv::countNonZero(mask);
+    const bool covers_nothing = mask_count == 0;
     if (covers_nothing) add_failure(fmt::format("{} covers nothing in the view: its mask is empty", layer.name));
     const std::array<double, 3>& cov = prepared.coverage[li];  // typical C, M, Y of the layer's own inks
 
     struct Row {
       std::string primary;
       const Light* light;
-      double structure, threshold;
-      cv::Mat dark;
+      const LightRow* figures;
+      const cv::Mat& dark() const { return figures->dark; }
     };
     std::vector<Row> rows;
-    for (const auto& primary : revealing_primaries(layer.ink)) {
-      const Light& light = light_for_primary.at(primary);
-      const cv::Mat& image = by_primary[primary];
-      // Midway in density between the structure and what surrounds it, both as measured, so a
-      // tinted background is not dark and any separation is judged alike. A structure no darker
-      // than its background has no dark region at all.
-      const double s = median_or(image, mask, 1.0);
-      const double bg = background[primary];
-      const double t = s < bg ? std::sqrt(bg * std::max(s, kBlackest)) : 0.0;
-      cv::Mat dark;
-      cv::compare(image, t, dark, cv::CMP_LT);
-      rows.push_back({primary, &light, s, t, dark});
-    }
+    for (const auto& primary : revealing_primaries(layer.ink))
+      rows.push_back({primary, &light_for_primary.at(primary), &light_rows[li].at(primary)});
 
     // The layer's rule: dark under every light its ink needs. Nothing else: a structure inside
     // another stays in, and other layers' ghosts count against the reveal (false positives here
     // when darker than the threshold, leaks below), never hidden by a rule.
-    cv::Mat region = rows.front().dark.clone();
+    cv::Mat region = rows.size() == 1 ? rows.front().dark() : rows.front().dark().clone();
     std::vector<std::string> light_names;
-    for (const auto& row : rows) {
-      region &= row.dark;
-      light_names.push_back(row.light->name);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      if (k > 0) region &= rows[k].dark();
+      light_names.push_back(rows[k].light->name);
     }
     const std::string rule = "dark under " + join(light_names, " and ");
     // Other layers meant to go dark under one of the same lights (a blue layer under red, beside
     // a cyan one) are dark by design: their pixels, ±1 px, are left out of this layer's comparison.
-    cv::Mat dont_care = cv::Mat::zeros(mask.size(), CV_8UC1);
+    cv::Mat dont_care;  // empty: every pixel counts (no other layer shares a light with this one)
     const auto own = revealing_primaries(layer.ink);
     for (std::size_t oi = 0; oi < layers.size(); ++oi) {
       if (oi == li) continue;
       const bool shares =
           std::any_of(own.begin(), own.end(), [&](const std::string& p) { return reveals(p, layers[oi].ink); });
-      if (shares) dont_care |= wide_masks[oi];
+      if (!shares) continue;
+      if (dont_care.empty()) dont_care = cv::Mat::zeros(mask.size(), CV_8UC1);
+      dont_care |= wide_masks[oi];
     }
-    dont_care &= ~mask;
-    const cv::Mat care = ~dont_care;
-    const Overlap rule_overlap = tolerant_overlap(region & care, mask);
+    const auto cared = [&](const cv::Mat& dark) -> cv::Mat {
+      if (dont_care.empty()) return dark;
+      return dark & ~(dont_care & ~mask);
+    };
+    const Overlap rule_overlap = overlap_with(cared(region), mask, wide_masks[li], mask_count);
     const bool revealed = !covers_nothing && rule_overlap.iou >= thresholds.min_iou;
     if (!revealed && !covers_nothing)
       add_failure(fmt::format("{} not revealed under {}: IoU {:.2f} < {:.2f}", layer.name, join(light_names, " and "),
@@ -534,18 +590,18 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
       f.coverage = cov[channel_of(row.primary)];
       f.ink_luminance = luminance(cov[0], cov[1], cov[2], *row.light, kind, options.model);
       f.background = background[row.primary];
-      f.structure_luminance = row.structure;
-      f.contrast = f.background / std::max(row.structure, kBlackest);
-      f.threshold = row.threshold;
+      f.structure_luminance = row.figures->structure;
+      f.contrast = f.background / std::max(row.figures->structure, kBlackest);
+      f.threshold = row.figures->threshold;
       f.iou = rule_overlap.iou;
       f.dice = rule_overlap.dice;
-      const Overlap single = tolerant_overlap(row.dark & care, mask);
+      // With one light the single-light region is the rule's region.
+      const Overlap single = rows.size() == 1 ? rule_overlap : overlap_with(cared(row.dark()), mask, wide_masks[li], mask_count);
       f.iou_single = single.iou;
       f.dice_single = single.dice;
-      cv::Mat expected_small = prepared.ssim_fill[li] * (f.structure_luminance - f.background) + f.background;
-      f.ssim = ssim255(expected_small, by_primary_small[row.primary]);
+      f.ssim = row.figures->ssim;
       f.leak_outside_by_layer = outside[row.primary];
-      f.leak_matched_by_layer = ghosts_matched(row.primary, by_primary[row.primary], li, prepared);
+      f.leak_matched_by_layer = row.figures->matched;
       for (const auto& [other, ghost] : f.leak_outside_by_layer)
         f.leak_by_layer[other] = std::max(ghost, f.leak_matched_by_layer[other]);
       f.revealed = revealed;

@@ -282,19 +282,27 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   for (std::size_t i = 0; i < page.masks.size(); ++i)
     specs.push_back({recipe.layers[i].name, recipe.layers[i].ink, page.masks[i].mask, coverages[i]});
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
-  auto prepared = prepare_verification(cmy, specs, *lights);
-  if (!prepared) return prepared.error().context("failed to verify the print");
-
   auto outputs = print::OutputSet::open(out_dir);
   if (!outputs) return outputs.error();
-  // The three verifications and the outputs only read the page: they share both cores, longest
-  // first. The verifications' single-threaded parts would otherwise leave a core idle.
+  const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
+  std::vector<std::function<Status()>> writes = outputs->tasks_for(writers, page);
+  // The verifications and the outputs only read the page, so they share both cores, longest
+  // first: the verification's preparation (one core) beside the PDF and print.png, then the two
+  // verdicts beside the other files.
+  constexpr std::size_t kBesidePreparation = 2;
+  Result<optics::PreparedPrint> prepared = fail("failed to verify the print: not prepared");
+  std::vector<std::function<Status()>> first{[&]() -> Status {
+    prepared = prepare_verification(cmy, specs, *lights);
+    if (!prepared) return prepared.error().context("failed to verify the print");
+    return ok();
+  }};
+  for (std::size_t i = 0; i < writes.size() && i < kBesidePreparation; ++i) first.push_back(std::move(writes[i]));
+  if (Status s = parallel::run_tasks(first, 2); !s) return s.error();
   Verdicts verdicts;
   std::vector<std::function<Status()>> tasks;
   for (auto& job : verification_jobs(*prepared, *lights, thresholds, verdicts))
     tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
-  const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
-  for (auto& task : outputs->tasks_for(writers, page)) tasks.push_back(std::move(task));
+  for (std::size_t i = kBesidePreparation; i < writes.size(); ++i) tasks.push_back(std::move(writes[i]));
   if (Status s = parallel::run_tasks(tasks, 2); !s) return s.error();
   const std::vector<std::string> files = outputs->names();
   Print2dResult result;
