@@ -150,7 +150,8 @@ double luminance(double c, double m, double y, const Light& light, InkModelKind 
 }
 
 Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
-  if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to reveal under {}", light.name));
+  if (auto s = check_print(cmy); !s.ok())
+    return s.error().context(fmt::format("failed to reveal under {}", light.name));
   return reveal_finite(cmy, light, kind, options);
 }
 
@@ -246,13 +247,15 @@ void PreviewPainter::paint_row(const cv::Vec3f* cmy, int count, std::uint8_t* rg
 }
 
 Result<cv::Mat> preview_rgb(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
-  if (auto s = check_print(cmy); !s.ok()) return s.error().context(fmt::format("failed to preview under {}", light.name));
+  if (auto s = check_print(cmy); !s.ok())
+    return s.error().context(fmt::format("failed to preview under {}", light.name));
   if (auto s = check_model_options(options); !s.ok() && kind == InkModelKind::measured)
     return s.error().context(fmt::format("failed to preview under {}", light.name));
   cv::Mat out(cmy.size(), CV_32FC3);
   const PreviewPainter painter(light, kind, options);
   cv::parallel_for_(cv::Range(0, cmy.rows), [&](const cv::Range& rows) {
-    for (int r = rows.start; r < rows.end; ++r) painter.paint_row(cmy.ptr<cv::Vec3f>(r), cmy.cols, out.ptr<cv::Vec3f>(r));
+    for (int r = rows.start; r < rows.end; ++r)
+      painter.paint_row(cmy.ptr<cv::Vec3f>(r), cmy.cols, out.ptr<cv::Vec3f>(r));
   });
   return out;
 }

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <set>
 #include <unordered_map>
 
@@ -36,50 +35,61 @@ cv::Mat binary(const cv::Mat& mask) {
   return out;
 }
 
-// Median of channel `ch` of a CV_32F image (one or three channels) over the non-zero pixels of a
-// mask, clamped to [0, 1] (0 for an empty mask): the (n/2)-th smallest value, exactly, by counting
-// the values' bit patterns in two rounds (the high bits, then the low bits within the median's
-// bucket) instead of copying them out (a page-sized copy is fresh memory and a sort).
-double median_in(const cv::Mat& image, const cv::Mat& mask, int ch = 0) {
-  static constexpr int kLowBits = 14;
-  static constexpr std::uint32_t kOne = 0x3F800000U;  // the bits of 1.0F; non-negative floats order as their bits
-  const int step = image.channels();
-  // The bits of a value clamped to [0, 1] (-0 and NaN, which compare false, go to 0 and 1).
-  const auto bits_of = [](float v) {
-    std::uint32_t b = 0;
-    const float c = std::clamp(v, 0.0F, 1.0F);
-    std::memcpy(&b, &c, sizeof b);
-    if (b >> 31U) return std::uint32_t{0};
-    return std::min(b, kOne);
-  };
-  const auto for_each_bits = [&](auto&& f) {
-    for (int r = 0; r < image.rows; ++r) {
-      const auto* v = image.ptr<float>(r) + ch;
-      const auto* m = mask.ptr<std::uint8_t>(r);
-      for (int c = 0; c < image.cols; ++c)
-        if (m[c] != 0) f(bits_of(v[c * step]));
+// A median medians_in computes: over the non-zero pixels of `mask`, of channel `channel`.
+struct MedianQuery {
+  const cv::Mat* mask;
+  int channel = 0;
+};
+
+// Medians (the (n/2)-th smallest value, as nth_element picks it, clamped to [0, 1]; `none` for an
+// empty mask) of several masked channels of one CV_32F image, all in one pass over it: the values
+// are counted in 65536 bins over [0, 1], each bin also keeping its smallest and largest value.
+// The median is exact when its bin holds one value (a uniform patch, a pedestal), else placed by
+// rank between the bin's extremes: within 1/65536 of the exact one. Nothing is copied out (a
+// page-sized copy is fresh memory and a sort), and one pass instead of several matters here:
+// a print run takes about twenty medians of page-sized images.
+std::vector<double> medians_in(const cv::Mat& image, const std::vector<MedianQuery>& queries, double none) {
+  static constexpr int kBins = 1 << 16;
+  struct Histogram {
+    std::vector<std::uint32_t> count = std::vector<std::uint32_t>(kBins, 0);
+    std::vector<float> low = std::vector<float>(kBins, 2.0F);
+    std::vector<float> high = std::vector<float>(kBins, -1.0F);
+    std::uint64_t n = 0;
+    void add(float v) {
+      const float c = v > 0.0F ? (v < 1.0F ? v : 1.0F) : 0.0F;  // NaN goes to 0
+      const auto bin = std::min(static_cast<int>(c * static_cast<float>(kBins)), kBins - 1);
+      ++count[bin];
+      low[bin] = std::min(low[bin], c);
+      high[bin] = std::max(high[bin], c);
+      ++n;
+    }
+    [[nodiscard]] double median() const {
+      std::uint64_t k = n / 2;
+      int bin = 0;
+      while (k >= count[bin]) k -= count[bin++];
+      if (low[bin] == high[bin] || count[bin] == 1) return low[bin];
+      const double t = static_cast<double>(k) / static_cast<double>(count[bin] - 1);
+      return low[bin] + t * (high[bin] - low[bin]);
     }
   };
-  std::vector<std::uint32_t> high((kOne >> kLowBits) + 1, 0);
-  std::uint64_t n = 0;
-  for_each_bits([&](std::uint32_t b) {
-    ++high[b >> kLowBits];
-    ++n;
-  });
-  if (n == 0) return 0.0;
-  std::uint64_t k = n / 2;  // what nth_element at values.begin() + n / 2 picks
-  std::size_t bucket = 0;
-  while (k >= high[bucket]) k -= high[bucket++];
-  std::vector<std::uint32_t> low(std::size_t{1} << kLowBits, 0);
-  for_each_bits([&](std::uint32_t b) {
-    if ((b >> kLowBits) == bucket) ++low[b & ((1U << kLowBits) - 1U)];
-  });
-  std::size_t sub = 0;
-  while (k >= low[sub]) k -= low[sub++];
-  const std::uint32_t bits = (static_cast<std::uint32_t>(bucket) << kLowBits) | static_cast<std::uint32_t>(sub);
-  float value = 0;
-  std::memcpy(&value, &bits, sizeof value);
-  return value;
+  const int step = image.channels();
+  std::vector<Histogram> histograms(queries.size());
+  std::vector<const std::uint8_t*> m(queries.size());
+  for (int r = 0; r < image.rows; ++r) {
+    const auto* v = image.ptr<float>(r);
+    for (std::size_t q = 0; q < queries.size(); ++q) m[q] = queries[q].mask->ptr<std::uint8_t>(r);
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      const std::uint8_t* mq = m[q];
+      const float* vq = v + queries[q].channel;
+      Histogram& h = histograms[q];
+      for (int c = 0; c < image.cols; ++c)
+        if (mq[c] != 0) h.add(vq[c * step]);
+    }
+  }
+  std::vector<double> out(queries.size(), none);
+  for (std::size_t q = 0; q < queries.size(); ++q)
+    if (histograms[q].n > 0) out[q] = histograms[q].median();
+  return out;
 }
 
 std::size_t channel_of(const std::string& primary) { return primary == "red" ? 0 : (primary == "green" ? 1 : 2); }
@@ -389,11 +399,6 @@ cv::Rect content_box(const cv::Rect& ink, const cv::Mat& cmy, const std::vector<
   return padded & cv::Rect(0, 0, cmy.cols, cmy.rows);
 }
 
-// Median of a CV_32FC1 image over a mask, or `none` for an empty mask.
-double median_or(const cv::Mat& image, const cv::Mat& mask, double none) {
-  return cv::countNonZero(mask) > 0 ? median_in(image, mask) : none;
-}
-
 // tolerant_overlap of binary (0 / 255) masks a and b, with b's ±1 px dilation and its pixel count
 // already known (a prepared layer's): one dilation instead of two, no binarising copies.
 Overlap overlap_with(const cv::Mat& a, const cv::Mat& b, const cv::Mat& wide_b, int count_b) {
@@ -450,11 +455,7 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
     p.masks.push_back(binary(layer.mask));
     p.wide_masks.push_back(dilated(p.masks.back()));
     any |= p.wide_masks.back();
-    const auto comps = process_components(layer.ink);
-    std::array<double, 3> cov{};
-    for (std::size_t ch = 0; ch < 3; ++ch)
-      if (comps[ch] > 0) cov[ch] = median_in(p.cmy, p.masks.back(), static_cast<int>(ch));
-    p.coverage.push_back(cov);
+    p.coverage.push_back({});  // below, for every layer in one go
     // The ideal revealed image is the background outside the mask and the structure inside, so its
     // area-downscaled copy is background + (structure − background) × (the mask's downscaled fill).
     cv::Mat fill;
@@ -462,6 +463,19 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
     p.ssim_fill.push_back(resized_to(fill, p.ssim_size));
     p.layers.push_back(std::move(layer));
   }
+  // Each layer's typical amount of its own inks: every median of the print in two passes.
+  std::vector<MedianQuery> queries;
+  std::vector<std::pair<std::size_t, std::size_t>> asked;  // (layer, channel) of each query
+  for (std::size_t li = 0; li < p.layers.size(); ++li) {
+    const auto comps = process_components(p.layers[li].ink);
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      if (comps[ch] <= 0) continue;
+      queries.push_back({&p.masks[li], static_cast<int>(ch)});
+      asked.emplace_back(li, ch);
+    }
+  }
+  const std::vector<double> amounts = medians_in(p.cmy, queries, 0.0);
+  for (std::size_t q = 0; q < asked.size(); ++q) p.coverage[asked[q].first][asked[q].second] = amounts[q];
   p.background = cv::Mat::zeros(p.box.size(), CV_8UC1);
   if (p.has_ink) {
     const cv::Rect figure = (inked - p.box.tl()) & cv::Rect(0, 0, p.box.width, p.box.height);
@@ -488,30 +502,39 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
   verdict.thresholds = thresholds;
   // One light at a time: its revealed image gives every figure that needs it and is then let go
   // (kept only for keep_revealed), so a verdict holds one page-sized float image, not three.
-  struct LightRow {             // a layer under one of the lights that reveal it
-    double structure = 1;       // median L inside the mask
-    double threshold = 0;       // what counts as dark
-    cv::Mat dark;               // L < threshold (0 / 255)
+  struct LightRow {        // a layer under one of the lights that reveal it
+    double structure = 1;  // median L inside the mask
+    double threshold = 0;  // what counts as dark
+    cv::Mat dark;          // L < threshold (0 / 255)
     double ssim = 0;
     std::map<std::string, double> matched;  // matched ghosts of the other layers
   };
-  std::map<std::string, double> background;                      // measured background per primary
-  std::map<std::string, std::map<std::string, double>> outside;  // ghosts outside, per primary
+  std::map<std::string, double> background;                                // measured background per primary
+  std::map<std::string, std::map<std::string, double>> outside;            // ghosts outside, per primary
   std::vector<std::map<std::string, LightRow>> light_rows(layers.size());  // [layer][primary]
   for (const auto& [primary, light] : light_for_primary) {
     auto image = reveal_finite(cmy, light, kind, options.model);  // prepare_print checked it
     if (!image) return image.error().context("failed to verify print");
     const cv::Mat small = resized_to(*image, prepared.ssim_size);
-    const double bg = median_or(*image, prepared.background, 1.0);
-    background[primary] = bg;
-    outside[primary] = ghosts_outside(primary, *image, bg, prepared);
+    // The background and the structures this light reveals, all medians of one image in one go.
+    std::vector<MedianQuery> queries{{&prepared.background, 0}};
+    std::vector<std::size_t> revealed_layers;
     for (std::size_t li = 0; li < layers.size(); ++li) {
       if (!reveals(primary, layers[li].ink)) continue;
+      queries.push_back({&masks[li], 0});
+      revealed_layers.push_back(li);
+    }
+    const std::vector<double> medians = medians_in(*image, queries, 1.0);
+    const double bg = medians[0];
+    background[primary] = bg;
+    outside[primary] = ghosts_outside(primary, *image, bg, prepared);
+    for (std::size_t i = 0; i < revealed_layers.size(); ++i) {
+      const std::size_t li = revealed_layers[i];
       LightRow row;
       // Midway in density between the structure and what surrounds it, both as measured, so a
       // tinted background is not dark and any separation is judged alike. A structure no darker
       // than its background has no dark region at all.
-      row.structure = median_or(*image, masks[li], 1.0);
+      row.structure = medians[i + 1];
       row.threshold = row.structure < bg ? std::sqrt(bg * std::max(row.structure, kBlackest)) : 0.0;
       cv::compare(*image, row.threshold, row.dark, cv::CMP_LT);
       const cv::Mat expected_small = prepared.ssim_fill[li] * (row.structure - bg) + bg;
@@ -596,7 +619,8 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
       f.iou = rule_overlap.iou;
       f.dice = rule_overlap.dice;
       // With one light the single-light region is the rule's region.
-      const Overlap single = rows.size() == 1 ? rule_overlap : overlap_with(cared(row.dark()), mask, wide_masks[li], mask_count);
+      const Overlap single =
+          rows.size() == 1 ? rule_overlap : overlap_with(cared(row.dark()), mask, wide_masks[li], mask_count);
       f.iou_single = single.iou;
       f.dice_single = single.dice;
       f.ssim = row.figures->ssim;

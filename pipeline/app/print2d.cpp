@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <optional>
 #include <set>
 
@@ -153,17 +154,20 @@ Result<PrintPlan> check_print_plan(const recipe::Recipe& recipe) {
   for (const recipe::LayerRecipe& layer : recipe.layers) {
     AE_TRY(check_layer_name(layer.name), "failed to check the recipe");
     if (!names.insert(layer.name).second)
-      return fail(ErrorKind::invalid_input, fmt::format("failed to check the recipe: layer \"{}\" given twice", layer.name));
+      return fail(ErrorKind::invalid_input,
+                  fmt::format("failed to check the recipe: layer \"{}\" given twice", layer.name));
     const auto c = optics::process_components(layer.ink);
     if (c[0] + c[1] + c[2] <= 0)
-      return fail(ErrorKind::invalid_input, fmt::format("failed to check the recipe: layer \"{}\" has no ink", layer.name));
+      return fail(ErrorKind::invalid_input,
+                  fmt::format("failed to check the recipe: layer \"{}\" has no ink", layer.name));
   }
   const optics::Thresholds thresholds{recipe.verify.min_iou, recipe.verify.max_leak};
   for (const double t : {thresholds.min_iou, thresholds.max_leak})
     if (!std::isfinite(t) || t < 0 || t > 1)
-      return fail(ErrorKind::invalid_input, fmt::format("failed to check the recipe: verify thresholds must be numbers in "
-                                                        "[0, 1], got min_iou {} and max_leak {}",
-                                                        thresholds.min_iou, thresholds.max_leak));
+      return fail(ErrorKind::invalid_input,
+                  fmt::format("failed to check the recipe: verify thresholds must be numbers in "
+                              "[0, 1], got min_iou {} and max_leak {}",
+                              thresholds.min_iou, thresholds.max_leak));
   AE_TRY(check_view(recipe.view), "failed to check the recipe");
   if (recipe.page.markers) AE_TRY(print::margin_markers(recipe.page), "failed to check the recipe");
   auto lights = print_light_set(recipe);
@@ -192,7 +196,8 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   // they overlap with mesh loading instead of adding to it.
   const render::GlWarmUp warm_up =  // waits on every return path, the early errors too
       recipe.render.backend == render::RenderOptions::Backend::gl
-          ? render::warm_up_gl_async(layout->image_area_px.width, layout->image_area_px.height, recipe.render.supersample)
+          ? render::warm_up_gl_async(layout->image_area_px.width, layout->image_area_px.height,
+                                     recipe.render.supersample)
           : render::GlWarmUp{};
 
   auto layers = load_layers(recipe, progress);
@@ -210,13 +215,15 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   const cv::Rect area = layout->image_area_px;
   auto camera = camera::fit_camera(recipe.view, box, double(area.width) / double(area.height));
   if (!camera) return camera.error().context("failed to place the camera");
-  if (!finite(camera->eye) || !finite(camera->target) || !finite(camera->up) || !std::isfinite(camera->ortho_half_height) ||
-      !std::isfinite(camera->near) || !std::isfinite(camera->far))
-    return fail(ErrorKind::invalid_input, "failed to place the camera: it is not finite (check the view's numbers and the "
-                                          "meshes' coordinates)");
+  if (!finite(camera->eye) || !finite(camera->target) || !finite(camera->up) ||
+      !std::isfinite(camera->ortho_half_height) || !std::isfinite(camera->near) || !std::isfinite(camera->far))
+    return fail(ErrorKind::invalid_input,
+                "failed to place the camera: it is not finite (check the view's numbers and the "
+                "meshes' coordinates)");
 
   std::optional<InkChoice> ink_choice;
-  if (std::any_of(recipe.layers.begin(), recipe.layers.end(), [](const recipe::LayerRecipe& l) { return l.ink_auto; })) {
+  if (std::any_of(recipe.layers.begin(), recipe.layers.end(),
+                  [](const recipe::LayerRecipe& l) { return l.ink_auto; })) {
     auto choice = choose_inks(recipe, *layers, *camera, area.size(), *lights, progress);
     if (!choice) return choice.error();
     for (std::size_t i = 0; i < recipe.layers.size(); ++i) recipe.layers[i].ink = choice->best.assignment.ink_of[i];
@@ -239,7 +246,8 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   std::vector<render::InkedCoverage> inked;
   for (std::size_t i = 0; i < rendered->size(); ++i) {
     render::LayerImage& image = (*rendered)[i];
-    AE_TRY(render::brighten_in_place(image, recipe.brighten), fmt::format("failed to ink layer \"{}\"", recipe.layers[i].name));
+    AE_TRY(render::brighten_in_place(image, recipe.brighten),
+           fmt::format("failed to ink layer \"{}\"", recipe.layers[i].name));
     inked.push_back({&image.density, recipe.layers[i].ink});  // density now holds the ink coverage
   }
   auto composited =
@@ -285,23 +293,37 @@ Result<Print2dResult> run_print2d(const recipe::Recipe& requested, const std::fi
   auto outputs = print::OutputSet::open(out_dir);
   if (!outputs) return outputs.error();
   const std::vector<print::OutputWriter<PrintedPage>> writers = print_writers(page);
-  std::vector<std::function<Status()>> writes = outputs->tasks_for(writers, page);
-  // The verifications and the outputs only read the page, so they share both cores, longest
-  // first: the verification's preparation (one core) beside the PDF and print.png, then the two
-  // verdicts beside the other files.
-  constexpr std::size_t kBesidePreparation = 2;
-  Result<optics::PreparedPrint> prepared = fail("failed to verify the print: not prepared");
-  std::vector<std::function<Status()>> first{[&]() -> Status {
-    prepared = prepare_verification(cmy, specs, *lights);
-    if (!prepared) return prepared.error().context("failed to verify the print");
-    return ok();
-  }};
-  for (std::size_t i = 0; i < writes.size() && i < kBesidePreparation; ++i) first.push_back(std::move(writes[i]));
-  if (Status s = parallel::run_tasks(first, 2); !s) return s.error();
+  // The verifications and the outputs only read the page, so they share both cores: the
+  // preparation and then the measured verdict on one, the PDF and print.png on the other until
+  // the preparation is done, then the ideal verdict and the other files, whichever core is free.
+  optics::PreparedPrint prepared;
+  std::promise<bool> preparation;  // set once `prepared` is made (or could not be)
+  std::shared_future<bool> prepared_ok = preparation.get_future().share();
   Verdicts verdicts;
+  std::vector<std::function<Status()>> jobs = verification_jobs(prepared, *lights, thresholds, verdicts);
   std::vector<std::function<Status()>> tasks;
-  for (auto& job : verification_jobs(*prepared, *lights, thresholds, verdicts))
-    tasks.emplace_back([job = std::move(job)] { return job().context("failed to verify the print"); });
+  tasks.emplace_back([&, measured = std::move(jobs[0])]() -> Status {
+    Result<optics::PreparedPrint> made = fail("failed to prepare the verification");
+    try {
+      made = prepare_verification(cmy, specs, *lights);
+    } catch (...) {
+      preparation.set_value(false);  // never leave the other verdict waiting
+      throw;
+    }
+    const bool ok_made = made.ok();
+    if (ok_made) prepared = std::move(made).value();
+    preparation.set_value(ok_made);
+    if (!ok_made) return made.error().context("failed to verify the print");
+    return measured().context("failed to verify the print");
+  });
+  std::vector<std::function<Status()>> writes = outputs->tasks_for(writers, page);
+  constexpr std::size_t kBesidePreparation = 2;  // print.pdf and print.png take about as long
+  for (std::size_t i = 0; i < writes.size() && i < kBesidePreparation; ++i) tasks.push_back(std::move(writes[i]));
+  for (std::size_t j = 1; j < jobs.size(); ++j)
+    tasks.emplace_back([&prepared_ok, job = std::move(jobs[j])]() -> Status {
+      if (!prepared_ok.get()) return ok();  // the first task reports why
+      return job().context("failed to verify the print");
+    });
   for (std::size_t i = kBesidePreparation; i < writes.size(); ++i) tasks.push_back(std::move(writes[i]));
   if (Status s = parallel::run_tasks(tasks, 2); !s) return s.error();
   const std::vector<std::string> files = outputs->names();
