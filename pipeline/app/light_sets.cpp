@@ -198,6 +198,26 @@ Result<std::vector<std::string>> known_light_set_names(const LightSources& sourc
   return known;
 }
 
+Result<optics::LampEmission> resolve_lamp(std::string_view spec, const LightSources& sources) {
+  const auto error = [&](const Error& e) { return e.context(fmt::format("failed to use the lamp \"{}\"", spec)); };
+  auto lamps = device_lamps(sources);
+  if (!lamps) return error(lamps.error());
+  std::vector<std::string> known;
+  for (const DeviceLamp& lamp : *lamps) {
+    known.push_back(lamp.spec);
+    if (lamp.spec != spec && lamp.alias != spec) continue;
+    auto emission = optics::lamp_emission(lamp.emission, lamp.spec);
+    if (!emission) return error(emission.error().context("in " + lamp.file));
+    return emission;
+  }
+  return fail(ErrorKind::invalid_input,
+              fmt::format("failed to use the lamp \"{}\": not a device family or Modbus map with emission data "
+                          "(known: {})",
+                          spec, fmt::join(known, ", ")));
+}
+
+Result<optics::InkSpectra> ink_spectra(const LightSources& sources) { return load_inks(sources); }
+
 Result<std::vector<optics::LightSet>> catalogue_light_sets(const LightSources& sources) {
   auto lamps = device_lamps(sources);
   if (!lamps) return lamps.error();

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "firmware_iface/core/result.h"
+#include "optics/lamp_light.h"
 #include "optics/light_set.h"
+#include "optics/spectra.h"
 
 namespace ae::app {
 
@@ -52,6 +54,15 @@ enum class LightSpecKind { builtin, device, csv_file, ink_file };
 /// Every name resolve_light_set accepts besides files: the built-in sets, then the catalogue's
 /// families with emission data, then the Modbus maps with it (by file name).
 [[nodiscard]] Result<std::vector<std::string>> known_light_set_names(const LightSources& sources);
+
+/// A lamp of the device files by the name resolve_light_set takes for it (a catalogue family or a
+/// Modbus map, by file name or `name`): its channels' emission, so the lamp at any drive levels can
+/// be rendered (verify --light-log). Errors as resolve_light_set's, listing the known lamps.
+[[nodiscard]] Result<optics::LampEmission> resolve_lamp(std::string_view spec, const LightSources& sources);
+
+/// The ink spectra a light's spectrum is integrated against (synthetic_process_inks.csv in
+/// `sources.spectra_dir`, else default_spectra_dir()).
+[[nodiscard]] Result<optics::InkSpectra> ink_spectra(const LightSources& sources);
 
 /// One set per catalogue family that has emission data, in catalogue order ("which lamp should I
 /// buy": the planner judges a scene under each).

@@ -209,60 +209,82 @@ std::string stated_lights(const nlohmann::json& report) {
 
 }  // namespace
 
-Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverrides& overrides) {
+Result<PrintFolder> read_print_folder(const fs::path& dir) {
+  PrintFolder folder;
   auto report = read_report(dir);
   if (!report) return report.error();
-  auto layers = report_layers(*report, dir);
+  folder.report = std::move(report).value();
+  auto layers = report_layers(folder.report, dir);
   if (!layers) return layers.error();
 
   auto png_file = inside(dir, "print.png");
   if (!png_file) return png_file.error().context("not a print folder");
   auto print_rgb = print::read_png(*png_file, print::PngPixels::rgb);
   if (!print_rgb) return fail(ErrorKind::invalid_input, print_rgb.error().message());
-  auto cmy = render::rgb8_to_cmy(*print_rgb);
+  folder.rgb8 = std::move(print_rgb).value();
+  auto cmy = render::rgb8_to_cmy(folder.rgb8);
   if (!cmy) return cmy.error();
+  folder.cmy = std::move(cmy).value();
 
-  std::vector<std::string> problems = check_listed_files(*report, *layers);
-  std::vector<optics::LayerSpec> specs;
+  folder.problems = check_listed_files(folder.report, *layers);
   for (const Layer& layer : *layers) {
     auto file = inside(dir, mask_file(layer.name));
     if (!file) return file.error().context(fmt::format("failed to verify layer \"{}\"", layer.name));
     auto mask = print::read_png(*file, print::PngPixels::gray);
     if (!mask) return fail(ErrorKind::invalid_input, mask.error().context(fmt::format("failed to verify layer \"{}\"", layer.name)).message());
-    if (mask->size() != cmy->size())
+    if (mask->size() != folder.cmy.size())
       return fail(ErrorKind::invalid_input, fmt::format("mask of layer \"{}\" is {}x{} but print.png is {}x{}", layer.name,
-                                                        mask->cols, mask->rows, cmy->cols, cmy->rows));
+                                                        mask->cols, mask->rows, folder.cmy.cols, folder.cmy.rows));
     cv::Mat binary;
     cv::threshold(*mask, binary, 127, 255, cv::THRESH_BINARY);
-    specs.push_back({layer.name, layer.ink, binary});
+    folder.layers.push_back({layer.name, layer.ink, binary});
   }
-  for (std::string& p : check_pdf(dir, *print_rgb)) problems.push_back(std::move(p));
-  for (std::string& p : check_previews(dir, *cmy)) problems.push_back(std::move(p));
+  return folder;
+}
 
-  VerifyOutcome outcome;
-  outcome.model = overrides.model.value_or(default_model());
+Status erase_report_markers(const fs::path& dir, PrintFolder& folder) {
+  // The sheet's photocheck markers are dark under every light but belong to no layer.
+  const nlohmann::json& report = folder.report;
+  if (!report.contains("markers")) return ok();
+  auto markers = print::markers_from_json(report["markers"]);
+  if (!markers) return markers.error().context("failed to read " + (dir / "report.json").string());
+  const nlohmann::json page = report.value("page", nlohmann::json::object());
+  const int dpi =
+      page.is_object() && page.contains("dpi") && page["dpi"].is_number_integer() ? page["dpi"].get<int>() : 0;
+  if (dpi <= 0) return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
+  print::erase_markers(folder.cmy, *markers, dpi);
+  return ok();
+}
+
+Result<optics::LightSet> judging_lights(const PrintFolder& folder, const VerifyOverrides& overrides) {
+  std::string spec = overrides.lights.value_or(stated_lights(folder.report));
+  if (spec.empty()) spec = std::string(kDefaultLights);
+  return resolve_light_set(spec, LightSources{fs::current_path(), overrides.devices_dir, overrides.spectra_dir});
+}
+
+optics::Thresholds judging_thresholds(const VerifyOverrides& overrides) {
   optics::Thresholds thresholds = default_thresholds();
   thresholds.min_iou = overrides.min_iou.value_or(thresholds.min_iou);
   thresholds.max_leak = overrides.max_leak.value_or(thresholds.max_leak);
+  return thresholds;
+}
 
-  // The sheet's photocheck markers are dark under every light but belong to no layer.
-  if (report->contains("markers")) {
-    auto markers = print::markers_from_json((*report)["markers"]);
-    if (!markers) return markers.error().context("failed to read " + (dir / "report.json").string());
-    const nlohmann::json page = report->value("page", nlohmann::json::object());
-    const int dpi =
-        page.is_object() && page.contains("dpi") && page["dpi"].is_number_integer() ? page["dpi"].get<int>() : 0;
-    if (dpi <= 0)
-      return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
-    print::erase_markers(*cmy, *markers, dpi);
-  }
-  std::string spec = overrides.lights.value_or(stated_lights(*report));
-  if (spec.empty()) spec = std::string(kDefaultLights);
-  auto lights = resolve_light_set(spec, LightSources{fs::current_path(), overrides.devices_dir, overrides.spectra_dir});
+Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverrides& overrides) {
+  auto folder = read_print_folder(dir);
+  if (!folder) return folder.error();
+  std::vector<std::string> problems = std::move(folder->problems);
+  for (std::string& p : check_pdf(dir, folder->rgb8)) problems.push_back(std::move(p));
+  for (std::string& p : check_previews(dir, folder->cmy)) problems.push_back(std::move(p));
+
+  VerifyOutcome outcome;
+  outcome.model = overrides.model.value_or(default_model());
+  const optics::Thresholds thresholds = judging_thresholds(overrides);
+  if (Status s = erase_report_markers(dir, *folder); !s) return s.error();
+  auto lights = judging_lights(*folder, overrides);
   if (!lights) return lights.error();
   outcome.lights = lights->name;
   outcome.judged_under = describe_judging(outcome.model, *lights);
-  auto verdict = verify_under(*cmy, specs, outcome.model, *lights, thresholds);
+  auto verdict = verify_under(folder->cmy, folder->layers, outcome.model, *lights, thresholds);
   if (!verdict) return verdict.error().context("failed to verify " + dir.string());
   outcome.verdict = std::move(verdict).value();
   for (std::string& p : problems) outcome.verdict.failures.push_back(std::move(p));

@@ -10,9 +10,14 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core/mat.hpp>
 
 #include "firmware_iface/core/result.h"
 #include "optics/ink_model.h"
+#include "optics/light_set.h"
 #include "optics/verify.h"
 
 namespace ae::app {
@@ -39,6 +44,31 @@ struct VerifyOutcome {
   /// not match the page ("print.pdf does not match print.png: ..."); pass only when none.
   optics::Verdict verdict;
 };
+
+/// A print folder's page and layers as verify reads them, nothing judged yet: report.json (its
+/// layers' names and inks only), print.png and each mask-NAME.png, every file from inside the
+/// folder only.
+struct PrintFolder {
+  nlohmann::json report;
+  cv::Mat rgb8;                           ///< print.png, 8-bit RGB
+  cv::Mat cmy;                            ///< its ink amounts (CV_32FC3), as printed (markers included)
+  std::vector<optics::LayerSpec> layers;  ///< names, inks and binary masks
+  std::vector<std::string> problems;      ///< report.json listing files verify cannot check
+};
+
+/// @return the folder, or verify_print_dir's errors for what is not a print folder
+[[nodiscard]] Result<PrintFolder> read_print_folder(const std::filesystem::path& dir);
+
+/// Erase the photocheck markers report.json lists (dark under every light, in no layer) from
+/// `folder.cmy`, before judging it. An error when the report's markers or page dpi are malformed.
+[[nodiscard]] Status erase_report_markers(const std::filesystem::path& dir, PrintFolder& folder);
+
+/// The light set a folder is judged under: overrides.lights, else the set report.json names when
+/// it is a built-in set or a device, else "led" (see VerifyOverrides::lights).
+[[nodiscard]] Result<optics::LightSet> judging_lights(const PrintFolder& folder, const VerifyOverrides& overrides);
+
+/// verify's pass bars: default_thresholds() with the overrides applied.
+[[nodiscard]] optics::Thresholds judging_thresholds(const VerifyOverrides& overrides);
 
 /// @return the outcome (a failed check is an outcome, not an error), or an invalid_input /
 ///         not_found error when `dir` is not a print folder: no or bad report.json, no print.png,

@@ -11,6 +11,7 @@
 #include "common/exit_codes.h"
 #include "pipeline/app/print2d.h"
 #include "pipeline/app/verify_dir.h"
+#include "pipeline/app/verify_light_log.h"
 #include "pipeline/camera/camera.h"
 #include "pipeline/print/page.h"
 #include "optics/ink.h"
@@ -91,6 +92,40 @@ void print_verdict(std::ostream& out, const optics::Verdict& verdict, std::strin
                        f.iou, f.dice, f.ssim, leaks.empty() ? " none" : leaks, f.revealed && f.leak_ok ? "ok" : "FAIL");
   }
   for (const std::string& failure : verdict.failures) out << "  failed: " << failure << "\n";
+}
+
+// verify --light-log: one line per steady step, then the failing steps named.
+int run_light_log_verify(const VerifyFlags& flags, const app::VerifyOverrides& overrides, std::ostream& out,
+                         std::ostream& err) {
+  app::LightLogCheck check;
+  check.log = flags.light_log;
+  if (!flags.lamp.empty()) check.lamp = flags.lamp;
+  if (flags.step_tolerance) check.steps.tolerance = *flags.step_tolerance;
+  if (flags.min_step_ms) check.steps.min_seconds = *flags.min_step_ms / 1000.0;
+  if (!flags.schedule_check.empty()) {
+    auto schedule = app::parse_schedule(flags.schedule_check);
+    if (!schedule) {
+      err << "edutainer verify: " << schedule.error().message() << "\n";
+      return kExitUsage;
+    }
+    check.schedule = std::move(schedule).value();
+  }
+  auto outcome = app::verify_light_log(flags.dir, overrides, check);
+  if (!outcome) {
+    err << "edutainer verify: " << outcome.error().message() << "\n";
+    return exit_code_for(outcome.error());
+  }
+  out << fmt::format("light log {} on {} ({}):\n", flags.light_log, flags.dir, outcome->judged_under);
+  for (std::size_t i = 0; i < outcome->steps.size(); ++i) out << "  " << app::format_step(outcome->steps[i], i) << "\n";
+  if (!outcome->pass) {
+    for (const std::string& failure : outcome->failures) out << "  failed: " << failure << "\n";
+    err << fmt::format("edutainer verify: {} under {} does not pass: {} problem(s)\n", flags.dir, flags.light_log,
+                       outcome->failures.size());
+    return kExitCheckFailed;
+  }
+  out << flags.dir << " passes under " << flags.light_log
+      << ": every steady step reveals its structure and no other layer leaks beyond the budget\n";
+  return kExitOk;
 }
 
 }  // namespace
@@ -193,6 +228,11 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
   if (!flags.lights.empty()) overrides.lights = flags.lights;
   overrides.min_iou = flags.min_iou;
   overrides.max_leak = flags.max_leak;
+  if (!flags.light_log.empty()) return run_light_log_verify(flags, overrides, out, err);
+  if (!flags.lamp.empty() || !flags.schedule_check.empty() || flags.step_tolerance || flags.min_step_ms) {
+    err << "edutainer verify: --lamp, --schedule-check, --step-tolerance and --min-step-ms need --light-log\n";
+    return kExitUsage;
+  }
   auto outcome = app::verify_print_dir(flags.dir, overrides);
   if (!outcome) {
     err << "edutainer verify: " << outcome.error().message() << "\n";

@@ -45,6 +45,12 @@ struct VerifyFlags {
   std::string model;   // empty: verify's default
   std::string lights;  // empty: the set report.json names if built-in or a device, else "led"
   std::optional<double> min_iou, max_leak;
+  /// --light-log: judge the page under each steady step of this light log instead (and the rest below).
+  std::string light_log;
+  std::string lamp;            // --lamp: a device family or Modbus map; empty: the log's, else the print's lights
+  std::string schedule_check;  // --schedule-check: "4000,4000,*" expected steady ms per step; empty: none
+  std::optional<double> step_tolerance;  // --step-tolerance (default 0.01)
+  std::optional<double> min_step_ms;     // --min-step-ms (default 500)
 };
 
 /// The recipe the flags describe: flags given alongside a recipe override its values; without a
@@ -56,7 +62,8 @@ struct VerifyFlags {
 [[nodiscard]] int run_print2d_command(const Print2dFlags& flags, app::Progress& progress, std::ostream& out,
                                       std::ostream& err);
 
-/// `edutainer verify`: 0, 1, 2 (not a print folder, bad flags), 3 (the check fails).
+/// `edutainer verify`: 0, 1, 2 (not a print folder, bad flags, a bad light log), 3 (the check fails;
+/// with --light-log: a step fails, each named on `err`).
 [[nodiscard]] int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream& err);
 
 }  // namespace ae::cli

@@ -87,6 +87,21 @@ int run(int argc, char** argv) {
       ->check(kFinite & CLI::Range(0.0, 1.0));
   verify->add_option("--max-leak", v.max_leak, "Largest allowed ghost of another layer (default 0.15)")
       ->check(kFinite & CLI::Range(0.0, 1.0));
+  verify->add_option("--light-log", v.light_log,
+                     "Replay a JSON-lines light log (edutainer-sim --log): judge the page under each steady "
+                     "step's light, one line per step; exit 3 naming a failing step");
+  verify->add_option("--lamp", v.lamp,
+                     "With --light-log: the lamp that made the log, a device family or Modbus map (default: the "
+                     "log's \"device\", else the print's lights scaled by the logged levels)");
+  verify->add_option("--schedule-check", v.schedule_check,
+                     "With --light-log: expected steady time of each step in ms, comma-separated, * = any "
+                     "(\"4000,4000,*\"); each within 20 ms");
+  verify->add_option("--step-tolerance", v.step_tolerance,
+                     "With --light-log: a step's levels stay within this of its first line (default 0.01)")
+      ->check(kFinite & CLI::Range(0.0, 0.999));
+  verify->add_option("--min-step-ms", v.min_step_ms,
+                     "With --light-log: a steadier run shorter than this is a fade, not judged (default 500)")
+      ->check(kFinite & CLI::Range(1.0, 1e12));
 
   cli::ChartFlags ch;
   auto* chart = app.add_subcommand("chart",

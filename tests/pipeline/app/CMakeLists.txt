@@ -2,3 +2,6 @@
 ae_add_test(app_light_sets_test SOURCES light_sets_test.cpp DEPS ae::app)
 # The ink chooser on hand-made scenes: no rendering, each test well under a second.
 ae_add_test(app_plan_test SOURCES plan_test.cpp DEPS ae::app)
+# The light-log reader and step splitter (pure), and verify --light-log on a hand-made print folder.
+ae_add_test(app_light_log_test SOURCES light_log_test.cpp DEPS ae::app fmt::fmt)
+ae_add_test(app_verify_light_log_test SOURCES verify_light_log_test.cpp DEPS ae::app fmt::fmt nlohmann_json::nlohmann_json opencv::opencv opencv::imgcodecs)
