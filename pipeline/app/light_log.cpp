@@ -123,30 +123,32 @@ Result<std::vector<SteadyStep>> steady_steps(const LightLog& log, const StepOpti
     std::size_t next = first + 1;  // the first line outside the run
     while (next < lines.size() && max_difference(lines[next].light, lines[first].light) <= options.tolerance) ++next;
     const double end = next < lines.size() ? lines[next].t : lines.back().t;
-    if (end - lines[first].t >= options.min_seconds) {
-      SteadyStep step;
-      step.start = lines[first].t;
-      step.end = end;
-      step.first_line = lines[first].line;
-      step.last_line = lines[next - 1].line;
-      // The colour held longest; each line holds until the next one (the last until the run's end).
-      std::size_t longest = first;
-      double longest_s = -1;
-      for (std::size_t i = first; i < next; ++i) {
-        const double held = (i + 1 < next ? lines[i + 1].t : end) - lines[i].t;
-        if (held > longest_s) longest_s = held, longest = i;
-      }
-      step.light = lines[longest].light;
-      std::size_t reached = first;
-      while (!(lines[reached].light == step.light)) ++reached;
-      for (std::size_t i = reached; i < next; ++i) {
-        step.peak.r = std::max(step.peak.r, lines[i].light.r);
-        step.peak.g = std::max(step.peak.g, lines[i].light.g);
-        step.peak.b = std::max(step.peak.b, lines[i].light.b);
-        step.peak.w = std::max(step.peak.w, lines[i].light.w);
-      }
-      steps.push_back(step);
+    // The colour held longest; each line holds until the next one (the last until the run's end).
+    std::size_t longest = first;
+    double longest_s = -1;
+    for (std::size_t i = first; i < next; ++i) {
+      const double held = (i + 1 < next ? lines[i + 1].t : end) - lines[i].t;
+      if (held > longest_s) longest_s = held, longest = i;
     }
+    SteadyStep step;
+    step.light = lines[longest].light;
+    // Steady from the first line at that colour to the first line after the last one at it: the
+    // fade's tail before and the next fade's first samples after (within the tolerance) are not.
+    std::size_t reached = first, left = longest;
+    while (!(lines[reached].light == step.light)) ++reached;
+    for (std::size_t i = longest; i < next; ++i)
+      if (lines[i].light == step.light) left = i;
+    step.start = lines[reached].t;
+    step.end = left + 1 < lines.size() ? lines[left + 1].t : end;
+    step.first_line = lines[first].line;
+    step.last_line = lines[next - 1].line;
+    for (std::size_t i = reached; i <= left; ++i) {
+      step.peak.r = std::max(step.peak.r, lines[i].light.r);
+      step.peak.g = std::max(step.peak.g, lines[i].light.g);
+      step.peak.b = std::max(step.peak.b, lines[i].light.b);
+      step.peak.w = std::max(step.peak.w, lines[i].light.w);
+    }
+    if (step.seconds() >= options.min_seconds) steps.push_back(step);
     first = next;
   }
   return steps;

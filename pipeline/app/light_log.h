@@ -64,7 +64,8 @@ struct StepOptions {
   /// A step's lines stay within this of its first line on every channel (the log's values have 6
   /// decimals; a fade moves far more than this between two lines).
   double tolerance = 0.01;
-  /// A run shorter than this is part of a fade, not a step (seconds).
+  /// A run whose steady time (SteadyStep::seconds) is shorter than this is part of a fade, not a
+  /// step (seconds).
   double min_seconds = 0.5;
 };
 
@@ -73,13 +74,15 @@ struct StepOptions {
 
 /// One steady step: a run of lines within the tolerance that lasted at least min_seconds.
 struct SteadyStep {
-  double start = 0;  ///< t of its first line
-  double end = 0;    ///< t of the next line that left the tolerance (the log's last t for the last step)
-  /// The colour held longest within the step: what it showed.
+  /// The colour held longest within the run: what the step showed.
   LightLevels light;
-  int first_line = 0, last_line = 0;  ///< the log lines it spans
-  /// The largest level per channel from the moment `light` was first reached to the step's end,
-  /// so a brief leak inside a steady step is seen (the fade's tail before it is not the step's).
+  /// Steady time: from the first line at `light` to the first line after the last one at it (the
+  /// log's last t when there is none). A fade's last samples before and the next fade's first
+  /// samples after may lie within the tolerance: they belong to the run, not to the steady time.
+  double start = 0;
+  double end = 0;
+  int first_line = 0, last_line = 0;  ///< the log lines of the whole run
+  /// The largest level per channel over the steady time, so a brief leak inside it is seen.
   LightLevels peak;
   [[nodiscard]] double seconds() const { return end - start; }
 };

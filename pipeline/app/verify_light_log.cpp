@@ -210,13 +210,13 @@ Result<std::vector<std::optional<double>>> parse_schedule(std::string_view text)
 Result<LightLogOutcome> verify_light_log(const fs::path& dir, const VerifyOverrides& overrides,
                                          const LightLogCheck& check) {
   if (Status s = check_step_options(check.steps); !s) return s.error();
-  auto folder = read_print_folder(dir);
-  if (!folder) return folder.error();
-  if (Status s = erase_report_markers(dir, *folder); !s) return s.error();
-  auto log = read_light_log(check.log);
+  auto log = read_light_log(check.log);  // first: a bad log is named before any image is read
   if (!log) return log.error();
   auto steps = steady_steps(*log, check.steps);
   if (!steps) return steps.error();
+  auto folder = read_print_folder(dir);
+  if (!folder) return folder.error();
+  if (Status s = erase_report_markers(dir, *folder); !s) return s.error();
   auto source = light_source(*folder, overrides, check, *log);
   if (!source) return source.error();
   const optics::InkModelKind model = overrides.model.value_or(default_model());

@@ -102,6 +102,24 @@ TEST(LightLog, AFolderAFifoAndAMissingFileAreRefusedUnopened) {
   EXPECT_THAT(bad.error().message(), HasSubstr((dir.path() / "bad.jsonl").string() + ":2: \"r\" 2 is outside"));
 }
 
+// The next fade's first sample lies within the tolerance: it ends the steady time, and its leak is
+// the fade's, not the step's.
+TEST(LightLog, TheNextFadesFirstSampleEndsTheStep) {
+  const std::string text = line(0, 0, 0, 0) + line(1.0, 1, 0, 0) + line(3.0, 0.995, 0.0095, 0) +
+                           line(3.05, 0.5, 0.5, 0) + line(3.1, 0, 1, 0) + line(5.1, 0, 1, 0);
+  auto log = parse_light_log(text, "x");
+  ASSERT_TRUE(log.ok());
+  auto steps = steady_steps(*log, {});
+  ASSERT_TRUE(steps.ok());
+  ASSERT_EQ(steps->size(), 3u);
+  EXPECT_DOUBLE_EQ((*steps)[1].start, 1.0);
+  EXPECT_DOUBLE_EQ((*steps)[1].end, 3.0);
+  EXPECT_EQ((*steps)[1].peak, (LightLevels{1, 0, 0, 0}));
+  EXPECT_EQ((*steps)[1].last_line, 3);
+  EXPECT_DOUBLE_EQ((*steps)[2].start, 3.1);
+  EXPECT_DOUBLE_EQ((*steps)[2].end, 5.1);
+}
+
 // A show as the simulator logs it: off, a 500 ms fade to red sampled every 50 ms, red for 4 s,
 // a crossfade to green, green, then the final line at the end of the run.
 std::string show_log() {
@@ -148,8 +166,9 @@ TEST(LightLog, ALeakInsideAStepIsItsPeakButTheFadeTailBeforeItIsNot) {
   EXPECT_EQ((*steps)[0].light, (LightLevels{1, 0, 0, 0}));
   EXPECT_EQ((*steps)[0].peak.g, 0.0);
   EXPECT_EQ((*steps)[0].peak.b, 0.002);
-  EXPECT_DOUBLE_EQ((*steps)[0].start, 0.0);
+  EXPECT_DOUBLE_EQ((*steps)[0].start, 0.04);  // steady from when pure red is reached
   EXPECT_DOUBLE_EQ((*steps)[0].end, 4.0);
+  EXPECT_EQ((*steps)[0].first_line, 1);
 }
 
 TEST(LightLog, TheOptionsDecideWhatIsAStep) {
@@ -161,7 +180,9 @@ TEST(LightLog, TheOptionsDecideWhatIsAStep) {
   auto loose = steady_steps(*log, {0.35, 0.5});  // the fades' first samples join the steps
   ASSERT_TRUE(loose.ok());
   ASSERT_EQ(loose->size(), 3u);
-  EXPECT_LT((*loose)[1].start, 1.5);
+  EXPECT_EQ((*loose)[1].first_line, 9);       // the fade from 0.8 on joins the run ...
+  EXPECT_NEAR((*loose)[1].start, 1.5, 1e-9);  // ... but the steady time starts at red
+  EXPECT_NEAR((*loose)[1].end, 5.5, 1e-9);    // and ends where the crossfade starts
   for (const StepOptions bad :
        {StepOptions{-0.1, 0.5}, StepOptions{1.0, 0.5}, StepOptions{NAN, 0.5}, StepOptions{0.01, 0},
         StepOptions{0.01, -1}, StepOptions{0.01, INFINITY}, StepOptions{0.01, NAN}}) {

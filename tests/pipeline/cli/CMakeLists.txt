@@ -8,3 +8,6 @@ ae_add_test(cli_recipe_test SOURCES recipe_cli_test.cpp TIMEOUT 120)
 add_dependencies(cli_recipe_test edutainer)
 # `edutainer plan` and ink = "auto" as functions, on three small spheres (72 dpi, CPU renderer).
 ae_add_test(cli_plan_command_test SOURCES plan_command_test.cpp DEPS ae::edutainer_cli nlohmann_json::nlohmann_json)
+# verify --light-log on a real edutainer-sim log (driven by mbpoll) and on hostile logs.
+ae_add_test(cli_verify_light_log_test SOURCES verify_light_log_cli_test.cpp TIMEOUT 120 LABELS slow)
+add_dependencies(cli_verify_light_log_test edutainer edutainer-sim)
