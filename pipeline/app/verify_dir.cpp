@@ -231,10 +231,13 @@ Result<PrintFolder> read_print_folder(const fs::path& dir) {
     auto file = inside(dir, mask_file(layer.name));
     if (!file) return file.error().context(fmt::format("failed to verify layer \"{}\"", layer.name));
     auto mask = print::read_png(*file, print::PngPixels::gray);
-    if (!mask) return fail(ErrorKind::invalid_input, mask.error().context(fmt::format("failed to verify layer \"{}\"", layer.name)).message());
+    if (!mask)
+      return fail(ErrorKind::invalid_input,
+                  mask.error().context(fmt::format("failed to verify layer \"{}\"", layer.name)).message());
     if (mask->size() != folder.cmy.size())
-      return fail(ErrorKind::invalid_input, fmt::format("mask of layer \"{}\" is {}x{} but print.png is {}x{}", layer.name,
-                                                        mask->cols, mask->rows, folder.cmy.cols, folder.cmy.rows));
+      return fail(ErrorKind::invalid_input,
+                  fmt::format("mask of layer \"{}\" is {}x{} but print.png is {}x{}", layer.name, mask->cols,
+                              mask->rows, folder.cmy.cols, folder.cmy.rows));
     cv::Mat binary;
     cv::threshold(*mask, binary, 127, 255, cv::THRESH_BINARY);
     folder.layers.push_back({layer.name, layer.ink, binary});
@@ -251,7 +254,8 @@ Status erase_report_markers(const fs::path& dir, PrintFolder& folder) {
   const nlohmann::json page = report.value("page", nlohmann::json::object());
   const int dpi =
       page.is_object() && page.contains("dpi") && page["dpi"].is_number_integer() ? page["dpi"].get<int>() : 0;
-  if (dpi <= 0) return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
+  if (dpi <= 0)
+    return fail(ErrorKind::invalid_input, "failed to read " + (dir / "report.json").string() + ": no page dpi");
   print::erase_markers(folder.cmy, *markers, dpi);
   return ok();
 }

@@ -96,11 +96,13 @@ int run(int argc, char** argv) {
   verify->add_option("--schedule-check", v.schedule_check,
                      "With --light-log: expected steady time of each step in ms, comma-separated, * = any "
                      "(\"4000,4000,*\"); each within 20 ms");
-  verify->add_option("--step-tolerance", v.step_tolerance,
-                     "With --light-log: a step's levels stay within this of its first line (default 0.01)")
+  verify
+      ->add_option("--step-tolerance", v.step_tolerance,
+                   "With --light-log: a step's levels stay within this of its first line (default 0.01)")
       ->check(kFinite & CLI::Range(0.0, 0.999));
-  verify->add_option("--min-step-ms", v.min_step_ms,
-                     "With --light-log: a steadier run shorter than this is a fade, not judged (default 500)")
+  verify
+      ->add_option("--min-step-ms", v.min_step_ms,
+                   "With --light-log: a steadier run shorter than this is a fade, not judged (default 500)")
       ->check(kFinite & CLI::Range(1.0, 1e12));
 
   cli::ChartFlags ch;
