@@ -14,6 +14,7 @@ ae_add_module(devices
     families/kuando_driver.cpp
     families/luxafor_driver.cpp
     families/modbus_map_driver.cpp
+    families/ola_driver.cpp
     families/sim_driver.cpp
     families/udmx_driver.cpp
     light.cpp

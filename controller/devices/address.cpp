@@ -14,9 +14,13 @@ namespace {
 using Options = ModbusAddressParts::Options;
 
 // Every form but the first (FAMILY[:SERIAL], whose names are the catalogue's).
-constexpr std::array<std::string_view, 5> kOtherForms{
-    "hid:VID:PID[:SERIAL]", "udmx[:SERIAL]/CHANNEL", "modbus-tcp://HOST:PORT/UNIT?map=NAME",
-    "modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME", "sim:NAME"};
+constexpr std::array<std::string_view, 6> kOtherForms{"hid:VID:PID[:SERIAL]",
+                                                      "udmx[:SERIAL]/CHANNEL",
+                                                      "modbus-tcp://HOST:PORT/UNIT?map=NAME",
+                                                      "modbus-rtu:///dev/ttyX?baud=19200&parity=N&unit=1&map=NAME",
+                                                      "ola:UNIVERSE/CHANNEL[?port=RPC_PORT]",
+                                                      "sim:NAME"};
+constexpr std::uint16_t kOlaDefaultPort = 9010;
 
 std::string expected_forms() { return "expected one of " + address_forms(); }
 
@@ -184,10 +188,40 @@ Result<DeviceAddress> parse_modbus_light(std::string_view text, DeviceAddress a)
   return a;
 }
 
+// ola:UNIVERSE/CHANNEL[?port=RPC_PORT]
+Result<DeviceAddress> parse_ola(std::string_view rest, DeviceAddress a) {
+  const auto qpos = rest.find('?');
+  const std::string_view query = qpos == std::string_view::npos ? std::string_view{} : rest.substr(qpos + 1);
+  const std::string_view head = rest.substr(0, qpos);
+  const auto slash = head.find('/');
+  if (slash == std::string_view::npos) return fail("missing /CHANNEL (ola:UNIVERSE/CHANNEL[?port=RPC_PORT])");
+  const std::string_view universe_text = head.substr(0, slash);
+  const std::string_view channel_text = head.substr(slash + 1);
+  const auto universe = parse_int<std::uint32_t>(universe_text);
+  if (!universe) return fail("universe \"" + std::string(universe_text) + "\" must be an OLA universe id 0-4294967295");
+  const auto channel = parse_int<int>(channel_text);
+  if (!channel || *channel < 1 || *channel > 510)
+    return fail("channel \"" + std::string(channel_text) + "\" must be 1-510 (R, G, B take CHANNEL..CHANNEL+2)");
+  a.kind = DeviceAddress::Kind::ola;
+  a.family = "ola";
+  a.universe = *universe;
+  a.channel = *channel;
+  auto opts = parse_query(query);
+  if (!opts) return opts.error();
+  if (const auto p = take_option(*opts, "port")) {
+    const auto port = parse_int<int>(*p);
+    if (!port || *port < 1 || *port > 65535) return fail("port=" + *p + " must be 1-65535 (olad's --rpc-port)");
+    a.ola_port = static_cast<std::uint16_t>(*port);
+  }
+  if (!opts->empty()) return fail("unknown option " + opts->begin()->first + " (ola: takes only port=)");
+  return a;
+}
+
 Result<DeviceAddress> parse_inner(std::string_view text) {
   DeviceAddress a;
   a.text = std::string(text);
   if (text.starts_with("modbus")) return parse_modbus_light(text, std::move(a));
+  if (text.starts_with("ola:")) return parse_ola(text.substr(4), std::move(a));
   if (text.starts_with("sim:")) {
     const std::string_view name = text.substr(4);
     if (!valid_name(name)) return fail("sim:NAME needs a name of letters, digits, '-', '_' and '.'");
@@ -294,6 +328,9 @@ std::string display_name(const DeviceAddress& a) {
     case DeviceAddress::Kind::modbus_rtu:
       return "modbus-rtu://" + a.modbus.device + "/" + std::to_string(a.modbus.unit);
     case DeviceAddress::Kind::sim: return "sim:" + a.sim_name;
+    case DeviceAddress::Kind::ola:
+      return "ola:" + std::to_string(a.universe) + "/" + std::to_string(a.channel) +
+             (a.ola_port == kOlaDefaultPort ? "" : "?port=" + std::to_string(a.ola_port));
   }
   return a.text;
 }

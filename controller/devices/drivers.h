@@ -15,10 +15,10 @@ namespace ae::controller {
 
 /// Options some families take (from the CLI or the daemon's config).
 struct DriverOptions {
-  Millis blink1_tickle{0};           // arm the blink(1) server-tickle watchdog with this timeout (0 = off)
-  bool blink1_keep_state = true;     // on expiry keep the colour rather than play the pattern
+  Millis blink1_tickle{0};               // arm the blink(1) server-tickle watchdog with this timeout (0 = off)
+  bool blink1_keep_state = true;         // on expiry keep the colour rather than play the pattern
   std::uint8_t kuando_keepalive_s = 15;  // keep-alive timeout sent (refresh every 10 s)
-  int blinkstick_leds = 1;           // > 1: send whole frames (reports 6-9)
+  int blinkstick_leds = 1;               // > 1: send whole frames (reports 6-9)
   bool modbus_check_signature = true;
 };
 
@@ -29,7 +29,8 @@ struct HidDriverSpec {
 };
 
 [[nodiscard]] std::unique_ptr<Driver> make_blink1_driver(LinkProvider& links, HidDriverSpec spec, DriverOptions opt);
-[[nodiscard]] std::unique_ptr<Driver> make_blinkstick_driver(LinkProvider& links, HidDriverSpec spec, DriverOptions opt);
+[[nodiscard]] std::unique_ptr<Driver> make_blinkstick_driver(LinkProvider& links, HidDriverSpec spec,
+                                                             DriverOptions opt);
 [[nodiscard]] std::unique_ptr<Driver> make_luxafor_driver(LinkProvider& links, HidDriverSpec spec);
 [[nodiscard]] std::unique_ptr<Driver> make_kuando_driver(LinkProvider& links, HidDriverSpec spec, DriverOptions opt);
 [[nodiscard]] std::unique_ptr<Driver> make_embrava_driver(LinkProvider& links, HidDriverSpec spec);
@@ -47,6 +48,10 @@ struct HidDriverSpec {
 /// The Edutainer lamp's Modbus register set (edutainer_lamp_protocol.h).
 [[nodiscard]] std::unique_ptr<Driver> make_lamp_modbus_driver(LinkProvider& links, std::string name,
                                                               ModbusEndpoint endpoint);
+
+/// OLA: R, G, B at DMX channels `channel`..`channel`+2 (1-based) of one universe of the local olad.
+[[nodiscard]] std::unique_ptr<Driver> make_ola_driver(LinkProvider& links, std::string name, OlaTarget target,
+                                                      int channel);
 
 /// A virtual light (`sim:NAME`): keeps its state in memory, never fails.
 [[nodiscard]] std::unique_ptr<Driver> make_sim_driver(std::string name);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware_iface/link/dmx_link.h"
 #include "firmware_iface/link/hid_link.h"
 #include "firmware_iface/link/modbus_endpoint.h"
 #include "firmware_iface/link/modbus_link.h"
@@ -23,8 +24,8 @@ template <typename Link>
 using Opened = std::unique_ptr<Link>;
 
 struct HidTarget {
-  std::vector<UsbId> ids;                // any of these (a family can have several)
-  std::optional<std::string> serial;     // match by serial, never by path
+  std::vector<UsbId> ids;             // any of these (a family can have several)
+  std::optional<std::string> serial;  // match by serial, never by path
   std::optional<std::uint16_t> usage_page;
 };
 
@@ -32,6 +33,12 @@ struct UsbTarget {
   std::vector<UsbId> ids;
   std::optional<std::string> serial;
   std::optional<int> claim_interface;
+};
+
+/// One DMX universe of the olad on this machine (libola's client talks to 127.0.0.1 only).
+struct OlaTarget {
+  std::uint16_t rpc_port = 9010;  // olad's default (--rpc-port)
+  std::uint32_t universe = 0;
 };
 
 class LinkProvider {
@@ -42,7 +49,14 @@ class LinkProvider {
   [[nodiscard]] virtual Result<Opened<UsbLink>> open_usb(const UsbTarget& target, const std::string& name) = 0;
   /// Connected on return.
   [[nodiscard]] virtual Result<Opened<ModbusLink>> open_modbus(const ModbusEndpoint& endpoint,
-                                                                const std::string& name) = 0;
+                                                               const std::string& name) = 0;
+  /// Connected on return. Not every provider has OLA (emulators): the default says so
+  /// (ErrorKind::not_found).
+  [[nodiscard]] virtual Result<Opened<DmxLink>> open_ola(const OlaTarget& target, const std::string& name) {
+    static_cast<void>(target);
+    return fail(ErrorKind::not_found,
+                "failed to open " + name + ": no OLA universes here (this link provider has none)");
+  }
 };
 
 /// The link of a driver: opens through the provider, closes on request (the Writer closes it

@@ -134,6 +134,22 @@ class RecordingModbus final : public ModbusLink {
   BitReplies bit_replies_;
 };
 
+class RecordingDmx final : public DmxLink {
+ public:
+  RecordingDmx(Calls c, std::uint32_t universe) : calls_{std::move(c)}, universe_{universe} {}
+  Status set_channels(std::uint16_t first, std::span<const std::uint8_t> values) override {
+    RecordedCall c = call(RecordedCall::Op::dmx_set, Bytes(values.begin(), values.end()));
+    c.address = first;
+    c.universe = universe_;
+    calls_->push_back(c);
+    return ok();
+  }
+
+ private:
+  Calls calls_;
+  std::uint32_t universe_;
+};
+
 std::string hex16(std::uint16_t v) {
   char s[8];
   std::snprintf(s, sizeof s, "%04x", v);
@@ -176,6 +192,8 @@ std::string describe(const RecordedCall& c) {
       return "fc01 read " + std::to_string(c.address) + " count " + std::to_string(c.size);
     case RecordedCall::Op::modbus_read_discrete:
       return "fc02 read " + std::to_string(c.address) + " count " + std::to_string(c.size);
+    case RecordedCall::Op::dmx_set:
+      return "dmx " + std::to_string(c.universe) + "/" + std::to_string(c.address) + " = " + to_hex(c.bytes);
     case RecordedCall::Op::modbus_write_holding:
       return "fc16 write " + std::to_string(c.address) + " = " + join(c.registers);
     case RecordedCall::Op::modbus_write_single:
@@ -198,6 +216,11 @@ Result<Opened<ModbusLink>> RecordingLinks::open_modbus(const ModbusEndpoint& /*e
                                                        const std::string& /*name*/) {
   ++opens_;
   return Opened<ModbusLink>{std::make_unique<RecordingModbus>(calls_, modbus_replies_, bit_replies_)};
+}
+
+Result<Opened<DmxLink>> RecordingLinks::open_ola(const OlaTarget& target, const std::string& /*name*/) {
+  ++opens_;
+  return Opened<DmxLink>{std::make_unique<RecordingDmx>(calls_, target.universe)};
 }
 
 }  // namespace ae::controller

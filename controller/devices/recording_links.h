@@ -24,13 +24,15 @@ struct RecordedCall {
     modbus_write_holding,
     modbus_write_single,
     modbus_read_coils,
-    modbus_read_discrete
+    modbus_read_discrete,
+    dmx_set
   };
   Op op = Op::hid_feature;
   Bytes bytes;                           // HID report / USB data stage
   ControlSetup setup{};                  // USB
   std::uint16_t address = 0;             // Modbus
   std::vector<std::uint16_t> registers;  // Modbus values written
+  std::uint32_t universe = 0;            // DMX (address = first channel, bytes = the values)
   std::size_t size = 0;                  // reads: requested size / count
   friend bool operator==(const RecordedCall&, const RecordedCall&) = default;
 };
@@ -45,6 +47,7 @@ class RecordingLinks final : public LinkProvider {
   [[nodiscard]] Result<Opened<UsbLink>> open_usb(const UsbTarget& target, const std::string& name) override;
   [[nodiscard]] Result<Opened<ModbusLink>> open_modbus(const ModbusEndpoint& endpoint,
                                                        const std::string& name) override;
+  [[nodiscard]] Result<Opened<DmxLink>> open_ola(const OlaTarget& target, const std::string& name) override;
 
   /// Every call on every link opened here, in order (shared with the links).
   [[nodiscard]] const std::vector<RecordedCall>& calls() const { return *calls_; }

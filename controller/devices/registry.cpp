@@ -76,13 +76,18 @@ Result<std::unique_ptr<Driver>> lamp_modbus(const DeviceAddress& a, const Driver
   return make_lamp_modbus_driver(ctx.links, display_name(a), a.modbus);
 }
 
+Result<std::unique_ptr<Driver>> ola(const DeviceAddress& a, const DriverContext& ctx) {
+  return make_ola_driver(ctx.links, display_name(a), OlaTarget{a.ola_port, a.universe}, a.channel);
+}
+
 Result<std::unique_ptr<Driver>> sim(const DeviceAddress& a, const DriverContext& /*ctx*/) {
   return make_sim_driver(display_name(a));
 }
 
 constexpr std::array kRegistry{
     RegistryEntry{"blink1", "ThingM blink(1) (feature reports, device fades)", &hid_with_options<make_blink1_driver>},
-    RegistryEntry{"blinkstick", "Agile Innovative BlinkStick (feature reports)", &hid_with_options<make_blinkstick_driver>},
+    RegistryEntry{"blinkstick", "Agile Innovative BlinkStick (feature reports)",
+                  &hid_with_options<make_blinkstick_driver>},
     RegistryEntry{"luxafor", "Luxafor Flag/Orb/Mute (output report)", &hid_plain<make_luxafor_driver>},
     RegistryEntry{"kuando", "Kuando Busylight (output report, keep-alive)", &hid_with_options<make_kuando_driver>},
     RegistryEntry{"embrava", "Embrava Blynclight (output report, RBG)", &hid_plain<make_embrava_driver>},
@@ -91,6 +96,7 @@ constexpr std::array kRegistry{
     RegistryEntry{"udmx", "Anyma uDMX (control transfers)", &udmx},
     RegistryEntry{"modbus_map", "Modbus dimmer described by a register map", &modbus_map},
     RegistryEntry{"edutainer_lamp_modbus", "Edutainer lamp over Modbus", &lamp_modbus},
+    RegistryEntry{"ola", "DMX universe of the local olad (Open Lighting Architecture)", &ola},
     RegistryEntry{"sim", "virtual light kept in memory", &sim},
 };
 
@@ -112,6 +118,7 @@ Result<std::string> driver_for(const DeviceAddress& a, const Catalogue& catalogu
     case DeviceAddress::Kind::modbus_rtu:
       return std::string(a.map == kLampMapName ? "edutainer_lamp_modbus" : "modbus_map");
     case DeviceAddress::Kind::sim: return std::string("sim");
+    case DeviceAddress::Kind::ola: return std::string("ola");
   }
   return std::string();
 }

@@ -3,6 +3,7 @@
 
 #include "controller/transport/hidapi_link.h"
 #include "controller/transport/libmodbus_link.h"
+#include "controller/transport/ola_link.h"
 
 namespace ae::controller {
 
@@ -12,8 +13,7 @@ Result<Opened<HidLink>> SystemLinks::open_hid(const HidTarget& target, const std
     auto link = HidapiLink::open({id, target.serial, target.usage_page, std::nullopt}, name);
     if (link) return Opened<HidLink>{std::move(*link)};
     // Keep the most useful error: a device that is there but refuses beats "not connected".
-    if (!first_error || first_error->kind() == ErrorKind::not_found)
-      first_error = link.error();
+    if (!first_error || first_error->kind() == ErrorKind::not_found) first_error = link.error();
   }
   if (!first_error)
     return fail(ErrorKind::not_found, "failed to open " + name + ": the catalogue lists no usb ids for it");
@@ -46,6 +46,10 @@ Result<Opened<ModbusLink>> SystemLinks::open_modbus(const ModbusEndpoint& endpoi
   if (!link) return link.error();
   AE_TRY((*link)->connect(), "failed to open " + name);
   return Opened<ModbusLink>{std::move(*link)};
+}
+
+Result<Opened<DmxLink>> SystemLinks::open_ola(const OlaTarget& target, const std::string& name) {
+  return OlaUniverses::process().open(target.rpc_port, target.universe, name);
 }
 
 }  // namespace ae::controller

@@ -15,7 +15,9 @@ class SystemLinks final : public LinkProvider {
   [[nodiscard]] Result<Opened<HidLink>> open_hid(const HidTarget& target, const std::string& name) override;
   [[nodiscard]] Result<Opened<UsbLink>> open_usb(const UsbTarget& target, const std::string& name) override;
   [[nodiscard]] Result<Opened<ModbusLink>> open_modbus(const ModbusEndpoint& endpoint,
-                                                        const std::string& name) override;
+                                                       const std::string& name) override;
+  /// Every SystemLinks of the process shares one universe buffer and client per olad universe.
+  [[nodiscard]] Result<Opened<DmxLink>> open_ola(const OlaTarget& target, const std::string& name) override;
 
  private:
   std::shared_ptr<UsbContext> usb_;

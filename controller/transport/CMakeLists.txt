@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# The real transports: the only code that includes hidapi, libusb or libmodbus. A backend that is
-# configured off (AE_WITH_HIDAPI/LIBUSB/MODBUS=OFF) is replaced by its *_disabled.cpp, which has
+# The real transports: the only code that includes hidapi, libusb, libmodbus or libola. A backend
+# that is configured off (AE_WITH_HIDAPI/LIBUSB/MODBUS/OLA=OFF) is replaced by its *_disabled.cpp, which has
 # the same API and fails every device call with "this build has no ... transport".
 set(_ae_transport_sources transport_errors.cpp presence_tracker.cpp)
 set(_ae_transport_libs)
-foreach(backend "hidapi_link|hidapi::hidraw" "libusb_link|libusb::libusb" "libmodbus_link|modbus::modbus")
+foreach(backend "hidapi_link|hidapi::hidraw" "libusb_link|libusb::libusb" "libmodbus_link|modbus::modbus"
+        "ola_link|ola::ola")
   string(REPLACE "|" ";" parts "${backend}")
   list(GET parts 0 source)
   list(GET parts 1 lib)
