@@ -107,6 +107,44 @@ TEST(CtlAddress, Sim) {
   EXPECT_NE(error_of("sim:").find("sim:NAME"), std::string::npos);
 }
 
+TEST(CtlAddress, Ola) {
+  const auto a = must("ola:1/4");
+  EXPECT_EQ(a.kind, DeviceAddress::Kind::ola);
+  EXPECT_EQ(a.universe, 1u);
+  EXPECT_EQ(a.channel, 4);
+  EXPECT_EQ(a.ola_port, 9010);
+  EXPECT_EQ(display_name(a), "ola:1/4");
+  const auto b = must("ola:4294967295/510?port=9011");
+  EXPECT_EQ(b.universe, 4294967295u);
+  EXPECT_EQ(b.channel, 510);
+  EXPECT_EQ(b.ola_port, 9011);
+  EXPECT_EQ(display_name(b), "ola:4294967295/510?port=9011");
+  EXPECT_EQ(must("ola:0/1").universe, 0u);
+  for (const auto& [text, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"ola:", "missing /CHANNEL"},
+           {"ola:1", "missing /CHANNEL"},
+           {"ola:/1", "universe \"\""},
+           {"ola:-1/1", "universe \"-1\""},
+           {"ola:4294967296/1", "universe \"4294967296\""},
+           {"ola:one/1", "universe \"one\""},
+           {"ola:1/0", "must be 1-510"},
+           {"ola:1/511", "must be 1-510"},
+           {"ola:1/-3", "must be 1-510"},
+           {"ola:1/", "must be 1-510"},
+           {"ola:1/1.5", "must be 1-510"},
+           {"ola:1/1?port=0", "port=0 must be 1-65535"},
+           {"ola:1/1?port=65536", "must be 1-65535"},
+           {"ola:1/1?port=", "must be 1-65535"},
+           {"ola:1/1?port=9010&port=9011", "given twice"},
+           {"ola:1/1?host=10.0.0.1", "unknown option host"},
+           {"ola:1/1?port", "not KEY=VALUE"}}) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find(reason), std::string::npos) << text << ": " << e;
+    EXPECT_NE(e.find("failed to parse device address \"" + text + "\""), std::string::npos) << e;
+  }
+  EXPECT_NE(address_forms().find("ola:UNIVERSE/CHANNEL[?port=RPC_PORT]"), std::string::npos) << address_forms();
+}
+
 TEST(CtlAddress, ErrorsNameTheAddressAndTheForms) {
   const std::string e = error_of("Blinky:12");
   EXPECT_EQ(e.rfind("failed to parse device address \"Blinky:12\": unknown device kind \"Blinky\"", 0), 0u) << e;

@@ -135,6 +135,22 @@ TEST(CtlDrivers, UdmxIsOneControlTransfer) {
   EXPECT_EQ(rig.driver->capabilities().refresh, 800ms);
 }
 
+TEST(CtlDrivers, OlaSetsThreeChannelsOfItsUniverse) {
+  Rig rig{"ola:7/508?port=9011"};
+  EXPECT_EQ(rig.driver->name(), "ola:7/508?port=9011");
+  ASSERT_TRUE(rig.driver->write({kOrange, 0ms}).ok());
+  ASSERT_TRUE(rig.driver->write({fw::Rgbw16{0, 0, 0, fw::kLevelMax}, 0ms}).ok());  // white folded into R, G, B
+  ASSERT_EQ(rig.links.calls().size(), 2u);
+  EXPECT_EQ(describe(rig.links.calls()[0]), "dmx 7/508 = ff 80 00");
+  EXPECT_EQ(describe(rig.links.calls()[1]), "dmx 7/508 = ff ff ff");
+  const Capabilities& caps = rig.driver->capabilities();
+  EXPECT_EQ(caps.channel_max, 255u);
+  EXPECT_FALSE(caps.device_fade);
+  EXPECT_FALSE(caps.has_white);
+  EXPECT_EQ(caps.refresh, 1000ms);  // DMX receivers count silence as loss
+  EXPECT_FALSE(rig.driver->read().ok());
+}
+
 // A fade the device cannot run was clamped silently (1 h sent as 655 s, 65.5 s, 5 s): refused now.
 TEST(CtlDrivers, FadesLongerThanTheDeviceCanAreRefusedNotClamped) {
   const struct {
