@@ -4,9 +4,9 @@ ae_add_test(ctl_transport_errors_test SOURCES ctl_transport_errors_test.cpp DEPS
 if(TARGET hidapi::hidraw AND TARGET libusb::libusb)
   ae_add_test(ctl_enumerate_test SOURCES ctl_enumerate_test.cpp DEPS ae::transport)
 endif()
-# Against a real olad the test starts itself (AE_WITH_OLA; Debian ola).
+# Against a real olad the test starts itself, twice (AE_WITH_OLA; Debian ola): slow.
 if(TARGET ola::ola)
-  ae_add_test(ctl_ola_test SOURCES ctl_ola_test.cpp DEPS ae::devices ae::common_files ola::ola TIMEOUT 60)
+  ae_add_test(ctl_ola_test SOURCES ctl_ola_test.cpp DEPS ae::devices ae::common_files ola::ola LABELS slow TIMEOUT 60)
 endif()
 if(NOT TARGET modbus::modbus)
   return()

@@ -190,6 +190,15 @@ TEST(CtlOla, LightsOfOneUniverseThroughARealOlad) {
   EXPECT_EQ(refused.error().kind(), ErrorKind::device_gone);
   EXPECT_NE(refused.error().message().find("is olad running"), std::string::npos) << refused.error().message();
 
+  // olad is back: the reopen connects a new client and the next write sends the whole universe.
+  olad.start();
+  ASSERT_TRUE(olad.ready()) << olad.log();
+  ASSERT_TRUE(olad.patch_dummy(7)) << olad.log();
+  ASSERT_TRUE(second->open().ok());
+  ASSERT_TRUE(second->write({fw::Rgbw16{0, 0, level(255), 0}, 0ms}).ok());
+  EXPECT_TRUE(olad.shows(7, "[0,255,0,0,0,255,0,", body)) << body << olad.log();
+  olad.stop();
+
   // Nothing but the Dummy plugin was enabled: olad wrote no config of a plugin we did not disable.
   for (const auto& e : std::filesystem::directory_iterator(olad.conf())) {
     const std::string name = e.path().filename().string();
