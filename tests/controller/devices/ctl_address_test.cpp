@@ -120,24 +120,24 @@ TEST(CtlAddress, Ola) {
   EXPECT_EQ(b.ola_port, 9011);
   EXPECT_EQ(display_name(b), "ola:4294967295/510?port=9011");
   EXPECT_EQ(must("ola:0/1").universe, 0u);
-  for (const auto& [text, reason] : std::vector<std::pair<std::string, std::string>>{
-           {"ola:", "missing /CHANNEL"},
-           {"ola:1", "missing /CHANNEL"},
-           {"ola:/1", "universe \"\""},
-           {"ola:-1/1", "universe \"-1\""},
-           {"ola:4294967296/1", "universe \"4294967296\""},
-           {"ola:one/1", "universe \"one\""},
-           {"ola:1/0", "must be 1-510"},
-           {"ola:1/511", "must be 1-510"},
-           {"ola:1/-3", "must be 1-510"},
-           {"ola:1/", "must be 1-510"},
-           {"ola:1/1.5", "must be 1-510"},
-           {"ola:1/1?port=0", "port=0 must be 1-65535"},
-           {"ola:1/1?port=65536", "must be 1-65535"},
-           {"ola:1/1?port=", "must be 1-65535"},
-           {"ola:1/1?port=9010&port=9011", "given twice"},
-           {"ola:1/1?host=10.0.0.1", "unknown option host"},
-           {"ola:1/1?port", "not KEY=VALUE"}}) {
+  for (const auto& [text, reason] :
+       std::vector<std::pair<std::string, std::string>>{{"ola:", "missing /CHANNEL"},
+                                                        {"ola:1", "missing /CHANNEL"},
+                                                        {"ola:/1", "universe \"\""},
+                                                        {"ola:-1/1", "universe \"-1\""},
+                                                        {"ola:4294967296/1", "universe \"4294967296\""},
+                                                        {"ola:one/1", "universe \"one\""},
+                                                        {"ola:1/0", "must be 1-510"},
+                                                        {"ola:1/511", "must be 1-510"},
+                                                        {"ola:1/-3", "must be 1-510"},
+                                                        {"ola:1/", "must be 1-510"},
+                                                        {"ola:1/1.5", "must be 1-510"},
+                                                        {"ola:1/1?port=0", "port=0 must be 1-65535"},
+                                                        {"ola:1/1?port=65536", "must be 1-65535"},
+                                                        {"ola:1/1?port=", "must be 1-65535"},
+                                                        {"ola:1/1?port=9010&port=9011", "given twice"},
+                                                        {"ola:1/1?host=10.0.0.1", "unknown option host"},
+                                                        {"ola:1/1?port", "not KEY=VALUE"}}) {
     const std::string e = error_of(text);
     EXPECT_NE(e.find(reason), std::string::npos) << text << ": " << e;
     EXPECT_NE(e.find("failed to parse device address \"" + text + "\""), std::string::npos) << e;
