@@ -4,6 +4,7 @@ ae_add_module(devices
   SOURCES
     address.cpp
     backoff.cpp
+    button.cpp
     catalogue.cpp
     families/blink1_driver.cpp
     families/blinkstick_driver.cpp
@@ -13,6 +14,7 @@ ae_add_module(devices
     families/kuando_driver.cpp
     families/luxafor_driver.cpp
     families/modbus_map_driver.cpp
+    families/ola_driver.cpp
     families/sim_driver.cpp
     families/udmx_driver.cpp
     light.cpp
