@@ -102,6 +102,13 @@ Colour scaled_colour(const Colour& c, double f) {
   return out;
 }
 
+/// The station's program; a hand-built show naming no (or an empty) program gets "off".
+const Program& program_of(const ShowConfig& show, const StationConfig& st) {
+  static const Program kOff{"off", {Step{Colour{}, Millis{1000}, Millis{0}, Millis{0}, Transition::crossfade, 0}}, 0};
+  const auto it = show.programs.find(st.program);
+  return it == show.programs.end() || it->second.steps.empty() || it->second.period().count() <= 0 ? kOff : it->second;
+}
+
 }  // namespace
 
 const char* to_string(Source s) {
@@ -132,7 +139,7 @@ std::vector<StationFrame> Engine::frame(Now now) {
   frames.reserve(state_.size());
   for (std::size_t i = 0; i < state_.size(); ++i) {
     const StationConfig& cfg = show_.stations[i];
-    const Program& program = show_.programs.at(cfg.program);
+    const Program& program = program_of(show_, cfg);
     StationState& st = state_[i];
     const bool open = is_open(cfg.schedule, now.local);
     if (open && !st.open) st.origin = now.mono;  // a show starts at its defined scene when it opens
@@ -223,7 +230,7 @@ std::vector<StationView> Engine::view(Now now) const {
   std::vector<StationView> views;
   for (std::size_t i = 0; i < state_.size(); ++i) {
     const StationConfig& cfg = show_.stations[i];
-    const Program& program = show_.programs.at(cfg.program);
+    const Program& program = program_of(show_, cfg);
     const StationState& st = state_[i];
     StationView v;
     v.name = cfg.name;
@@ -302,9 +309,24 @@ Status Engine::reveal(std::string_view station, const RevealRequest& r, Source s
         fmt::format("hold {} ms is out of range: must be between 1 and {} ms", length.count(), show_.max_hold.count()));
   hold.since = now.mono;
   hold.until = now.mono + length;
-  std::optional<Hold>& slot = source == Source::operator_ ? state_[index].operator_ : state_[index].trigger;
+  StationState& st = state_[index];
+  std::optional<Hold>& slot = source == Source::operator_ ? st.operator_ : st.trigger;
   // The same colour again only extends the hold: no fade restarts, no flicker from repeated presses.
-  hold.id = slot && !slot->blackout && slot->colour == hold.colour ? slot->id : next_id_++ + kFirstHoldId;
+  if (slot && !slot->blackout && slot->colour == hold.colour) {
+    hold.id = slot->id;
+    hold.since = slot->since;
+    slot = hold;
+    return ok();
+  }
+  std::erase_if(st.recent_changes,
+                [&](ClockTime t) { return t + std::chrono::seconds{1} <= now.mono || t > now.mono; });
+  if (st.recent_changes.size() >= 3)
+    return bad(
+        fmt::format("station \"{}\" changed its light 3 times in the last second (at most 3 flashes per "
+                    "second, WCAG 2.3.1): ask again in a moment",
+                    cfg.name));
+  st.recent_changes.push_back(now.mono);
+  hold.id = next_id_++ + kFirstHoldId;
   slot = hold;
   return ok();
 }

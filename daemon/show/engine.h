@@ -69,7 +69,9 @@ class Engine {
   [[nodiscard]] std::vector<StationView> view(Now now) const;
 
   /// Show a light, colour or structure on `station` for r.hold (source trigger or operator_).
-  /// Unknown station: not_found; bad light, rgb, structure or hold: invalid_input.
+  /// Unknown station: not_found; bad light, rgb, structure or hold: invalid_input. Asking the
+  /// same colour again only extends the hold; a fourth colour change within 1 s on one station
+  /// is refused (invalid_input), so no client can strobe a station (WCAG 2.3.1).
   [[nodiscard]] Status reveal(std::string_view station, const RevealRequest& r, Source source, Now now);
   /// Back to the program (drops holds and the blackout on this station).
   [[nodiscard]] Status cycle(std::string_view station, Now now);
@@ -109,7 +111,9 @@ class Engine {
     std::uint64_t layer_key = 0;        // identity of the winning layer at the last frame
     std::uint64_t segment_key = ~0ULL;  // device-fade bookkeeping: the segment last announced
     fw::Rgbw16 device_target;
-    std::optional<ClockTime> cycled_at;  // cycle() was asked: the fade back starts there
+    std::optional<ClockTime> cycled_at;
+    std::vector<ClockTime> recent_changes;  // reveals that changed the colour, within the last second  // cycle() was
+                                            // asked: the fade back starts there
     bool started = false;
   };
 

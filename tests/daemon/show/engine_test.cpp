@@ -450,3 +450,47 @@ TEST(ShowEngine, SafeStateFadesEverythingOffAboveEverySource) {
 
 }  // namespace
 }  // namespace ae::show
+
+namespace ae::show {
+namespace {
+
+TEST(ShowEngine, NoClientCanStrobeAStationThroughReveals) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  RevealRequest r;
+  int refused = 0;
+  int changes = 0;
+  std::string shown = e.view(at(0ns))[0].light;
+  for (int k = 0; k < 20; ++k) {  // alternate red and blue every 50 ms for a second
+    const Now now = at(std::chrono::milliseconds{50 * k});
+    r.light = k % 2 == 0 ? "blue" : "red";
+    const auto st = e.reveal("knee", r, Source::operator_, now);
+    if (!st.ok()) {
+      ++refused;
+      EXPECT_EQ(st.error().kind(), ErrorKind::invalid_input);
+      EXPECT_NE(st.error().message().find("WCAG 2.3.1"), std::string::npos);
+    }
+    (void)e.frame(now);
+    const std::string light = e.view(now)[0].light;
+    changes += light != shown ? 1 : 0;
+    shown = light;
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_EQ(changes, 3);  // red (the show) -> blue -> red -> blue, then refused until the second is over
+  r.light = "green";
+  EXPECT_TRUE(e.reveal("knee", r, Source::operator_, at(5000ms)).ok());  // calm again
+  r.light = "green";
+  for (int k = 0; k < 50; ++k)  // the same colour only extends the hold: never refused
+    EXPECT_TRUE(e.reveal("knee", r, Source::operator_, at(5000ms + std::chrono::milliseconds{k})).ok());
+}
+
+TEST(ShowEngine, AHandBuiltShowWithoutItsProgramShowsOff) {
+  ShowConfig show;
+  show.stations.push_back(StationConfig{"x", {LightConfig{"sim:a"}}, "none", {}, {}, {}, {}, 0});
+  Engine e{show, {}, at(0ns)};
+  EXPECT_EQ(e.frame(at(0ns))[0].lights[0].colour, fw::Rgbw16{});
+  EXPECT_EQ(e.view(at(0ns))[0].light, "off");
+}
+
+}  // namespace
+}  // namespace ae::show
