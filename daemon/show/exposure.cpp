@@ -2,6 +2,7 @@
 #include "daemon/show/exposure.h"
 
 #include "daemon/show/fade_curve.h"
+#include "daemon/show/time.h"
 
 namespace ae::show {
 namespace {
@@ -24,16 +25,6 @@ double fade_integral(const std::array<int, 3>& a, const std::array<int, 3>& b, M
   double sum = 0;
   for (int k = 0; k < kSamples; ++k) sum += luminance(a, b, (k + 0.5) / kSamples);
   return sum / kSamples * static_cast<double>(len.count());
-}
-
-/// Days since 1970-01-01 of a civil date (H. Hinnant's days_from_civil).
-long long days_from_civil(int y, int m, int d) {
-  y -= m <= 2 ? 1 : 0;
-  const long long era = (y >= 0 ? y : y - 399) / 400;
-  const long long yoe = y - era * 400;
-  const long long doy = (153LL * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const long long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + doe - 719468;
 }
 
 }  // namespace
@@ -63,8 +54,7 @@ double average_drive(const Program& p) {
 double open_hours_per_year(const Schedule& s) {
   double hours = s.hours_per_week() * kWeeksPerYear;
   for (const Date& d : s.closed_dates) {
-    const long long days = days_from_civil(d.year, d.month, d.day);
-    const auto weekday = static_cast<std::size_t>(((days % 7) + 7 + 3) % 7);  // 1970-01-01 was a Thursday
+    const auto weekday = static_cast<std::size_t>(weekday_of(d.year, d.month, d.day));
     for (const Interval& iv : s.week[weekday]) hours -= (iv.close_s - iv.open_s) / 3600.0;
   }
   return std::max(0.0, hours);

@@ -4,12 +4,15 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <set>
+#include <utility>
 
 #include "common/config/config.h"
 #include "common/files/read_file.h"
 #include "daemon/show/print_report.h"
 #include "daemon/show/safety.h"
+#include "daemon/show/time.h"
 
 namespace ae::show {
 namespace {
@@ -39,12 +42,6 @@ std::optional<Interval> parse_interval(std::string_view s) {
   return Interval{*open, *close};
 }
 
-bool leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
-int days_in(int y, int m) {
-  static constexpr std::array<int, 12> kDays = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  return m == 2 && leap(y) ? 29 : kDays[static_cast<std::size_t>(m - 1)];
-}
-
 std::optional<Date> parse_date(std::string_view s) {
   if (s.size() != 10 || s[4] != '-' || s[7] != '-') return std::nullopt;
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -55,10 +52,28 @@ std::optional<Date> parse_date(std::string_view s) {
     return v;
   };
   Date d{num(0, 4), num(5, 2), num(8, 2)};
-  if (d.year < 1970 || d.month < 1 || d.month > 12 || d.day < 1 || d.day > days_in(d.year, d.month))
+  if (d.year < 1970 || d.month < 1 || d.month > 12 || d.day < 1 || d.day > days_in_month(d.year, d.month))
     return std::nullopt;
   return d;
 }
+
+/// One of a few names (`closed = "dim"`, `role = "internal"`), or `fallback` when the key is absent.
+template <typename E>
+Result<E> choice(Table& t, std::string_view key, E fallback, std::initializer_list<std::pair<const char*, E>> names,
+                 std::string_view what) {
+  auto name = t.optional_string(key);
+  if (!name) return name.error();
+  if (!name->has_value()) return fallback;
+  std::string known;
+  for (const auto& [n, value] : names) {
+    if (**name == n) return value;
+    known += (known.empty() ? "" : " or ") + std::string{n};
+  }
+  return t.error_at(key, fmt::format("unknown {} \"{}\" ({})", what, **name, known));
+}
+
+constexpr std::initializer_list<std::pair<const char*, Transition>> kTransitions = {
+    {"crossfade", Transition::crossfade}, {"fade_out_in", Transition::fade_out_in}};
 
 Result<Schedule> parse_schedule(Table t) {
   Schedule s;
@@ -93,16 +108,10 @@ Result<Schedule> parse_schedule(Table t) {
       if (!date) return t.error_at("closed_dates", fmt::format("\"{}\" is not a date YYYY-MM-DD", d));
       s.closed_dates.push_back(*date);
     }
-  auto closed = t.optional_string("closed");
+  auto closed =
+      choice(t, "closed", ClosedMode::off, {{"off", ClosedMode::off}, {"dim", ClosedMode::dim}}, "closed mode");
   if (!closed) return closed.error();
-  if (closed->has_value()) {
-    if (**closed == "off")
-      s.closed = ClosedMode::off;
-    else if (**closed == "dim")
-      s.closed = ClosedMode::dim;
-    else
-      return t.error_at("closed", fmt::format("unknown closed mode \"{}\" (off or dim)", **closed));
-  }
+  s.closed = *closed;
   auto dim = t.optional_number("dim_level", {0.0, 1.0});
   if (!dim) return dim.error();
   if (dim->has_value()) s.dim_level = **dim;
@@ -158,17 +167,9 @@ Result<Step> parse_step(Table t, Transition fallback) {
   auto dark = millis(t, "dark_ms", Millis{0}, Millis{0}, limits::max_dwell);
   if (!dark) return dark.error();
   s.dark = *dark;
-  s.transition = fallback;
-  auto tr = t.optional_string("transition");
-  if (!tr) return tr.error();
-  if (tr->has_value()) {
-    if (**tr == "crossfade")
-      s.transition = Transition::crossfade;
-    else if (**tr == "fade_out_in")
-      s.transition = Transition::fade_out_in;
-    else
-      return t.error_at("transition", fmt::format("unknown transition \"{}\" (crossfade or fade_out_in)", **tr));
-  }
+  auto transition = choice(t, "transition", fallback, kTransitions, "transition");
+  if (!transition) return transition.error();
+  s.transition = *transition;
   const Millis used = s.transition == Transition::crossfade ? s.fade : 2 * s.fade + s.dark;
   if (used > s.dwell)
     return t.error_at(s.transition == Transition::crossfade ? "fade_ms" : "dark_ms",
@@ -186,15 +187,8 @@ Result<Program> parse_program(Table t, const std::string& name) {
   Program p;
   p.name = name;
   p.line = t.line();
-  Transition fallback = Transition::crossfade;
-  auto tr = t.optional_string("transition");
-  if (!tr) return tr.error();
-  if (tr->has_value()) {
-    if (**tr == "fade_out_in")
-      fallback = Transition::fade_out_in;
-    else if (**tr != "crossfade")
-      return t.error_at("transition", fmt::format("unknown transition \"{}\" (crossfade or fade_out_in)", **tr));
-  }
+  auto fallback = choice(t, "transition", Transition::crossfade, kTransitions, "transition");
+  if (!fallback) return fallback.error();
   auto steps = t.tables("steps");
   if (!steps) return steps.error();
   if (steps->empty()) return t.error_at("steps", fmt::format("program \"{}\" has no steps", name));
@@ -202,7 +196,7 @@ Result<Program> parse_program(Table t, const std::string& name) {
     return t.error_at("steps",
                       fmt::format("program \"{}\" has {} steps (at most {})", name, steps->size(), limits::max_steps));
   for (Table& st : *steps) {
-    auto step = parse_step(std::move(st), fallback);
+    auto step = parse_step(std::move(st), *fallback);
     if (!step) return step.error();
     p.steps.push_back(*step);
   }
@@ -217,16 +211,9 @@ Result<LightConfig> parse_light(Table t) {
   if (!address) return address.error();
   if (address->empty()) return t.error_at("address", "empty address");
   l.address = *address;
-  auto role = t.optional_string("role");
+  auto role = choice(t, "role", Role::external, {{"external", Role::external}, {"internal", Role::internal}}, "role");
   if (!role) return role.error();
-  if (role->has_value()) {
-    if (**role == "external")
-      l.role = Role::external;
-    else if (**role == "internal")
-      l.role = Role::internal;
-    else
-      return t.error_at("role", fmt::format("unknown role \"{}\" (external or internal)", **role));
-  }
+  l.role = *role;
   auto lux = t.optional_number("lux_at_full", {0.0, limits::max_lux});
   if (!lux) return lux.error();
   if (lux->has_value()) l.lux_at_full = **lux;

@@ -19,6 +19,12 @@ struct Now {
   LocalTime local;
 };
 
+/// Calendar helpers (proleptic Gregorian).
+[[nodiscard]] bool is_leap_year(int year);
+[[nodiscard]] int days_in_month(int year, int month);  // month 1..12
+/// 0 = Monday.
+[[nodiscard]] int weekday_of(int year, int month, int day);
+
 /// Local civil time of `t` (localtime_r), for the daemon.
 [[nodiscard]] LocalTime local_time_of(std::time_t t);
 /// The civil time `seconds` after `start` (days roll over weekdays and the calendar), for tests
