@@ -28,6 +28,13 @@ struct LightOutput {
   Millis device_fade{0};  // > 0 only at a transition start, on lights whose device fades itself
   friend bool operator==(const LightOutput&, const LightOutput&) = default;
 };
+/// Whether a light's Writer should get `next` after `previous`: when its colour changed or it
+/// starts a device fade. A held target (same colour, device_fade 0) must not be submitted again:
+/// the Writer would write it at once and cut the device's own fade short.
+[[nodiscard]] inline bool should_submit(const LightOutput& previous, const LightOutput& next) {
+  return next.device_fade.count() > 0 || next.colour != previous.colour;
+}
+
 struct StationFrame {
   std::size_t station = 0;
   std::vector<LightOutput> lights;  // in config order
