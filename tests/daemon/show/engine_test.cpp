@@ -315,7 +315,12 @@ TEST(ShowEngine, DeviceFadesGetOneCommandPerTransitionThenTheTargetHeld) {
     const long long step = (ms / 4000) % 3;
     EXPECT_EQ(d.colour, (std::array{kRed, kGreen, kBlue}[static_cast<std::size_t>(step)])) << ms;
   }
-  EXPECT_EQ(announced, 2);                   // red -> green at 4 s, green -> blue at 8 s
+  EXPECT_EQ(announced, 2);  // red -> green at 4 s, green -> blue at 8 s
+  // what the daemon submits: the announcement, never the held copies after it
+  EXPECT_TRUE(should_submit(LightOutput{kRed, 0ms}, LightOutput{kGreen, 500ms}));
+  EXPECT_FALSE(should_submit(LightOutput{kGreen, 500ms}, LightOutput{kGreen, 0ms}));
+  EXPECT_TRUE(should_submit(LightOutput{kGreen, 0ms}, LightOutput{kGreen, 300ms}));  // a new fade to the same colour
+  EXPECT_TRUE(should_submit(LightOutput{kRed, 0ms}, LightOutput{kGreen, 0ms}));
   const auto mid = e.frame(at(12250ms))[0];  // red again; the host light is mid-fade
   EXPECT_EQ(mid.lights[1].colour, kRed);
   EXPECT_NE(mid.lights[0].colour, kRed);
