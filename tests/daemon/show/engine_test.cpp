@@ -499,3 +499,44 @@ TEST(ShowEngine, AHandBuiltShowWithoutItsProgramShowsOff) {
 
 }  // namespace
 }  // namespace ae::show
+
+namespace ae::show {
+namespace {
+
+// The shipped museum show for a week in compressed time: dimmed (never above dim_level) while
+// closed, the first scene exactly after each opening, closed on the closed dates.
+TEST(ShowEngine, TheMuseumExampleRunsAWeek) {
+  auto show = read_show(test::source_path("configs/shows/museum.toml"));
+  ASSERT_TRUE(show.ok()) << show.error().message();
+  const LocalTime monday{2026, 12, 21, 0, 0};  // 24 and 25 December are closed dates
+  Engine e{*show, {}, Now{0ns, monday}};
+  const auto dim_max = static_cast<std::uint16_t>(0.05 * 65535 + 1);
+  std::array<int, 2> openings{};
+  std::array<bool, 2> was_open{};
+  std::array<long long, 2> opened_at{-1, -1};
+  for (long long s = 0; s < 7LL * 86400; s += 2) {  // every 2 s (opening times are whole minutes)
+    const Now now{std::chrono::seconds{s}, advance(monday, s)};
+    const auto frames = e.frame(now);
+    const auto views = e.view(now);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (views[i].open && !was_open[i]) {
+        ++openings[i];
+        opened_at[i] = s;
+      }
+      const bool closed_a_second = !views[i].open && !was_open[i];  // the closing fade (400 ms) is over
+      was_open[i] = views[i].open;
+      const fw::Rgbw16 c = frames[i].lights[0].colour;
+      if (closed_a_second && i == 0) {
+        ASSERT_LE(std::max({c.r, c.g, c.b}), dim_max) << "station " << i << " too bright while closed at " << s;
+      }
+      if (views[i].open && s == opened_at[i] + 2) {
+        ASSERT_EQ(c, kRed) << "station " << i << " did not start at its first scene at " << s;
+      }
+    }
+  }
+  EXPECT_EQ(openings[0], 4);  // Tue 22, Wed 23, Sat 26, Sun 27 (Monday closed; 24 and 25 December closed dates)
+  EXPECT_EQ(openings[1], 7);  // every day
+}
+
+}  // namespace
+}  // namespace ae::show
