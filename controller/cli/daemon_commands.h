@@ -15,8 +15,9 @@
 
 namespace ae::controller::cli {
 
-/// The longest --hold-ms (1 h): the daemon's own limit (docs/api.md).
-inline constexpr long long kMaxHoldMs = 3'600'000;
+/// The longest --hold-ms (24 h), as the daemon's API takes (docs/api.md); the show's max_hold
+/// (1 h unless the show file says otherwise) is checked by the daemon, which names it.
+inline constexpr long long kMaxHoldMs = 86'400'000;
 
 struct RevealArgs {
   std::string station;

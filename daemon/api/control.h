@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "daemon/api/show_types.h"
+#include "daemon/show/engine.h"
 #include "firmware_iface/core/result.h"
 
 namespace ae::daemon {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "daemon/api/control.h"
-#include "daemon/api/show_types.h"
+#include "daemon/show/show_file.h"
 #include "firmware_iface/core/result.h"
 
 namespace ae::daemon {

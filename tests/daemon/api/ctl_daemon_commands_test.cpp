@@ -119,7 +119,7 @@ TEST_F(Ctl, BadFlagsAre2AndSendNothing) {
   RevealArgs light = none;
   light.light = "purple";
   refused(light, "--light \"purple\"");
-  for (long long hold : {0LL, -1LL, 3'600'001LL, -9'223'372'036'854'775'807LL}) {
+  for (long long hold : {0LL, -1LL, 86'400'001LL, -9'223'372'036'854'775'807LL}) {
     RevealArgs r = none;
     r.light = "red";
     r.hold_ms = hold;
