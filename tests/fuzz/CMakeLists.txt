@@ -107,3 +107,4 @@ ae_add_fuzz_targets(GROUP config SOURCES config_targets.cpp MODULES common_confi
   config_parse modbus_map_parse catalogue_parse dmx_fixture_profiles recipe_parse)
 ae_add_fuzz_targets(GROUP print SOURCES print_targets.cpp MODULES print TARGETS print_cmyk_pdf)
 ae_add_fuzz_targets(GROUP show SOURCES show_targets.cpp MODULES show TARGETS show_parse)
+ae_add_fuzz_targets(GROUP api SOURCES api_targets.cpp MODULES daemon_api_routes TARGETS api_reveal_json api_route)
