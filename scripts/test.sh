@@ -53,8 +53,9 @@ if [[ ${AE_SKIP_OPTIONS:-0} != 1 ]]; then
     [AE_WITH_MODBUS]="edutainerctl ae_sim_devices"
     [AE_WITH_OSMESA]="ae_render"
     [AE_BUILD_SIM]="edutainerctl"
+    [AE_WITH_HTTP]="edutainerctl ae_daemon_api"
   )
-  for option in AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OSMESA AE_BUILD_SIM; do
+  for option in AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OSMESA AE_BUILD_SIM AE_WITH_HTTP; do
     name=$(tr '[:upper:]_' '[:lower:]-' <<< "${option#AE_}")
     stage "build option $option=OFF (build-opt-$name: ${option_targets[$option]})"
     cmake -S "$here" -B "$here/build-opt-$name" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -D"$option"=OFF \

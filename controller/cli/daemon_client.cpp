@@ -10,19 +10,13 @@ namespace {
 /// httplib's failure in words a technician reads ("Connection" alone says little).
 std::string describe(httplib::Error e) {
   switch (e) {
-    case httplib::Error::Connection:
-      return "connection refused or unreachable";
-    case httplib::Error::ConnectionTimeout:
-      return "connecting timed out";
-    case httplib::Error::Read:
-      return "no answer in time";
-    case httplib::Error::Write:
-      return "the request could not be sent";
+    case httplib::Error::Connection: return "connection refused or unreachable";
+    case httplib::Error::ConnectionTimeout: return "connecting timed out";
+    case httplib::Error::Read: return "no answer in time";
+    case httplib::Error::Write: return "the request could not be sent";
     case httplib::Error::SSLConnection:
-    case httplib::Error::SSLServerVerification:
-      return "TLS failed (edutainerd serves plain http)";
-    default:
-      return httplib::to_string(e);
+    case httplib::Error::SSLServerVerification: return "TLS failed (edutainerd serves plain http)";
+    default: return httplib::to_string(e);
   }
 }
 

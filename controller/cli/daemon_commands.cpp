@@ -29,8 +29,8 @@ std::string text_of(const nlohmann::json& v, const std::string& fallback = "-") 
 int outcome(const HttpReply& reply, const std::string& api, std::ostream& err) {
   if (reply.status >= 200 && reply.status < 300) return kExitOk;
   const auto body = nlohmann::json::parse(reply.body, nullptr, false);
-  const std::string message = body.is_object() && body.contains("error") ? text_of(body["error"])
-                                                                        : reply.body.substr(0, 300);
+  const std::string message =
+      body.is_object() && body.contains("error") ? text_of(body["error"]) : reply.body.substr(0, 300);
   err << "edutainerctl: " << api << " answered " << reply.status << ": " << message << "\n";
   return reply.status >= 400 && reply.status < 500 ? kExitUsage : kExitFailure;
 }
@@ -158,7 +158,8 @@ Result<nlohmann::json> reveal_body(const RevealArgs& a) {
 
 std::string format_status(const nlohmann::json& state) {
   std::vector<std::vector<std::string>> rows = {{"STATION", "LIGHT", "REVEALS", "SOURCE", "HEALTH"}};
-  const nlohmann::json stations = state.is_object() && state.contains("stations") ? state["stations"] : nlohmann::json{};
+  const nlohmann::json stations =
+      state.is_object() && state.contains("stations") ? state["stations"] : nlohmann::json{};
   if (stations.is_array()) {
     for (const auto& s : stations) {
       if (!s.is_object()) continue;
@@ -182,10 +183,11 @@ std::string format_status(const nlohmann::json& state) {
     for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
   std::string out;
   if (state.is_object() && state.contains("show"))
-    out += "show " + text_of(state["show"]) +
-           (state.contains("blackout") && state["blackout"] == true ? "   BLACKOUT (cycle or reveal a station to end it)"
-                                                                     : "") +
-           "\n";
+    out +=
+        "show " + text_of(state["show"]) +
+        (state.contains("blackout") && state["blackout"] == true ? "   BLACKOUT (cycle or reveal a station to end it)"
+                                                                 : "") +
+        "\n";
   if (state.is_object() && state.contains("reload") && state["reload"].is_object() &&
       state["reload"].value("ok", true) == false)
     out += "last reload FAILED, the show before it runs: " + text_of(state["reload"].value("message", "")) + "\n";
@@ -221,8 +223,8 @@ int run_reveal(const DaemonArgs& args, const RevealArgs& reveal, std::ostream& o
 
 int run_cycle(const DaemonArgs& args, const std::string& station, std::ostream& out, std::ostream& err) {
   if (station.empty()) return report(err, bad("cycle: give the STATION"));
-  return post(args, "/api/v1/stations/" + encode_path_segment(station) + "/cycle", "", station + ": back to its program",
-              out, err);
+  return post(args, "/api/v1/stations/" + encode_path_segment(station) + "/cycle", "",
+              station + ": back to its program", out, err);
 }
 
 int run_blackout(const DaemonArgs& args, std::ostream& out, std::ostream& err) {

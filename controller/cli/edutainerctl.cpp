@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
   add_daemon_options(status, daemon);
 
   cli::RevealArgs reveal;
-  auto* reveal_cmd = app.add_subcommand("reveal", "show one light or structure on a station now, then back to its program");
+  auto* reveal_cmd =
+      app.add_subcommand("reveal", "show one light or structure on a station now, then back to its program");
   reveal_cmd->add_option("STATION", reveal.station, "the station's name in the show file")->required();
   auto* light_opt = reveal_cmd->add_option("--light", reveal.light, "red, green, blue, white or off");
   auto* rgb_opt = reveal_cmd->add_option("--rgb", reveal.rgb, "R,G,B, 0-255 each");
@@ -112,9 +113,9 @@ int main(int argc, char** argv) {
       reveal_cmd->add_option("--structure", reveal.structure, "a structure of the station's print, e.g. vessels");
   light_opt->excludes(rgb_opt)->excludes(structure_opt);
   rgb_opt->excludes(structure_opt);
-  reveal_cmd->add_option("--hold-ms", reveal.hold_ms,
-                         "how long before the program resumes, 1-" + std::to_string(cli::kMaxHoldMs) +
-                             " ms (default: the show's hold)");
+  reveal_cmd->add_option(
+      "--hold-ms", reveal.hold_ms,
+      "how long before the program resumes, 1-" + std::to_string(cli::kMaxHoldMs) + " ms (default: the show's hold)");
   add_daemon_options(reveal_cmd, daemon);
 
   std::string cycle_station;

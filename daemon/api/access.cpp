@@ -49,8 +49,8 @@ Result<ListenAddress> parse_listen(std::string_view text) {
 }
 
 bool is_loopback(std::string_view host) {
-  return host == "localhost" || host == "::1" || (host.starts_with("127.") && host.find_first_not_of("0123456789.") ==
-                                                                                  std::string_view::npos);
+  return host == "localhost" || host == "::1" ||
+         (host.starts_with("127.") && host.find_first_not_of("0123456789.") == std::string_view::npos);
 }
 
 Result<std::string> read_token_file(const std::filesystem::path& file) {
@@ -78,7 +78,8 @@ Result<std::optional<std::string>> required_token(const ListenAddress& listen,
     return std::optional<std::string>{*token};
   }
   if (is_loopback(listen.host)) return std::optional<std::string>{};
-  return bad("the API listens on " + listen.host + ", which other machines reach: it needs [api] token_file "
+  return bad("the API listens on " + listen.host +
+             ", which other machines reach: it needs [api] token_file "
              "(a file, mode 600, holding the bearer token), or listen on 127.0.0.1");
 }
 

@@ -5,12 +5,12 @@
 #include <sys/socket.h>
 
 #include <atomic>
-#include <charconv>
-#include <cstdint>
-#include <limits>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -40,18 +40,12 @@ void fill(httplib::Response& res, const ApiResponse& answer) {
 
 std::string reason_for(int status) {
   switch (status) {
-    case 400:
-      return "bad request";
-    case 404:
-      return "no such route";
-    case 413:
-      return "request body over " + std::to_string(kMaxBodyBytes / 1024) + " kB";
-    case 414:
-      return "request URI too long";
-    case 415:
-      return "unsupported content encoding";
-    default:
-      return "HTTP error " + std::to_string(status);
+    case 400: return "bad request";
+    case 404: return "no such route";
+    case 413: return "request body over " + std::to_string(kMaxBodyBytes / 1024) + " kB";
+    case 414: return "request URI too long";
+    case 415: return "unsupported content encoding";
+    default: return "HTTP error " + std::to_string(status);
   }
 }
 
@@ -89,7 +83,7 @@ struct HttpApi::Impl {
   void handle(const httplib::Request& req, httplib::Response& res) const {
     ApiRequest request;
     request.method = req.method == "HEAD" ? "GET" : req.method;  // httplib drops the body for HEAD
-    request.path = req.target.substr(0, req.target.find('?'));  // undecoded: routes.h
+    request.path = req.target.substr(0, req.target.find('?'));   // undecoded: routes.h
     request.authorization = req.get_header_value("Authorization");
     request.origin = req.get_header_value("Origin");
     request.host = req.get_header_value("Host");
@@ -108,8 +102,7 @@ struct HttpApi::Impl {
     server.set_socket_options(reuse_address_only);
     server.set_tcp_nodelay(true);  // answers are one small write: no Nagle delay on a command
     const auto h = [this](const httplib::Request& req, httplib::Response& res) { handle(req, res); };
-    for (auto add : {&httplib::Server::Get, &httplib::Server::Put, &httplib::Server::Delete,
-                     &httplib::Server::Patch})
+    for (auto add : {&httplib::Server::Get, &httplib::Server::Put, &httplib::Server::Delete, &httplib::Server::Patch})
       (server.*add)(".*", h);
     server.Post(".*", httplib::Server::Handler{h});
     server.Options(".*", h);
@@ -128,12 +121,11 @@ struct HttpApi::Impl {
       return httplib::Server::HandlerResponse::Handled;
     });
     // httplib's own refusals (413 over the payload limit, 400 unparsable, 414) get a JSON body too.
-    server.set_error_handler(
-        httplib::Server::HandlerWithResponse{[](const httplib::Request&, httplib::Response& res) {
-          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-          fill(res, error_response(res.status, reason_for(res.status)));
-          return httplib::Server::HandlerResponse::Handled;
-        }});
+    server.set_error_handler(httplib::Server::HandlerWithResponse{[](const httplib::Request&, httplib::Response& res) {
+      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      fill(res, error_response(res.status, reason_for(res.status)));
+      return httplib::Server::HandlerResponse::Handled;
+    }});
     server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
       fill(res, error_response(500, "internal error"));
     });

@@ -20,12 +20,12 @@ namespace ae::daemon {
 inline constexpr std::size_t kMaxBodyBytes = 64 * 1024;
 
 struct HttpLimits {
-  std::size_t workers = 16;           // threads serving connections; more connections queue
-  int backlog = 512;                  // pending connections the kernel holds before accept
-  int read_timeout_s = 5;             // a client silent this long mid-request is dropped
-  int write_timeout_s = 5;            // ... or not reading its answer
-  int keep_alive_timeout_s = 2;       // an idle kept-alive connection holds a worker this long
-  std::size_t keep_alive_max = 100;   // requests on one connection before it is closed
+  std::size_t workers = 16;          // threads serving connections; more connections queue
+  int backlog = 512;                 // pending connections the kernel holds before accept
+  int read_timeout_s = 5;            // a client silent this long mid-request is dropped
+  int write_timeout_s = 5;           // ... or not reading its answer
+  int keep_alive_timeout_s = 2;      // an idle kept-alive connection holds a worker this long
+  std::size_t keep_alive_max = 100;  // requests on one connection before it is closed
 };
 
 class HttpApi {

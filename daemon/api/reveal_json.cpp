@@ -61,8 +61,7 @@ Result<show::RevealRequest> parse_reveal(const nlohmann::json& body) {
   for (const auto& [key, value] : body.items()) {
     bool known = false;
     for (auto k : kKeys) known = known || key == k;
-    if (!known)
-      return bad("unknown key \"" + key.substr(0, 64) + "\" in a reveal body; known: " + joined(kKeys));
+    if (!known) return bad("unknown key \"" + key.substr(0, 64) + "\" in a reveal body; known: " + joined(kKeys));
   }
   const int given = static_cast<int>(body.contains("light")) + static_cast<int>(body.contains("rgb")) +
                     static_cast<int>(body.contains("structure"));

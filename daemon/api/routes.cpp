@@ -25,7 +25,8 @@ ApiResponse status_response(const Status& s) {
 }
 
 ApiResponse wrong_method(std::string_view method, std::string_view path, std::string allow) {
-  ApiResponse r = error_response(405, std::string(method) + " is not allowed on " + std::string(path) + "; use " + allow);
+  ApiResponse r =
+      error_response(405, std::string(method) + " is not allowed on " + std::string(path) + "; use " + allow);
   r.allow = std::move(allow);
   return r;
 }
@@ -67,12 +68,9 @@ std::string percent_decode(std::string_view segment) {
 
 int http_status_for(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::not_found:
-      return 404;
-    case ErrorKind::invalid_input:
-      return 400;
-    default:
-      return 500;
+    case ErrorKind::not_found: return 404;
+    case ErrorKind::invalid_input: return 400;
+    default: return 500;
   }
 }
 
@@ -116,9 +114,9 @@ ApiResponse Router::route(const ApiRequest& request) const {
   }
   if (!path.starts_with(kApiPrefix)) return error_response(404, "no such page: " + path + " (the staff page is /)");
   if (token_ && !bearer_matches(request.authorization, *token_)) {
-    ApiResponse r = error_response(
-        401, request.authorization.empty() ? "this API needs \"Authorization: Bearer TOKEN\" (the [api] token_file)"
-                                           : "wrong bearer token");
+    ApiResponse r = error_response(401, request.authorization.empty()
+                                            ? "this API needs \"Authorization: Bearer TOKEN\" (the [api] token_file)"
+                                            : "wrong bearer token");
     r.want_credentials = true;
     return r;
   }

@@ -32,7 +32,7 @@ struct ApiResponse {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
-  std::string allow;             // for 405: the methods the route takes
+  std::string allow;              // for 405: the methods the route takes
   bool want_credentials = false;  // for 401: send WWW-Authenticate: Bearer
 };
 

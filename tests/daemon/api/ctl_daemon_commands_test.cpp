@@ -132,8 +132,9 @@ TEST_F(Ctl, BadFlagsAre2AndSendNothing) {
 }
 
 TEST_F(Ctl, BadApiUrlsAre2) {
-  for (const char* url : {"127.0.0.1:8470", "ftp://127.0.0.1", "http://", "http://127.0.0.1:0", "http://127.0.0.1:99999",
-                          "http://127.0.0.1:84x", "http://127.0.0.1:8470/api", "http://user@127.0.0.1", "http://[::1"}) {
+  for (const char* url :
+       {"127.0.0.1:8470", "ftp://127.0.0.1", "http://", "http://127.0.0.1:0", "http://127.0.0.1:99999",
+        "http://127.0.0.1:84x", "http://127.0.0.1:8470/api", "http://user@127.0.0.1", "http://[::1"}) {
     std::ostringstream o, e;
     DaemonArgs a;
     a.api = url;

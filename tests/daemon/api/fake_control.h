@@ -25,15 +25,29 @@ class FakeControl : public Control {
     ++state_calls_;
     nlohmann::json stations = nlohmann::json::array();
     for (const auto& s : stations_) {
-      stations.push_back({{"name", s.name}, {"program", "rgb"}, {"step", 0}, {"steps", 3}, {"light", s.light},
-                          {"rgb", s.rgb}, {"reveals", s.reveals}, {"source", s.source}, {"open", true},
-                          {"hold_left_s", nullptr}, {"lux_hours_per_year", 1234.5},
-                          {"devices", nlohmann::json::array({{{"address", "sim:knee"}, {"role", "external"},
-                                                             {"health", s.health}, {"last_error", s.last_error},
-                                                             {"writes", 10}, {"errors", 0}}})}});
+      stations.push_back({{"name", s.name},
+                          {"program", "rgb"},
+                          {"step", 0},
+                          {"steps", 3},
+                          {"light", s.light},
+                          {"rgb", s.rgb},
+                          {"reveals", s.reveals},
+                          {"source", s.source},
+                          {"open", true},
+                          {"hold_left_s", nullptr},
+                          {"lux_hours_per_year", 1234.5},
+                          {"devices", nlohmann::json::array({{{"address", "sim:knee"},
+                                                              {"role", "external"},
+                                                              {"health", s.health},
+                                                              {"last_error", s.last_error},
+                                                              {"writes", 10},
+                                                              {"errors", 0}}})}});
     }
-    return {{"show", "/etc/edutainer/show.toml"}, {"uptime_s", 1.5}, {"blackout", blackout_},
-            {"reload", {{"ok", true}, {"message", ""}, {"at_s", 0.0}}}, {"stations", stations}};
+    return {{"show", "/etc/edutainer/show.toml"},
+            {"uptime_s", 1.5},
+            {"blackout", blackout_},
+            {"reload", {{"ok", true}, {"message", ""}, {"at_s", 0.0}}},
+            {"stations", stations}};
   }
 
   Status reveal(const std::string& station, const show::RevealRequest& r) override {
@@ -46,7 +60,8 @@ class FakeControl : public Control {
     s->source = "operator";
     if (r.light) {
       s->light = *r.light;
-      s->rgb = *r.light == "red" ? std::array{255, 0, 0} : *r.light == "green" ? std::array{0, 255, 0}
+      s->rgb = *r.light == "red"     ? std::array{255, 0, 0}
+               : *r.light == "green" ? std::array{0, 255, 0}
                : *r.light == "blue"  ? std::array{0, 0, 255}
                : *r.light == "white" ? std::array{255, 255, 255}
                                      : std::array{0, 0, 0};

@@ -101,10 +101,13 @@ TEST_F(Routes, UnknownRoutesAre404) {
 }
 
 TEST_F(Routes, WrongMethodsAre405WithAllow) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"POST", "/api/v1/state"}, {"DELETE", "/api/v1/state"}, {"GET", "/api/v1/blackout"},
-      {"GET", "/api/v1/reload"}, {"GET", "/api/v1/stations/knee/reveal"}, {"PUT", "/api/v1/stations/knee/cycle"},
-      {"POST", "/"}};
+  const std::pair<const char*, const char*> cases[] = {{"POST", "/api/v1/state"},
+                                                       {"DELETE", "/api/v1/state"},
+                                                       {"GET", "/api/v1/blackout"},
+                                                       {"GET", "/api/v1/reload"},
+                                                       {"GET", "/api/v1/stations/knee/reveal"},
+                                                       {"PUT", "/api/v1/stations/knee/cycle"},
+                                                       {"POST", "/"}};
   for (const auto& [method, path] : cases) {
     auto r = router.handle(req(method, path));
     EXPECT_EQ(r.status, 405) << method << " " << path;
@@ -171,8 +174,8 @@ TEST(RoutesToken, ApiNeedsTheBearerTokenThePageDoesNot) {
   auto none = router.handle(req("GET", "/api/v1/state"));
   EXPECT_EQ(none.status, 401);
   EXPECT_TRUE(none.want_credentials);
-  for (const char* wrong : {"Bearer s3cre", "Bearer s3cret ", "Bearer S3cret", "Basic s3cret", "s3cret", "Bearer ",
-                            "Bearers3cret"}) {
+  for (const char* wrong :
+       {"Bearer s3cre", "Bearer s3cret ", "Bearer S3cret", "Basic s3cret", "s3cret", "Bearer ", "Bearers3cret"}) {
     auto r = req("POST", "/api/v1/blackout");
     r.authorization = wrong;
     EXPECT_EQ(router.handle(r).status, 401) << wrong;

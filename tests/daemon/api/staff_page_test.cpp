@@ -41,9 +41,9 @@ TEST(StaffPage, ClickInHeadlessChromium) {
   ASSERT_TRUE(api.start().ok());
   ae::test::TempDir dir;
   const auto script = ae::test::source_path("tests/daemon/api/staff_page_browser.py");
-  const auto r = ae::test::run({ae::test::kSystemPython, script.string(), "http://" + api.address() + "/",
-                                (dir.path() / "profile").string()},
-                               dir.path(), "browser", std::chrono::seconds{90});
+  const auto r = ae::test::run(
+      {ae::test::kSystemPython, script.string(), "http://" + api.address() + "/", (dir.path() / "profile").string()},
+      dir.path(), "browser", std::chrono::seconds{90});
   ASSERT_TRUE(r.code.has_value()) << "the browser test did not finish in 90 s\n" << r.err;
   EXPECT_EQ(*r.code, 0) << r.out << r.err;
 
