@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "tests/support/net.h"
 #include "tests/support/paths.h"
 #include "tests/support/process.h"
 
@@ -31,8 +32,8 @@ TEST(CtlCli, EncodeBlink1) {
 }
 
 TEST(CtlCli, EncodeBlinkStickLuxaforBlynclight) {
-  EXPECT_EQ(run("encode blinkstick --rgb 1,2,3").out, "feature 01 01 02 03\n");             // §3.2 `01 R G B`
-  EXPECT_EQ(run("encode luxafor --rgb 1,2,3").out, "output 00 01 ff 01 02 03 00 00 00\n");  // §3.3 static
+  EXPECT_EQ(run("encode blinkstick --rgb 1,2,3").out, "feature 01 01 02 03\n");                // §3.2 `01 R G B`
+  EXPECT_EQ(run("encode luxafor --rgb 1,2,3").out, "output 00 01 ff 01 02 03 00 00 00\n");     // §3.3 static
   EXPECT_EQ(run("encode blynclight --rgb 1,2,3").out, "output 00 01 03 02 00 00 00 ff 22\n");  // §3.5 R B G
 }
 
@@ -107,6 +108,22 @@ TEST(CtlCli, HelpOnEachCommand) {
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
   }
+}
+
+// The daemon commands' flags and the "no daemon" message, through the built binary (the
+// exchanges themselves: tests/daemon/api/ctl_daemon_commands_test.cpp).
+TEST(CtlCli, DaemonCommandsWithoutADaemon) {
+  const std::string url = "http://127.0.0.1:" + std::to_string(ae::test::free_tcp_port());
+  const CliRun status = run("status --api " + url);
+  EXPECT_EQ(status.code, 1) << status.out;
+  EXPECT_NE(status.out.find(url), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("is it running"), std::string::npos) << status.out;
+  EXPECT_EQ(run("reveal knee --light red --rgb 1,2,3 --api " + url).code, 2);  // one of them only
+  EXPECT_EQ(run("reveal knee --api " + url).code, 2);                          // none given
+  EXPECT_EQ(run("reveal knee --light red --hold-ms -5 --api " + url).code, 2);
+  EXPECT_EQ(run("reveal knee --light red --hold-ms NaN --api " + url).code, 2);
+  EXPECT_EQ(run("cycle").code, 2);  // no station
+  EXPECT_EQ(run("blackout --api ftp://x").code, 2);
 }
 
 }  // namespace
