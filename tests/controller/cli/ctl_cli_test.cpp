@@ -32,8 +32,8 @@ TEST(CtlCli, EncodeBlink1) {
 }
 
 TEST(CtlCli, EncodeBlinkStickLuxaforBlynclight) {
-  EXPECT_EQ(run("encode blinkstick --rgb 1,2,3").out, "feature 01 01 02 03\n");                // §3.2 `01 R G B`
-  EXPECT_EQ(run("encode luxafor --rgb 1,2,3").out, "output 00 01 ff 01 02 03 00 00 00\n");     // §3.3 static
+  EXPECT_EQ(run("encode blinkstick --rgb 1,2,3").out, "feature 01 01 02 03\n");             // §3.2 `01 R G B`
+  EXPECT_EQ(run("encode luxafor --rgb 1,2,3").out, "output 00 01 ff 01 02 03 00 00 00\n");  // §3.3 static
   EXPECT_EQ(run("encode blynclight --rgb 1,2,3").out, "output 00 01 03 02 00 00 00 ff 22\n");  // §3.5 R B G
 }
 
