@@ -108,7 +108,8 @@ struct HttpApi::Impl {
     server.Options(".*", h);
     // Refused from the headers, before any of the body is read: httplib 0.11 would read (and drop)
     // a whole oversized body before its own 413, and reads chunked bodies without its payload
-    // limit. Every client of this API sends a Content-Length. The connection is closed after.
+    // limit. Every client of this API sends a Content-Length. The answer asks the client to close
+    // (the unread body would otherwise be taken for the next request, and answered with a 400).
     server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
       std::optional<ApiResponse> refusal;
       if (req.has_header("Transfer-Encoding"))
