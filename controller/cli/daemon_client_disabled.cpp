@@ -5,7 +5,7 @@
 namespace ae::controller::cli {
 
 Result<HttpReply> daemon_request(const DaemonArgs&, const std::string&, const std::string&, const std::string&) {
-  return fail("edutainerctl was built without its daemon commands (AE_WITH_HTTP=OFF: no HTTP client)");
+  return fail("this build has no daemon commands (configured with AE_WITH_HTTP=OFF: no HTTP client)");
 }
 
 }  // namespace ae::controller::cli

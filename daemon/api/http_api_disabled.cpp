@@ -11,7 +11,8 @@ HttpApi::HttpApi(Control&, show::ApiConfig, HttpLimits) : impl_{std::make_unique
 HttpApi::~HttpApi() = default;
 
 Status HttpApi::start() {
-  return fail("edutainerd was built without its HTTP API (AE_WITH_HTTP=OFF: cpp-httplib was not used)");
+  return fail(
+      "this build has no HTTP API (configured with AE_WITH_HTTP=OFF: no cpp-httplib); the show runs without it");
 }
 std::string HttpApi::address() const { return {}; }
 void HttpApi::stop() {}
