@@ -7,13 +7,14 @@
 
 #include <string_view>
 
-#include "daemon/api/show_types.h"
+#include "daemon/show/engine.h"
 #include "firmware_iface/core/result.h"
 
 namespace ae::daemon {
 
-/// The longest hold a request may ask for (1 h); the engine may bound it further.
-inline constexpr long long kMaxHoldMs = 3'600'000;
+/// The longest hold a request may ask for: the show parser's ceiling (24 h); the engine refuses
+/// holds over the show's own max_hold (1 h by default) with invalid_input, naming it.
+inline constexpr long long kMaxHoldMs = show::limits::max_hold.count();
 /// The longest structure name taken (a print report's names are short words).
 inline constexpr std::size_t kMaxStructureName = 128;
 

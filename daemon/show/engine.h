@@ -28,6 +28,13 @@ struct LightOutput {
   Millis device_fade{0};  // > 0 only at a transition start, on lights whose device fades itself
   friend bool operator==(const LightOutput&, const LightOutput&) = default;
 };
+/// Whether a light's Writer should get `next` after `previous`: when its colour changed or it
+/// starts a device fade. A held target (same colour, device_fade 0) must not be submitted again:
+/// the Writer would write it at once and cut the device's own fade short.
+[[nodiscard]] inline bool should_submit(const LightOutput& previous, const LightOutput& next) {
+  return next.device_fade.count() > 0 || next.colour != previous.colour;
+}
+
 struct StationFrame {
   std::size_t station = 0;
   std::vector<LightOutput> lights;  // in config order
@@ -69,7 +76,9 @@ class Engine {
   [[nodiscard]] std::vector<StationView> view(Now now) const;
 
   /// Show a light, colour or structure on `station` for r.hold (source trigger or operator_).
-  /// Unknown station: not_found; bad light, rgb, structure or hold: invalid_input.
+  /// Unknown station: not_found; bad light, rgb, structure or hold: invalid_input. Asking the
+  /// same colour again only extends the hold; a fourth colour change within 1 s on one station
+  /// is refused (invalid_input), so no client can strobe a station (WCAG 2.3.1).
   [[nodiscard]] Status reveal(std::string_view station, const RevealRequest& r, Source source, Now now);
   /// Back to the program (drops holds and the blackout on this station).
   [[nodiscard]] Status cycle(std::string_view station, Now now);
@@ -109,7 +118,9 @@ class Engine {
     std::uint64_t layer_key = 0;        // identity of the winning layer at the last frame
     std::uint64_t segment_key = ~0ULL;  // device-fade bookkeeping: the segment last announced
     fw::Rgbw16 device_target;
-    std::optional<ClockTime> cycled_at;  // cycle() was asked: the fade back starts there
+    std::optional<ClockTime> cycled_at;
+    std::vector<ClockTime> recent_changes;  // reveals that changed the colour, within the last second  // cycle() was
+                                            // asked: the fade back starts there
     bool started = false;
   };
 

@@ -119,7 +119,7 @@ TEST_F(Ctl, BadFlagsAre2AndSendNothing) {
   RevealArgs light = none;
   light.light = "purple";
   refused(light, "--light \"purple\"");
-  for (long long hold : {0LL, -1LL, 3'600'001LL, -9'223'372'036'854'775'807LL}) {
+  for (long long hold : {0LL, -1LL, 86'400'001LL, -9'223'372'036'854'775'807LL}) {
     RevealArgs r = none;
     r.light = "red";
     r.hold_ms = hold;
@@ -132,8 +132,9 @@ TEST_F(Ctl, BadFlagsAre2AndSendNothing) {
 }
 
 TEST_F(Ctl, BadApiUrlsAre2) {
-  for (const char* url : {"127.0.0.1:8470", "ftp://127.0.0.1", "http://", "http://127.0.0.1:0", "http://127.0.0.1:99999",
-                          "http://127.0.0.1:84x", "http://127.0.0.1:8470/api", "http://user@127.0.0.1", "http://[::1"}) {
+  for (const char* url :
+       {"127.0.0.1:8470", "ftp://127.0.0.1", "http://", "http://127.0.0.1:0", "http://127.0.0.1:99999",
+        "http://127.0.0.1:84x", "http://127.0.0.1:8470/api", "http://user@127.0.0.1", "http://[::1"}) {
     std::ostringstream o, e;
     DaemonArgs a;
     a.api = url;

@@ -94,9 +94,9 @@ TEST(RevealJson, RefusesRgbOutOfRangeOrShape) {
 }
 
 TEST(RevealJson, RefusesHoldsOutOfRange) {
-  expect_refused(R"({"light": "red", "hold_ms": 0})", "\"hold_ms\" must be an integer 1-3600000");
+  expect_refused(R"({"light": "red", "hold_ms": 0})", "\"hold_ms\" must be an integer 1-86400000");
   expect_refused(R"({"light": "red", "hold_ms": -5})", "hold_ms");
-  expect_refused(R"({"light": "red", "hold_ms": 3600001})", "hold_ms");
+  expect_refused(R"({"light": "red", "hold_ms": 86400001})", "hold_ms");
   expect_refused(R"({"light": "red", "hold_ms": 1e999})", "1e999");
   expect_refused(R"({"light": "red", "hold_ms": 1e300})", "hold_ms");
   expect_refused(R"({"light": "red", "hold_ms": -9223372036854775808})", "hold_ms");
@@ -104,7 +104,7 @@ TEST(RevealJson, RefusesHoldsOutOfRange) {
   expect_refused(R"({"light": "red", "hold_ms": 0.5})", "hold_ms");
   expect_refused(R"({"light": "red", "hold_ms": "3000"})", "hold_ms");
   expect_refused(R"({"light": "red", "hold_ms": null})", "hold_ms");
-  EXPECT_TRUE(reveal_of(R"({"light": "red", "hold_ms": 3600000})").ok());
+  EXPECT_TRUE(reveal_of(R"({"light": "red", "hold_ms": 86400000})").ok());
   EXPECT_TRUE(reveal_of(R"({"light": "red", "hold_ms": 1})").ok());
 }
 

@@ -315,7 +315,12 @@ TEST(ShowEngine, DeviceFadesGetOneCommandPerTransitionThenTheTargetHeld) {
     const long long step = (ms / 4000) % 3;
     EXPECT_EQ(d.colour, (std::array{kRed, kGreen, kBlue}[static_cast<std::size_t>(step)])) << ms;
   }
-  EXPECT_EQ(announced, 2);                   // red -> green at 4 s, green -> blue at 8 s
+  EXPECT_EQ(announced, 2);  // red -> green at 4 s, green -> blue at 8 s
+  // what the daemon submits: the announcement, never the held copies after it
+  EXPECT_TRUE(should_submit(LightOutput{kRed, 0ms}, LightOutput{kGreen, 500ms}));
+  EXPECT_FALSE(should_submit(LightOutput{kGreen, 500ms}, LightOutput{kGreen, 0ms}));
+  EXPECT_TRUE(should_submit(LightOutput{kGreen, 0ms}, LightOutput{kGreen, 300ms}));  // a new fade to the same colour
+  EXPECT_TRUE(should_submit(LightOutput{kRed, 0ms}, LightOutput{kGreen, 0ms}));
   const auto mid = e.frame(at(12250ms))[0];  // red again; the host light is mid-fade
   EXPECT_EQ(mid.lights[1].colour, kRed);
   EXPECT_NE(mid.lights[0].colour, kRed);
@@ -446,6 +451,91 @@ TEST(ShowEngine, SafeStateFadesEverythingOffAboveEverySource) {
   EXPECT_NE(e.frame(at(1500ms))[0].lights[0].colour, fw::Rgbw16{});
   EXPECT_TRUE(e.safe_state_reached(at(2000ms)));
   EXPECT_EQ(e.frame(at(2000ms))[0].lights[0].colour, fw::Rgbw16{});
+}
+
+}  // namespace
+}  // namespace ae::show
+
+namespace ae::show {
+namespace {
+
+TEST(ShowEngine, NoClientCanStrobeAStationThroughReveals) {
+  Engine e{parse(kMinimal), {}, at(0ns)};
+  (void)e.frame(at(0ns));
+  RevealRequest r;
+  int refused = 0;
+  int changes = 0;
+  std::string shown = e.view(at(0ns))[0].light;
+  for (int k = 0; k < 20; ++k) {  // alternate red and blue every 50 ms for a second
+    const Now now = at(std::chrono::milliseconds{50 * k});
+    r.light = k % 2 == 0 ? "blue" : "red";
+    const auto st = e.reveal("knee", r, Source::operator_, now);
+    if (!st.ok()) {
+      ++refused;
+      EXPECT_EQ(st.error().kind(), ErrorKind::invalid_input);
+      EXPECT_NE(st.error().message().find("WCAG 2.3.1"), std::string::npos);
+    }
+    (void)e.frame(now);
+    const std::string light = e.view(now)[0].light;
+    changes += light != shown ? 1 : 0;
+    shown = light;
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_EQ(changes, 3);  // red (the show) -> blue -> red -> blue, then refused until the second is over
+  r.light = "green";
+  EXPECT_TRUE(e.reveal("knee", r, Source::operator_, at(5000ms)).ok());  // calm again
+  r.light = "green";
+  for (int k = 0; k < 50; ++k)  // the same colour only extends the hold: never refused
+    EXPECT_TRUE(e.reveal("knee", r, Source::operator_, at(5000ms + std::chrono::milliseconds{k})).ok());
+}
+
+TEST(ShowEngine, AHandBuiltShowWithoutItsProgramShowsOff) {
+  ShowConfig show;
+  show.stations.push_back(StationConfig{"x", {LightConfig{"sim:a"}}, "none", {}, {}, {}, {}, 0});
+  Engine e{show, {}, at(0ns)};
+  EXPECT_EQ(e.frame(at(0ns))[0].lights[0].colour, fw::Rgbw16{});
+  EXPECT_EQ(e.view(at(0ns))[0].light, "off");
+}
+
+}  // namespace
+}  // namespace ae::show
+
+namespace ae::show {
+namespace {
+
+// The shipped museum show for a week in compressed time: dimmed (never above dim_level) while
+// closed, the first scene exactly after each opening, closed on the closed dates.
+TEST(ShowEngine, TheMuseumExampleRunsAWeek) {
+  auto show = read_show(test::source_path("configs/shows/museum.toml"));
+  ASSERT_TRUE(show.ok()) << show.error().message();
+  const LocalTime monday{2026, 12, 21, 0, 0};  // 24 and 25 December are closed dates
+  Engine e{*show, {}, Now{0ns, monday}};
+  const auto dim_max = static_cast<std::uint16_t>(0.05 * 65535 + 1);
+  std::array<int, 2> openings{};
+  std::array<bool, 2> was_open{};
+  std::array<long long, 2> opened_at{-1, -1};
+  for (long long s = 0; s < 7LL * 86400; s += 2) {  // every 2 s (opening times are whole minutes)
+    const Now now{std::chrono::seconds{s}, advance(monday, s)};
+    const auto frames = e.frame(now);
+    const auto views = e.view(now);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (views[i].open && !was_open[i]) {
+        ++openings[i];
+        opened_at[i] = s;
+      }
+      const bool closed_a_second = !views[i].open && !was_open[i];  // the closing fade (400 ms) is over
+      was_open[i] = views[i].open;
+      const fw::Rgbw16 c = frames[i].lights[0].colour;
+      if (closed_a_second && i == 0) {
+        ASSERT_LE(std::max({c.r, c.g, c.b}), dim_max) << "station " << i << " too bright while closed at " << s;
+      }
+      if (views[i].open && s == opened_at[i] + 2) {
+        ASSERT_EQ(c, kRed) << "station " << i << " did not start at its first scene at " << s;
+      }
+    }
+  }
+  EXPECT_EQ(openings[0], 4);  // Tue 22, Wed 23, Sat 26, Sun 27 (Monday closed; 24 and 25 December closed dates)
+  EXPECT_EQ(openings[1], 7);  // every day
 }
 
 }  // namespace
