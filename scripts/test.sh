@@ -6,7 +6,8 @@
 # undefined behaviour sanitizers and runs them, then gives each fuzz target a short bounded run.
 # Environment: AE_SHARED_DATA (default ../shared/data beside the checkout); AE_SKIP_OPTIONS=1,
 # AE_SKIP_SANITIZE=1, AE_SKIP_FUZZ=1 to leave out the slower stages locally. Under CI=true a test
-# whose peer (mbpoll, socat, pymodbus, poppler-utils, edutainer-sim) is missing fails, not skips.
+# whose peer (mbpoll, socat, pymodbus, poppler-utils, olad, chromium, chromedriver, selenium,
+# systemd-analyze, edutainer-sim) is missing fails, not skips.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -35,6 +36,11 @@ peer pymodbus /usr/bin/python3 -c 'import pymodbus.client, pymodbus.server'
 peer mbpoll mbpoll -h
 peer socat socat -V
 peer poppler-utils pdfinfo -v
+peer olad olad --version
+peer chromium chromium --version
+peer chromedriver chromedriver --version
+peer selenium /usr/bin/python3 -c 'import selenium.webdriver'
+peer systemd-analyze systemd-analyze --version
 ((peers_ok)) || { echo "test: a test peer is missing: run scripts/setup.sh as root" >&2; exit 1; }
 
 stage "tests"
@@ -44,27 +50,31 @@ stage "lint (changed files, include rules)"
 "$here/scripts/lint.sh" --build-dir "$here/build"
 
 if [[ ${AE_SKIP_OPTIONS:-0} != 1 ]]; then
-  # Each supported option once, off from the default, each into build-opt-NAME: configure the
-  # whole tree (no tests, no benchmarks) and build, with warnings as errors, the targets whose
-  # code the option changes (the rest compiles the same as in build/), so this stays cheap.
-  declare -A option_targets=(
-    [AE_WITH_HIDAPI]="edutainerctl"
-    [AE_WITH_LIBUSB]="edutainerctl"
-    [AE_WITH_MODBUS]="edutainerctl ae_sim_devices"
-    [AE_WITH_OLA]="edutainerctl"
-    [AE_WITH_OSMESA]="ae_render"
-    [AE_BUILD_SIM]="edutainerctl"
-    [AE_WITH_HTTP]="edutainerctl ae_daemon_api"
-    [AE_WITH_SYSTEMD]="edutainerd"
+  # Every supported option off from the default once, into build-opt-GROUP: configure the whole
+  # tree (no tests, no benchmarks) and build, with warnings as errors, the targets whose code the
+  # options change (the rest compiles the same as in build/), so this stays cheap. Options of one
+  # family are off together (every disabled stub of the family still compiles): eight option
+  # builds took a quarter of the CI run.
+  declare -A group_options=(
+    [transports]="AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OLA"
+    [osmesa]="AE_WITH_OSMESA"
+    [sim]="AE_BUILD_SIM"
+    [daemon]="AE_WITH_HTTP AE_WITH_SYSTEMD"
   )
-  for option in AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OLA AE_WITH_OSMESA AE_BUILD_SIM AE_WITH_HTTP \
-                AE_WITH_SYSTEMD; do
-    name=$(tr '[:upper:]_' '[:lower:]-' <<< "${option#AE_}")
-    stage "build option $option=OFF (build-opt-$name: ${option_targets[$option]})"
-    cmake -S "$here" -B "$here/build-opt-$name" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -D"$option"=OFF \
+  declare -A group_targets=(
+    [transports]="edutainerctl ae_sim_devices"
+    [osmesa]="ae_render"
+    [sim]="edutainerctl"
+    [daemon]="edutainerctl ae_daemon_api edutainerd"
+  )
+  for group in transports osmesa sim daemon; do
+    offs=()
+    for option in ${group_options[$group]}; do offs+=("-D$option=OFF"); done
+    stage "build with ${group_options[$group]} OFF (build-opt-$group: ${group_targets[$group]})"
+    cmake -S "$here" -B "$here/build-opt-$group" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${offs[@]}" \
           -DAE_BUILD_TESTS=OFF -DAE_BUILD_BENCH=OFF -DAE_WARNINGS_AS_ERRORS=ON "${launcher[@]}" > /dev/null
     # shellcheck disable=SC2086  # the target list is words
-    cmake --build "$here/build-opt-$name" -j "$jobs" --target ${option_targets[$option]}
+    cmake --build "$here/build-opt-$group" -j "$jobs" --target ${group_targets[$group]}
   done
 fi
 
