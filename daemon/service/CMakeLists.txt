@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# The running daemon over the show engine and controller/devices (never a transport), and the
-# edutainerd executable. libsystemd is optional (AE_WITH_SYSTEMD); so are, until their branches
+# The running daemon over the show engine and controller/devices (never a transport); its
+# executable is daemon/cli. libsystemd is optional (AE_WITH_SYSTEMD); so are, until their branches
 # land, the HTTP API (ae_daemon_api) and visitor buttons (controller/devices/button.h).
 if(NOT TARGET ae_show)
   message(STATUS "edutainerd: not built (daemon/show is not there yet)")
@@ -15,13 +15,4 @@ if(AE_WITH_SYSTEMD)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/controller/devices/button.h)
   target_compile_definitions(ae_daemon_service PUBLIC AE_HAVE_BUTTON=1)
-endif()
-
-set(_edutainerd_deps ae::daemon_service CLI11::CLI11)
-if(TARGET ae_daemon_api)
-  list(APPEND _edutainerd_deps ae::daemon_api)
-endif()
-ae_add_executable(edutainerd SOURCES ${PROJECT_SOURCE_DIR}/daemon/edutainerd.cpp DEPS ${_edutainerd_deps})
-if(TARGET ae_daemon_api)
-  target_compile_definitions(edutainerd PRIVATE AE_HAVE_API=1)
 endif()

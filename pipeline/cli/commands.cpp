@@ -9,12 +9,12 @@
 #include <ostream>
 
 #include "common/exit_codes.h"
+#include "optics/ink.h"
 #include "pipeline/app/print2d.h"
 #include "pipeline/app/verify_dir.h"
 #include "pipeline/app/verify_light_log.h"
 #include "pipeline/camera/camera.h"
 #include "pipeline/print/page.h"
-#include "optics/ink.h"
 
 #include "pipeline/app/light_sets.h"  // the lights a print is judged under
 

@@ -25,6 +25,14 @@
 namespace ae::cli {
 namespace {
 
+// `edutainer verify DIR --model measured`, every other flag at its default.
+VerifyFlags measured_flags(const std::filesystem::path& dir) {
+  VerifyFlags flags;
+  flags.dir = dir.string();
+  flags.model = "measured";
+  return flags;
+}
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
@@ -109,8 +117,8 @@ TEST(Print2dMarkers, SheetCarriesMarkersVerifyIgnoresThemAndPhotocheckPasses) {
   const nlohmann::json plain = nlohmann::json::parse(plain_file);
   EXPECT_EQ(report["verification"]["measured"], plain["verification"]["measured"]);
   std::ostringstream v_plain, v_marked, v_err;
-  const int plain_code = run_verify_command({(dir / "plain").string(), "measured", {}, {}, {}}, v_plain, v_err);
-  const int marked_code = run_verify_command({(dir / "marked").string(), "measured", {}, {}, {}}, v_marked, v_err);
+  const int plain_code = run_verify_command(measured_flags(dir / "plain"), v_plain, v_err);
+  const int marked_code = run_verify_command(measured_flags(dir / "marked"), v_marked, v_err);
   EXPECT_EQ(plain_code, marked_code) << v_err.str();
   // SSIM (reported, not judged) is computed on a downscaled crop, which the erased markers may shift
   // by a pixel: compare the judged figures only.
@@ -150,14 +158,14 @@ TEST(Print2dMarkers, SheetCarriesMarkersVerifyIgnoresThemAndPhotocheckPasses) {
     broken["markers"] = bad;
     std::ofstream(dir / "marked" / "report.json") << broken.dump();
     std::ostringstream b_out, b_err;
-    EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}, {}}, b_out, b_err), 2);
+    EXPECT_EQ(run_verify_command(measured_flags(dir / "marked"), b_out, b_err), 2);
     EXPECT_THAT(b_err.str(), HasSubstr("markers"));
   }
   nlohmann::json no_dpi = report;
   no_dpi["page"]["dpi"] = "many";
   std::ofstream(dir / "marked" / "report.json") << no_dpi.dump();
   std::ostringstream d_out, d_err;
-  EXPECT_EQ(run_verify_command({(dir / "marked").string(), "measured", {}, {}, {}}, d_out, d_err), 2);
+  EXPECT_EQ(run_verify_command(measured_flags(dir / "marked"), d_out, d_err), 2);
   EXPECT_THAT(d_err.str(), HasSubstr("no page dpi"));
 
   p.margin_mm = 8;  // no room for markers: refused before any work
