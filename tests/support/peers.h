@@ -29,6 +29,11 @@ inline bool have_pymodbus() {
   return run_command(std::string(kSystemPython) + " -c 'import pymodbus.client, pymodbus.server'").exit_code == 0;
 }
 
+/// python3-selenium's webdriver imports (the staff page's browser tests drive chromium with it).
+inline bool have_selenium() {
+  return run_command(std::string(kSystemPython) + " -c 'import selenium.webdriver'").exit_code == 0;
+}
+
 }  // namespace ae::test
 
 /// Skip the current test (FAIL it under CI=true) unless `available`; `what` names the peer.
@@ -45,6 +50,14 @@ inline bool have_pymodbus() {
 
 /// AE_REQUIRE_PEER_IF for a program on PATH, e.g. AE_REQUIRE_PROGRAM("mbpoll").
 #define AE_REQUIRE_PROGRAM(name) AE_REQUIRE_PEER_IF(::ae::test::have_program(name), name)
+
+/// Headless chromium, its driver and python3-selenium: what the staff page's browser tests need.
+#define AE_REQUIRE_BROWSER()                                             \
+  do {                                                                   \
+    AE_REQUIRE_PROGRAM("chromium");                                      \
+    AE_REQUIRE_PROGRAM("chromedriver");                                  \
+    AE_REQUIRE_PEER_IF(::ae::test::have_selenium(), "python3-selenium"); \
+  } while (false)
 
 /// AE_REQUIRE_PEER_IF for python3-pymodbus (client and server).
 #define AE_REQUIRE_PYMODBUS() AE_REQUIRE_PEER_IF(::ae::test::have_pymodbus(), "python3-pymodbus (client and server)")

@@ -15,10 +15,6 @@
 namespace ae::daemon {
 namespace {
 
-bool have_selenium() {
-  return ae::test::run_command(std::string(ae::test::kSystemPython) + " -c 'import selenium.webdriver'").exit_code == 0;
-}
-
 TEST(StaffPage, IsSelfContained) {
   const std::string_view page = staff_page();
   EXPECT_TRUE(page.starts_with("<!DOCTYPE html>"));
@@ -31,9 +27,7 @@ TEST(StaffPage, IsSelfContained) {
 }
 
 TEST(StaffPage, ClickInHeadlessChromium) {
-  AE_REQUIRE_PROGRAM("chromium");
-  AE_REQUIRE_PROGRAM("chromedriver");
-  AE_REQUIRE_PEER_IF(have_selenium(), "python3-selenium");
+  AE_REQUIRE_BROWSER();
   test::FakeControl control;
   show::ApiConfig c;
   c.listen = "127.0.0.1:0";

@@ -22,20 +22,6 @@ using namespace std::chrono_literals;
 namespace td = ae::test::daemon;
 using ae::test::Child;
 
-std::vector<std::string> sim_argv(int port, const std::filesystem::path& log) {
-  return {ae::test::executable("edutainer-sim").string(),
-          "modbus",
-          "--tcp",
-          "127.0.0.1:" + std::to_string(port),
-          "--map",
-          "wirenboard-mrgb",
-          "--log",
-          log.string(),
-          "-q",
-          "--maps-dir",
-          ae::test::source_path("configs/devices").string()};
-}
-
 class DaemonApiE2e : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -44,7 +30,7 @@ class DaemonApiE2e : public ::testing::Test {
     api_port_ = ae::test::free_tcp_port();
     ASSERT_GT(sim_port_, 0);
     ASSERT_GT(api_port_, 0);
-    sim_ = std::make_unique<Child>(sim_argv(sim_port_, log_), std::filesystem::path{}, dir_ / "sim.err");
+    sim_ = std::make_unique<Child>(td::modbus_sim_argv(sim_port_, log_), std::filesystem::path{}, dir_ / "sim.err");
     ASSERT_TRUE(ae::test::wait_for_port(sim_port_));
     const auto text = std::regex_replace(td::rgb_show(td::modbus_address(sim_port_), 400, 50),
                                          std::regex("127\\.0\\.0\\.1:0"), "127.0.0.1:" + std::to_string(api_port_));

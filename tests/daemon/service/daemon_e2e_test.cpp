@@ -23,24 +23,9 @@ namespace td = ae::test::daemon;
 using ae::test::Child;
 
 std::string daemon_exe() { return ae::test::executable("edutainerd").string(); }
-std::string sim_exe() { return ae::test::executable("edutainer-sim").string(); }
 
 std::vector<std::string> daemon_argv(const std::filesystem::path& show) {
   return {daemon_exe(), "--config", show.string(), "--devices-dir", ae::test::source_path("configs/devices").string()};
-}
-
-std::vector<std::string> sim_argv(int port, const std::filesystem::path& log) {
-  return {sim_exe(),
-          "modbus",
-          "--tcp",
-          "127.0.0.1:" + std::to_string(port),
-          "--map",
-          "wirenboard-mrgb",
-          "--log",
-          log.string(),
-          "-q",
-          "--maps-dir",
-          ae::test::source_path("configs/devices").string()};
 }
 
 class DaemonE2e : public ::testing::Test {
@@ -137,7 +122,7 @@ TEST_F(DaemonE2e, TheRgbShowOnTheModbusSimIsPureAndOnTime) {
   const int port = ae::test::free_tcp_port();
   ASSERT_GT(port, 0);
   const auto log = dir_ / "light.jsonl";
-  Child sim{sim_argv(port, log), {}, dir_ / "sim.err"};
+  Child sim{td::modbus_sim_argv(port, log), {}, dir_ / "sim.err"};
   ASSERT_TRUE(ae::test::wait_for_port(port)) << sim.err();
   constexpr int kDwell = 400;
   td::write_file(show_, td::rgb_show(td::modbus_address(port), kDwell, 60, "safe_fade_ms = 200\n\n"));
@@ -175,7 +160,7 @@ TEST_F(DaemonE2e, TheModbusSimKilledAndRestartedMidShowIsReplayed) {
   ASSERT_GT(port, 0);
   const auto log1 = dir_ / "light1.jsonl";
   const auto log2 = dir_ / "light2.jsonl";
-  auto sim = std::make_unique<Child>(sim_argv(port, log1), std::filesystem::path{}, dir_ / "sim1.err");
+  auto sim = std::make_unique<Child>(td::modbus_sim_argv(port, log1), std::filesystem::path{}, dir_ / "sim1.err");
   ASSERT_TRUE(ae::test::wait_for_port(port));
   td::write_file(show_, td::rgb_show(td::modbus_address(port), 400, 50));
   Child d{daemon_argv(show_), {}, dir_ / "d.err"};
@@ -184,7 +169,7 @@ TEST_F(DaemonE2e, TheModbusSimKilledAndRestartedMidShowIsReplayed) {
   EXPECT_TRUE(td::eventually([&] { return d.err().find("<4>light modbus-tcp://") != std::string::npos; }, 3s))
       << "the lost device is logged as a warning: " << d.err();
   EXPECT_TRUE(d.running()) << d.err();
-  sim = std::make_unique<Child>(sim_argv(port, log2), std::filesystem::path{}, dir_ / "sim2.err");
+  sim = std::make_unique<Child>(td::modbus_sim_argv(port, log2), std::filesystem::path{}, dir_ / "sim2.err");
   ASSERT_TRUE(ae::test::wait_for_port(port));
   // reconnect (backoff 0.5 s doubling) and replay: the show goes on on the new controller
   EXPECT_TRUE(td::eventually([&] { return td::rising_edges(td::read_light_log(log2)).size() >= 3; }, 6s))
@@ -211,7 +196,7 @@ TEST_F(DaemonE2e, AVisitorButtonHeldOnTheSimRevealsItsLight) {
   const int port = ae::test::free_tcp_port();
   ASSERT_GT(port, 0);
   const auto log = dir_ / "light.jsonl";
-  auto argv = sim_argv(port, log);
+  auto argv = td::modbus_sim_argv(port, log);
   argv.insert(argv.end(), {"--press", "0"});  // discrete input 0 reads 1: a visitor holds the button
   Child sim{argv, {}, dir_ / "sim.err"};
   ASSERT_TRUE(ae::test::wait_for_port(port)) << sim.err();

@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/paths.h"
+
 namespace ae::test::daemon {
 
 /// The minimal show with short steps, on `address` (a Modbus sim or sim:NAME); `extra`
@@ -48,6 +50,21 @@ inline void write_file(const std::filesystem::path& p, const std::string& text) 
 
 inline std::string modbus_address(int port) {
   return "modbus-tcp://127.0.0.1:" + std::to_string(port) + "/1?map=wirenboard-mrgb";
+}
+
+/// `edutainer-sim modbus` as a wirenboard-mrgb unit on 127.0.0.1:`port`, its light log at `log`.
+inline std::vector<std::string> modbus_sim_argv(int port, const std::filesystem::path& log) {
+  return {executable("edutainer-sim").string(),
+          "modbus",
+          "--tcp",
+          "127.0.0.1:" + std::to_string(port),
+          "--map",
+          "wirenboard-mrgb",
+          "--log",
+          log.string(),
+          "-q",
+          "--maps-dir",
+          source_path("configs/devices").string()};
 }
 
 /// A unix datagram socket standing in for systemd's NOTIFY_SOCKET.
