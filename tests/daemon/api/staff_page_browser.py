@@ -5,7 +5,10 @@
 # member of staff sees and does: every station with its light and what it reveals, a click on a
 # button reaching the daemon and the page showing the new state without a reload, the keyboard
 # working, and a phone-sized window needing no sideways scrolling. Exit 0 when all hold.
-# Usage: staff_page_browser.py URL PROFILE_DIR
+# With --click STATION LIGHT (run by tests/daemon/service/daemon_browser_e2e_test.cpp against the
+# real edutainerd) it only clicks that station's LIGHT button and waits for its card to show it;
+# the caller checks the emulated device.
+# Usage: staff_page_browser.py URL PROFILE_DIR [--click STATION LIGHT]
 import sys
 
 from selenium import webdriver
@@ -15,6 +18,9 @@ from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
 
 url, profile = sys.argv[1], sys.argv[2]
+click = sys.argv[4:6] if len(sys.argv) == 6 and sys.argv[3] == "--click" else None
+if len(sys.argv) != 3 and click is None:
+    sys.exit("usage: staff_page_browser.py URL PROFILE_DIR [--click STATION LIGHT]")
 options = webdriver.ChromeOptions()
 options.binary_location = "/usr/bin/chromium"
 for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
@@ -34,8 +40,26 @@ def fail(message):
     sys.exit(1)
 
 
+def click_only(station, light):
+    """Click STATION's LIGHT button once the page lists it; wait for its card to show LIGHT."""
+    button = 'button[data-station="%s"][data-light="%s"]' % (station, light)
+    try:
+        wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, button))
+    except Exception:
+        fail("the page has no %s" % button)
+    driver.find_element(By.CSS_SELECTOR, button).click()
+    try:
+        wait.until(lambda d: card(station).get_attribute("data-light") == light)
+    except Exception:
+        fail("after the click %s's card should show %s" % (station, light))
+    print("ok: clicked %s %s" % (station, light))
+
+
 try:
     driver.get(url)
+    if click is not None:
+        click_only(*click)
+        sys.exit(0)
     wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, '[data-station-card="skull"]'))
     if card("knee").get_attribute("data-light") != "red":
         fail("knee should show red at the start")

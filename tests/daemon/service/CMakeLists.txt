@@ -14,3 +14,9 @@ if(AE_WITH_HTTP AND TARGET httplib::httplib)
   ae_add_test(daemon_api_e2e_test SOURCES daemon_api_e2e_test.cpp DEPS httplib::httplib nlohmann_json::nlohmann_json
     LABELS "daemon;slow" TIMEOUT 120)
 endif()
+# daemon_browser_e2e_test: the staff page in headless chromium against edutainerd on two sims
+# (chromium, chromedriver, python3-selenium; the daemon's API needs AE_WITH_HTTP).
+if(AE_WITH_HTTP)
+  ae_add_test(daemon_browser_e2e_test SOURCES daemon_browser_e2e_test.cpp DEPS ae::daemon_service
+    LABELS "daemon;slow" TIMEOUT 180)
+endif()
