@@ -14,7 +14,7 @@
 
 #include "optics/ink_model.h"
 #include "optics/light_set.h"
-#include "tests/pipeline/cli/sphere_obj.h"
+#include "tests/support/sphere_obj.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 

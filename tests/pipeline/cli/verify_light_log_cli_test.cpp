@@ -11,12 +11,12 @@
 #include <fstream>
 #include <thread>
 
-#include "tests/pipeline/cli/sphere_obj.h"
 #include "tests/support/net.h"
 #include "tests/support/paths.h"
 #include "tests/support/peers.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/sphere_obj.h"
 
 namespace ae::test {
 namespace {
@@ -30,14 +30,8 @@ std::string edutainer() { return quote((bin_dir() / "edutainer").string()); }
 class VerifyLightLogCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    write_sphere_obj(tmp / "outer.obj", 0, 0, 0, 60);
-    write_sphere_obj(tmp / "inner.obj", -20, 0, 10, 25);
-    write_sphere_obj(tmp / "side.obj", 25, 0, -25, 20);
     // Compensated (the default) for the Wiren Board dimmer's strip, the lamp the simulator plays.
-    const auto run =
-        run_command(edutainer() + " print2d -q --lights wirenboard-mrgb --dpi 72 --layer skin:magenta:" +
-                    quote((tmp / "outer.obj").string()) + " --layer bones:cyan:" + quote((tmp / "inner.obj").string()) +
-                    " --layer vessels:yellow:" + quote((tmp / "side.obj").string()) + " --out " + quote(out.string()));
+    const auto run = make_three_sphere_print(tmp.path(), out);
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
   CommandResult verify(const std::string& flags) const {

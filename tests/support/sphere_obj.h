@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// A closed UV sphere written as an OBJ file: the meshes of the command-line tests' small prints.
+// A closed UV sphere written as an OBJ file: the meshes of the command-line tests' small prints,
+// and the three-sphere print those tests (and the daemon's light-log chain) judge under a lamp.
 #pragma once
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include "tests/support/paths.h"
+#include "tests/support/process.h"
 
 namespace ae::test {
 
@@ -32,6 +37,20 @@ inline void write_sphere_obj(const std::filesystem::path& file, double cx, doubl
     }
   for (int j = 0; j < segments; ++j)
     out << "f " << ring(rings - 1, j) << " " << south << " " << ring(rings - 1, j + 1) << "\n";
+}
+
+/// A small print made by `edutainer print2d` at 72 dpi, compensated (the default) for `lights`:
+/// skin (magenta, a big sphere), bones (cyan, inside it) and vessels (yellow, to the side); the
+/// meshes are written into `dir`, the print folder is `out`.
+inline CommandResult make_three_sphere_print(const std::filesystem::path& dir, const std::filesystem::path& out,
+                                             const std::string& lights = "wirenboard-mrgb") {
+  write_sphere_obj(dir / "outer.obj", 0, 0, 0, 60);
+  write_sphere_obj(dir / "inner.obj", -20, 0, 10, 25);
+  write_sphere_obj(dir / "side.obj", 25, 0, -25, 20);
+  return run_command(quote(executable("edutainer").string()) + " print2d -q --lights " + quote(lights) +
+                     " --dpi 72 --layer skin:magenta:" + quote((dir / "outer.obj").string()) +
+                     " --layer bones:cyan:" + quote((dir / "inner.obj").string()) +
+                     " --layer vessels:yellow:" + quote((dir / "side.obj").string()) + " --out " + quote(out.string()));
 }
 
 }  // namespace ae::test
