@@ -14,9 +14,9 @@
 
 #include "optics/ink_model.h"
 #include "optics/light_set.h"
-#include "tests/support/sphere_obj.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/sphere_obj.h"
 
 #include <opencv2/imgproc.hpp>
 
