@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "controller/cli/commands.h"
 
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <ostream>
@@ -9,6 +8,7 @@
 
 #include "common/exit_codes.h"
 #include "common/files/read_file.h"
+#include "controller/cli/rgb_arg.h"
 #include "controller/devices/recording_links.h"
 #include "controller/devices/registry.h"
 #include "controller/devices/system_links.h"
@@ -33,22 +33,9 @@ int report(std::ostream& err, const Error& error) {
 }
 
 Result<fw::Rgbw16> parse_colour(const ColourArgs& a) {
-  std::vector<int> v;
-  std::string_view s = a.rgb;
-  while (true) {
-    const auto comma = s.find(',');
-    const std::string_view part = s.substr(0, comma);
-    int x = -1;
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), x);
-    if (ec != std::errc{} || end != part.data() + part.size() || x < 0 || x > 255)
-      return fail(ErrorKind::invalid_input, "failed to parse --rgb \"" + a.rgb + "\": expected R,G,B with each 0-255");
-    v.push_back(x);
-    if (comma == std::string_view::npos) break;
-    s = s.substr(comma + 1);
-  }
-  if (v.size() != 3)
-    return fail(ErrorKind::invalid_input, "failed to parse --rgb \"" + a.rgb + "\": expected three values R,G,B");
-  fw::Rgbw16 c = fw::to_rgbw16(fw::Rgb8{std::uint8_t(v[0]), std::uint8_t(v[1]), std::uint8_t(v[2])});
+  auto v = parse_rgb_arg(a.rgb);
+  if (!v) return fail(ErrorKind::invalid_input, "failed to parse --rgb \"" + a.rgb + "\": " + v.error().message());
+  fw::Rgbw16 c = fw::to_rgbw16(fw::Rgb8{std::uint8_t((*v)[0]), std::uint8_t((*v)[1]), std::uint8_t((*v)[2])});
   if (a.white) {
     if (*a.white < 0 || *a.white > 255) return fail(ErrorKind::invalid_input, "failed to parse --white: expected 0-255");
     c.w = fw::level_from_u8(std::uint8_t(*a.white));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/exit_codes.h"
+#include "controller/cli/rgb_arg.h"
 
 namespace ae::controller::cli {
 namespace {
@@ -128,21 +129,9 @@ Result<nlohmann::json> reveal_body(const RevealArgs& a) {
     body["light"] = *a.light;
   }
   if (a.rgb) {
-    std::vector<int> v;
-    std::string_view s = *a.rgb;
-    while (true) {
-      const auto comma = s.find(',');
-      const std::string_view part = s.substr(0, comma);
-      int x = -1;
-      const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), x);
-      if (ec != std::errc{} || end != part.data() + part.size() || x < 0 || x > 255)
-        return bad("--rgb \"" + *a.rgb + "\": expected R,G,B with each 0-255");
-      v.push_back(x);
-      if (comma == std::string_view::npos) break;
-      s = s.substr(comma + 1);
-    }
-    if (v.size() != 3) return bad("--rgb \"" + *a.rgb + "\": expected three values R,G,B");
-    body["rgb"] = v;
+    auto v = parse_rgb_arg(*a.rgb);
+    if (!v) return bad("--rgb \"" + *a.rgb + "\": " + v.error().message());
+    body["rgb"] = *v;
   }
   if (a.structure) {
     if (a.structure->empty()) return bad("--structure: give a structure name of the station's print");

@@ -12,6 +12,7 @@
 
 #include "daemon/api/http_api.h"
 #include "tests/daemon/api/fake_control.h"
+#include "tests/daemon/api/loopback_api.h"
 #include "tests/support/net.h"
 #include "tests/support/shared_data.h"
 
@@ -19,14 +20,8 @@ namespace ae::daemon {
 namespace {
 
 using test::FakeControl;
-
-show::ApiConfig loopback_any_port() {
-  show::ApiConfig c;
-  c.listen = "127.0.0.1:0";
-  return c;
-}
-
-int port_of(const HttpApi& api) { return std::stoi(api.address().substr(api.address().rfind(':') + 1)); }
+using test::loopback_any_port;
+using test::port_of;
 
 struct Http : ::testing::Test {
   FakeControl control;

@@ -11,19 +11,14 @@
 
 #include "daemon/api/http_api.h"
 #include "tests/daemon/api/fake_control.h"
+#include "tests/daemon/api/loopback_api.h"
 
 namespace ae::daemon {
 namespace {
 
 using test::FakeControl;
-
-show::ApiConfig loopback_any_port() {
-  show::ApiConfig c;
-  c.listen = "127.0.0.1:0";
-  return c;
-}
-
-int port_of(const HttpApi& api) { return std::stoi(api.address().substr(api.address().rfind(':') + 1)); }
+using test::loopback_any_port;
+using test::port_of;
 
 // 200 clients at once, each with its own keep-alive connection doing state reads and reveals,
 // against 16 workers: every request is answered, none lost, nothing crashes.
