@@ -58,11 +58,17 @@ class RunCache {
   Value value_;
 };
 
-Status check_print(const cv::Mat& cmy) {
+// What every function of a print needs, NaN aside.
+Status check_print_image(const cv::Mat& cmy) {
   if (cmy.empty()) return fail("print is empty");
   if (cmy.type() != CV_32FC3)
     return fail(fmt::format("print must be CV_32FC3 (C, M, Y ink amounts), got depth {} with {} channels", cmy.depth(),
                             cmy.channels()));
+  return ok();
+}
+
+Status check_print(const cv::Mat& cmy) {
+  if (auto s = check_print_image(cmy); !s.ok()) return s;
   if (!cv::checkRange(cmy)) return fail("print contains NaN or infinite ink amounts");
   return ok();
 }
@@ -156,8 +162,8 @@ Result<cv::Mat> reveal(const cv::Mat& cmy, const Light& light, InkModelKind kind
 }
 
 Result<cv::Mat> reveal_finite(const cv::Mat& cmy, const Light& light, InkModelKind kind, const ModelOptions& options) {
-  if (cmy.empty() || cmy.type() != CV_32FC3)
-    return fail(fmt::format("failed to reveal under {}: print must be a non-empty CV_32FC3 image", light.name));
+  if (auto s = check_print_image(cmy); !s.ok())
+    return s.error().context(fmt::format("failed to reveal under {}", light.name));
   if (auto s = check_model_options(options); !s.ok() && kind == InkModelKind::measured)
     return s.error().context(fmt::format("failed to reveal under {}", light.name));
   const Primaries primaries = model_primaries(light, kind);

@@ -67,19 +67,17 @@ std::vector<double> medians_in(const cv::Mat& image, const std::vector<MedianQue
       std::uint64_t k = n / 2;
       int bin = 0;
       while (k >= count[bin]) k -= count[bin++];
-      if (low[bin] == high[bin] || count[bin] == 1) return low[bin];
+      if (low[bin] == high[bin]) return low[bin];  // one value (so a bin of one count too)
       const double t = static_cast<double>(k) / static_cast<double>(count[bin] - 1);
       return low[bin] + t * (high[bin] - low[bin]);
     }
   };
   const int step = image.channels();
   std::vector<Histogram> histograms(queries.size());
-  std::vector<const std::uint8_t*> m(queries.size());
   for (int r = 0; r < image.rows; ++r) {
     const auto* v = image.ptr<float>(r);
-    for (std::size_t q = 0; q < queries.size(); ++q) m[q] = queries[q].mask->ptr<std::uint8_t>(r);
     for (std::size_t q = 0; q < queries.size(); ++q) {
-      const std::uint8_t* mq = m[q];
+      const auto* mq = queries[q].mask->ptr<std::uint8_t>(r);
       const float* vq = v + queries[q].channel;
       Histogram& h = histograms[q];
       for (int c = 0; c < image.cols; ++c)
@@ -463,7 +461,7 @@ Result<PreparedPrint> prepare_print(const cv::Mat& cmy_page, const std::vector<L
     p.ssim_fill.push_back(resized_to(fill, p.ssim_size));
     p.layers.push_back(std::move(layer));
   }
-  // Each layer's typical amount of its own inks: every median of the print in two passes.
+  // Each layer's typical amount of its own inks: every median of the print in one pass.
   std::vector<MedianQuery> queries;
   std::vector<std::pair<std::size_t, std::size_t>> asked;  // (layer, channel) of each query
   for (std::size_t li = 0; li < p.layers.size(); ++li) {
@@ -594,10 +592,8 @@ Result<Verdict> verify_print(const PreparedPrint& prepared, const std::map<std::
       if (dont_care.empty()) dont_care = cv::Mat::zeros(mask.size(), CV_8UC1);
       dont_care |= wide_masks[oi];
     }
-    const auto cared = [&](const cv::Mat& dark) -> cv::Mat {
-      if (dont_care.empty()) return dark;
-      return dark & ~(dont_care & ~mask);
-    };
+    if (!dont_care.empty()) dont_care &= ~mask;  // the layer's own pixels always count
+    const auto cared = [&](const cv::Mat& dark) -> cv::Mat { return dont_care.empty() ? dark : dark & ~dont_care; };
     const Overlap rule_overlap = overlap_with(cared(region), mask, wide_masks[li], mask_count);
     const bool revealed = !covers_nothing && rule_overlap.iou >= thresholds.min_iou;
     if (!revealed && !covers_nothing)

@@ -53,8 +53,8 @@ if [[ ${AE_SKIP_OPTIONS:-0} != 1 ]]; then
   # Every supported option off from the default once, into build-opt-GROUP: configure the whole
   # tree (no tests, no benchmarks) and build, with warnings as errors, the targets whose code the
   # options change (the rest compiles the same as in build/), so this stays cheap. Options of one
-  # family are off together (every disabled stub of the family still compiles): eight option
-  # builds took a quarter of the CI run.
+  # family are off together, since every disabled stub of the family still compiles; eight
+  # separate option builds took a quarter of the CI run.
   declare -A group_options=(
     [transports]="AE_WITH_HIDAPI AE_WITH_LIBUSB AE_WITH_MODBUS AE_WITH_OLA"
     [osmesa]="AE_WITH_OSMESA"

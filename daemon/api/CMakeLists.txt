@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # The daemon's control API. daemon_api_routes: the pure part (request -> answer, the reveal JSON,
 # listen address and token file), no HTTP library, fuzzed. daemon_api: the HTTP server and the
-# staff page around it (cpp-httplib; without AE_WITH_HTTP a stub whose start() says so).
+# staff page around it (cpp-httplib; without AE_WITH_HTTP, a stub whose start() fails saying so).
 ae_add_module(daemon_api_routes SOURCES reveal_json.cpp routes.cpp access.cpp
   DEPS ae::show ae::firmware_iface ae::common_files nlohmann_json::nlohmann_json)
 
