@@ -20,6 +20,9 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libeigen3-dev
   libjpeg-dev  # phone photos of the calibration chart and of prints (pipeline/calibration)
   libpugixml-dev  # the XML of .vtp meshes and of .inv3 property lists (pipeline/mesh, pipeline/volume)
+  # papercraft: closest points on the structures (CGAL's AABB tree, header-only; brings GMP, MPFR,
+  # Boost), exact polygon overlap on an integer grid (Clipper)
+  libcgal-dev libpolyclipping-dev
   # lights: transports
   libhidapi-dev libusb-1.0-0-dev libmodbus-dev
   libola-dev ola  # DMX/sACN/Art-Net nodes through the Open Lighting Architecture (ola: address, olad in tests)
@@ -40,6 +43,7 @@ packages=(
 # The benchmarks' side-by-side comparison with the seed paper's VTK stack (not needed for tests).
 if [[ ${AE_SETUP_BENCH:-0} == 1 ]]; then
   packages+=(python3-vtk9 python3-numpy xvfb xauth)  # numpy: the VTK script multiplies its renders
+  packages+=(blender)  # the unfold benchmark runs Blender's Export Paper Model add-on side by side
 fi
 
 missing=()
