@@ -44,16 +44,16 @@ struct NetEdge {
 
 /// A glue tab: a flap on one side of a cut edge, glued under the mate face when folding.
 struct Tab {
-  std::uint32_t edge = 0;              // index into Net::edges (a cut edge)
-  std::uint32_t face = 0;              // the face whose side of the cut carries the tab (one of edge.faces)
-  std::vector<Vec2d> polygon;          // closed outline, same frame as Net::corners, base on the edge
+  std::uint32_t edge = 0;      // index into Net::edges (a cut edge)
+  std::uint32_t face = 0;      // the face whose side of the cut carries the tab (one of edge.faces)
+  std::vector<Vec2d> polygon;  // closed outline, same frame as Net::corners, base on the edge
 };
 
 /// One connected piece of the net (an island): faces joined across fold edges.
 struct Piece {
-  int number = 0;                      // 1, 2, ... in assembly order (piece 1 first)
-  std::vector<std::uint32_t> faces;    // paper-mesh face indices
-  int page = 0;                        // 1-based page after pack_pieces(); 0 before
+  int number = 0;                    // 1, 2, ... in assembly order (piece 1 first)
+  std::vector<std::uint32_t> faces;  // paper-mesh face indices
+  int page = 0;                      // 1-based page after pack_pieces(); 0 before
 };
 
 struct Net {
@@ -62,8 +62,8 @@ struct Net {
   std::vector<int> face_piece;                // per face: index into pieces
   std::vector<Piece> pieces;
   std::vector<NetEdge> edges;
-  std::vector<Tab> tabs;                      // exactly one per cut edge
-  int pages = 0;                              // after pack_pieces()
+  std::vector<Tab> tabs;  // exactly one per cut edge
+  int pages = 0;          // after pack_pieces()
 };
 
 }  // namespace ae::papercraft
