@@ -27,3 +27,9 @@ if(AE_WITH_HTTP)
   ae_add_test(daemon_browser_e2e_test SOURCES daemon_browser_e2e_test.cpp DEPS ae::daemon_service
     LABELS "daemon;slow" TIMEOUT 180)
 endif()
+# daemon_garbage_e2e_test: one of two Modbus units answering garbage through a proxy (the state
+# read over the API, so it needs AE_WITH_HTTP).
+if(AE_WITH_HTTP AND TARGET httplib::httplib)
+  ae_add_test(daemon_garbage_e2e_test SOURCES daemon_garbage_e2e_test.cpp
+    DEPS httplib::httplib nlohmann_json::nlohmann_json LABELS "daemon;slow" TIMEOUT 180)
+endif()
