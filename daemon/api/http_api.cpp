@@ -14,6 +14,7 @@
 #include <optional>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "daemon/api/access.h"
 #include "daemon/api/routes.h"
@@ -79,6 +80,14 @@ struct HttpApi::Impl {
   std::string address;
 
   Impl(Control& c, show::ApiConfig cfg, HttpLimits l) : control{c}, config{std::move(cfg)}, limits{l} {}
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() { stop(); }
+
+  /// Read the token (if required), bind and serve on a thread of its own.
+  [[nodiscard]] Status start();
+  /// Stop serving and join (waits for requests in flight).
+  void stop();
 
   void handle(const httplib::Request& req, httplib::Response& res) const {
     ApiRequest request;
@@ -133,57 +142,86 @@ struct HttpApi::Impl {
   }
 };
 
-HttpApi::HttpApi(Control& control, show::ApiConfig config, HttpLimits limits)
-    : impl_{std::make_unique<Impl>(control, std::move(config), limits)} {}
-
-HttpApi::~HttpApi() { stop(); }
-
-Status HttpApi::start() {
-  Impl& s = *impl_;
-  if (s.thread.joinable()) return fail("the API is already serving on " + s.address);
-  auto listen = parse_listen(s.config.listen);
-  if (!listen) return listen.error().context("[api] listen");
-  auto token = required_token(*listen, s.config.token_file);
-  if (!token) return token.error().context("[api]");
-  s.router.emplace(s.control, *token, staff_page());
-  s.install_handlers();
+Status HttpApi::Impl::start() {
+  if (thread.joinable()) return fail("the API is already serving on " + address);
+  const std::string listen_at = config.listen_at.empty() ? "[api] listen" : config.listen_at;
+  auto listen = parse_listen(config.listen);
+  if (!listen) return listen.error().context(listen_at);
+  auto token = required_token(*listen, config.token_file);
+  if (!token) return token.error().context(config.token_at.empty() ? "[api]" : config.token_at);
+  router.emplace(control, *token, staff_page());
+  install_handlers();
 
   errno = 0;
   int port = listen->port;
   if (port == 0) {
-    port = s.server.bind_to_any_port(listen->host);
-  } else if (!s.server.bind_to_port(listen->host, port)) {
+    port = server.bind_to_any_port(listen->host);
+  } else if (!server.bind_to_port(listen->host, port)) {
     port = -1;
   }
   const std::string shown = listen->host.find(':') != std::string::npos ? "[" + listen->host + "]" : listen->host;
   if (port < 0)
     return fail(ErrorKind::io, "the API cannot listen on " + shown + ":" + std::to_string(listen->port) +
                                    (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()) +
-                                   " (another edutainerd running? a wrong address?)");
-  s.server.widen_backlog(s.limits.backlog);
-  s.address = shown + ":" + std::to_string(port);
-  s.finished = false;
-  s.thread = std::thread([&s] {
-    s.server.listen_after_bind();
-    s.finished = true;
+                                   " (another edutainerd running? a wrong address?)")
+        .context(listen_at);
+  server.widen_backlog(limits.backlog);
+  address = shown + ":" + std::to_string(port);
+  finished = false;
+  thread = std::thread([this] {
+    server.listen_after_bind();
+    finished = true;
   });
   // The socket already queues connections; wait for the accept loop so stop() can always end it.
-  for (int i = 0; i < 2000 && !s.server.is_running() && !s.finished; ++i)
+  for (int i = 0; i < 2000 && !server.is_running() && !finished; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds{1});
   return ok();
 }
 
-std::string HttpApi::address() const { return impl_->address; }
-
-void HttpApi::stop() {
-  Impl& s = *impl_;
-  if (!s.thread.joinable()) return;
+void HttpApi::Impl::stop() {
+  if (!thread.joinable()) return;
   // httplib's stop() only acts once its accept loop runs: repeat until the thread has ended.
-  while (!s.finished) {
-    if (s.server.is_running()) s.server.stop();
+  while (!finished) {
+    if (server.is_running()) server.stop();
     std::this_thread::sleep_for(std::chrono::milliseconds{1});
   }
-  s.thread.join();
+  thread.join();
+}
+
+HttpApi::HttpApi(Control& control, show::ApiConfig config, HttpLimits limits)
+    : impl_{std::make_unique<Impl>(control, std::move(config), limits)} {}
+
+HttpApi::~HttpApi() { stop(); }
+
+Status HttpApi::start() {
+  std::lock_guard lock(mutex_);
+  return impl_->start();
+}
+
+Result<std::string> HttpApi::rebind(show::ApiConfig config) {
+  std::lock_guard lock(mutex_);
+  auto next = std::make_unique<Impl>(impl_->control, std::move(config), impl_->limits);
+  if (auto started = next->start(); !started) return started.error();
+  // The old server may be answering the very request that asked for this (POST /api/v1/reload):
+  // it is stopped on a thread of its own, which waits for its requests in flight.
+  retiring_.emplace_back([old = std::move(impl_)] { old->stop(); });
+  impl_ = std::move(next);
+  return impl_->address;
+}
+
+std::string HttpApi::address() const {
+  std::lock_guard lock(mutex_);
+  return impl_->address;
+}
+
+void HttpApi::stop() {
+  std::vector<std::thread> retiring;
+  {
+    std::lock_guard lock(mutex_);
+    impl_->stop();
+    retiring.swap(retiring_);
+  }
+  for (auto& t : retiring) t.join();
 }
 
 }  // namespace ae::daemon

@@ -8,7 +8,10 @@
 
 #include <cstddef>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "daemon/api/control.h"
 #include "daemon/show/show_file.h"
@@ -39,6 +42,13 @@ class HttpApi {
   /// @return an error naming the address (bad listen, missing token file, port taken) and the
   ///         server is not running; once ok, address() is the bound address
   [[nodiscard]] Status start();
+  /// Serve on `config` instead (a reload moved [api] listen or token_file). The new address is
+  /// bound first: on any error (bad listen, token file, address taken or not on this machine)
+  /// the running listener keeps serving and the error, naming the show file's key, is returned.
+  /// Once bound, the old listener stops accepting and is stopped on a thread of its own, so this
+  /// may be called from one of its own requests (POST /api/v1/reload). Thread-safe.
+  /// @return the new "HOST:PORT"
+  [[nodiscard]] Result<std::string> rebind(show::ApiConfig config);
   /// "HOST:PORT" as bound (the real port when config.listen asked for port 0); "" before start.
   [[nodiscard]] std::string address() const;
   /// Stop serving and join the threads (idempotent; waits for requests in flight).
@@ -46,7 +56,9 @@ class HttpApi {
 
  private:
   struct Impl;
+  mutable std::mutex mutex_;  // guards impl_ and retiring_
   std::unique_ptr<Impl> impl_;
+  std::vector<std::thread> retiring_;  // old listeners being stopped after a rebind
 };
 
 }  // namespace ae::daemon

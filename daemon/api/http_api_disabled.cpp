@@ -14,6 +14,7 @@ Status HttpApi::start() {
   return fail(
       "this build has no HTTP API (configured with AE_WITH_HTTP=OFF: no cpp-httplib); the show runs without it");
 }
+Result<std::string> HttpApi::rebind(show::ApiConfig) { return start().error(); }
 std::string HttpApi::address() const { return {}; }
 void HttpApi::stop() {}
 

@@ -92,17 +92,20 @@ int main(int argc, char** argv) {
 #if AE_HAVE_API
   ae::daemon::ServiceControl control{**service};
   ae::daemon::HttpApi api{control, (*service)->api_config()};
+  ae::daemon::HttpApiListener listener{api};
   // The lights matter more than the staff page: a port in use is logged, the show still runs.
   if (auto started = api.start(); started)
     ae::daemon::log_info("API and staff page on http://" + api.address() + "/");
   else
     ae::daemon::log_error("the HTTP API is not running: " + started.error().message());
+  (*service)->set_api_listener(&listener);  // a reload that changes [api] listen rebinds
 #else
   ae::daemon::log_warning("built without the HTTP API: no staff page, no edutainerctl commands");
 #endif
 
   const int rc = (*service)->run(&*signals);
 #if AE_HAVE_API
+  (*service)->set_api_listener(nullptr);
   api.stop();
 #endif
   return rc;

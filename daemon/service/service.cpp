@@ -340,27 +340,43 @@ void Service::handle_signals(SignalFd& signals, bool& stop) {
   notifier_.ready(reloaded ? "reloaded" : "reload failed, running show kept");
 }
 
+void Service::set_api_listener(ApiListener* listener) {
+  std::lock_guard reload(reload_mutex_);
+  api_listener_ = listener;
+}
+
+Status Service::reload_failed(const Error& error) {
+  log_error("reload failed, the running show is kept: " + error.message());
+  std::lock_guard lock(mutex_);
+  reload_state_ = {false, error.message(), seconds(clock_.now() - started_)};
+  return error;
+}
+
 Status Service::reload() {
   std::lock_guard reload(reload_mutex_);
+  show::ApiConfig api_now;
   {
     std::lock_guard lock(mutex_);
     if (stopping_) return fail("the daemon is stopping");
+    api_now = engine_->show().api;
   }
   auto prepared = prepare(options_.config);
-  const double at = seconds(clock_.now() - started_);
-  if (!prepared) {
-    const std::string message = prepared.error().message();
-    log_error("reload failed, the running show is kept: " + message);
-    std::lock_guard lock(mutex_);
-    reload_state_ = {false, message, at};
-    return prepared.error();
+  if (!prepared) return reload_failed(prepared.error());
+  // A new API address is bound before anything changes: a bad or busy one fails the reload and
+  // the old listener keeps serving the running show.
+  if (api_listener_ != nullptr && show::api_moves(api_now, prepared->show.api)) {
+    auto moved = api_listener_->rebind(prepared->show.api);
+    if (!moved)
+      return reload_failed(
+          fail(moved.error().kind(), moved.error().message() + "; the API stays on " + api_now.listen));
+    log_info("API and staff page moved to http://" + *moved + "/");
   }
   const std::size_t stations = prepared->show.stations.size();
   install(std::move(*prepared));
   if (auto buttons = restart_buttons(); !buttons) log_warning("reload: " + buttons.error().message());
   {
     std::lock_guard lock(mutex_);
-    reload_state_ = {true, "", at};
+    reload_state_ = {true, "", seconds(clock_.now() - started_)};
   }
   log_info("reloaded " + options_.config.string() + ": " + std::to_string(stations) + " station(s)");
   return ok();

@@ -47,6 +47,16 @@ struct ServiceOptions {
 /// what `--check`, start-up and reload agree on. Errors carry the show's file:line.
 [[nodiscard]] Result<show::ShowConfig> check_show(const std::filesystem::path& file, const LightPool& pool);
 
+/// The HTTP listener as a reload sees it (edutainerd's HttpApi through HttpApiListener,
+/// service_control.h); a service without one (tests, a build without the API) never moves it.
+class ApiListener {
+ public:
+  virtual ~ApiListener() = default;
+  /// Serve on `config` from now on; on an error (naming the show file's key) the old listener
+  /// keeps serving. Returns the new "HOST:PORT".
+  [[nodiscard]] virtual Result<std::string> rebind(const show::ApiConfig& config) = 0;
+};
+
 class Service {
  public:
   /// Read the show and start every light (thread mode); nothing blocks on a device.
@@ -75,6 +85,10 @@ class Service {
 
   /// The API address of the show running now (the HTTP server reads it at start).
   [[nodiscard]] show::ApiConfig api_config();
+  /// From now on a reload that changes [api] listen or token_file binds the new address through
+  /// `listener` before anything changes, and fails (the show and the old listener kept) when it
+  /// cannot. `listener` must outlive the service's run() and reloads; null: never moved.
+  void set_api_listener(ApiListener* listener);
   /// How late each of the last frames (up to kLatenessSamples) woke after its deadline, oldest
   /// first: the frame jitter the benchmark reports.
   [[nodiscard]] std::vector<ClockTime> frame_lateness();
@@ -106,7 +120,8 @@ class Service {
   void log_health_changes();
   void record_lateness(ClockTime late);
   void handle_signals(SignalFd& signals, bool& stop);
-  [[nodiscard]] ClockTime begin_stop();  // returns the latest time the loop keeps running
+  [[nodiscard]] Status reload_failed(const Error& error);  // under reload_mutex_
+  [[nodiscard]] ClockTime begin_stop();                    // returns the latest time the loop keeps running
   void finish_stop();
 
   ServiceOptions options_;
@@ -118,6 +133,7 @@ class Service {
 
   std::mutex reload_mutex_;
   LightPool pool_;
+  ApiListener* api_listener_ = nullptr;  // under reload_mutex_
   std::unique_ptr<ButtonPoller> buttons_;
 
   std::mutex mutex_;

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The daemon's side of contract §2: the HTTP API's Control, forwarded to the Service (which is
-// thread-safe). Header-only so the service library builds without the API.
+// thread-safe), and the reload's view of the HTTP server. Header-only so the service library
+// builds without the API.
 #pragma once
 
 #include "daemon/api/control.h"
+#include "daemon/api/http_api.h"
 #include "daemon/service/service.h"
 
 namespace ae::daemon {
@@ -21,6 +23,16 @@ class ServiceControl final : public Control {
 
  private:
   Service& service_;
+};
+
+/// The reload's view of the HTTP server (Service::set_api_listener).
+class HttpApiListener final : public ApiListener {
+ public:
+  explicit HttpApiListener(HttpApi& api) : api_{api} {}
+  [[nodiscard]] Result<std::string> rebind(const show::ApiConfig& config) override { return api_.rebind(config); }
+
+ private:
+  HttpApi& api_;
 };
 
 }  // namespace ae::daemon

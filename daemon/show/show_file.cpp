@@ -262,17 +262,32 @@ const StationConfig* ShowConfig::station(std::string_view name) const {
   return nullptr;
 }
 
+namespace {
+
+/// "show.toml:2:10: api.listen": where `key` is (its table when absent), as error_at says it.
+std::string key_location(const Table& table, std::string_view key) {
+  std::string at = table.error_at(key, "").message();
+  if (at.ends_with(": ")) at.resize(at.size() - 2);
+  return at;
+}
+
+}  // namespace
+
 Result<ShowConfig> parse_show(std::string_view text, const std::filesystem::path& file) {
   auto doc = config::parse(text, file.string());
   if (!doc) return doc.error();
   Table root = Table::root(*doc);
   ShowConfig show;
   show.file = file;
+  show.api.listen_at = file.string() + ": api.listen";
+  show.api.token_at = file.string() + ": api.token_file";
 
   if (auto api = root.optional_table("api"); !api) {
     return api.error();
   } else if (api->has_value()) {
     Table& a = **api;
+    show.api.listen_at = key_location(a, "listen");
+    show.api.token_at = key_location(a, "token_file");
     auto listen = a.optional_string("listen");
     if (!listen) return listen.error();
     if (listen->has_value()) {

@@ -87,7 +87,16 @@ struct ButtonConfig {
 struct ApiConfig {
   std::string listen = "127.0.0.1:8470";
   std::optional<std::filesystem::path> token_file;
+  // Where each key is in the show file ("show.toml:2:10: api.listen"), for the errors found only
+  // when the API binds or reads the token (at start, or at a reload that moves it); "" in tests.
+  std::string listen_at;
+  std::string token_at;
 };
+
+/// Whether a reload to `next` must move the API (a new address or token file).
+[[nodiscard]] inline bool api_moves(const ApiConfig& now, const ApiConfig& next) {
+  return now.listen != next.listen || now.token_file != next.token_file;
+}
 
 struct LightConfig {
   std::string address;

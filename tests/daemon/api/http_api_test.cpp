@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -226,6 +227,86 @@ TEST(HttpToken, WorldReadableTokenRefusesToStart) {
   auto s = api.start();
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message().find("readable by everyone"), std::string::npos) << s.error().message();
+}
+
+// A reload that moves the API: the new address is bound first; a busy or bad one leaves the
+// old listener serving; a good one moves it, and the old port stops accepting.
+TEST(HttpRebind, ABusyOrBadAddressKeepsTheOldListenerAGoodOneMovesIt) {
+  FakeControl control;
+  HttpApi api{control, loopback_any_port()};
+  ASSERT_TRUE(api.start().ok());
+  const std::string old_address = api.address();
+  const int old_port = port_of(api);
+
+  HttpApi other{control, loopback_any_port()};  // holds a port: busy
+  ASSERT_TRUE(other.start().ok());
+  show::ApiConfig busy;
+  busy.listen = other.address();
+  busy.listen_at = "show.toml:2:10: api.listen";
+  auto r = api.rebind(busy);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message().find("show.toml:2:10: api.listen: the API cannot listen on " + other.address()),
+            std::string::npos)
+      << r.error().message();
+  EXPECT_EQ(api.address(), old_address);
+  EXPECT_TRUE(ae::test::tcp_port_open(old_port));
+
+  show::ApiConfig open;  // off loopback without a token: refused, naming the key
+  open.listen = "0.0.0.0:0";
+  open.token_at = "show.toml:1:1: api.token_file";
+  r = api.rebind(open);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message().find("show.toml:1:1: api.token_file"), std::string::npos) << r.error().message();
+  EXPECT_EQ(api.address(), old_address);
+
+  const int port = ae::test::free_tcp_port();
+  ASSERT_GT(port, 0);
+  show::ApiConfig next;
+  next.listen = "127.0.0.1:" + std::to_string(port);
+  r = api.rebind(next);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(*r, next.listen);
+  EXPECT_EQ(api.address(), next.listen);
+  httplib::Client client("127.0.0.1", port);
+  auto answer = client.Get("/api/v1/state");
+  ASSERT_TRUE(answer);
+  EXPECT_EQ(answer->status, 200);
+  bool closed = false;
+  for (int i = 0; i < 300 && !closed; ++i) {
+    closed = !ae::test::tcp_port_open(old_port);
+    if (!closed) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(closed) << "the old listener stops accepting";
+  api.stop();
+  EXPECT_FALSE(ae::test::tcp_port_open(port));
+}
+
+// POST /api/v1/reload moving the API runs on one of the old listener's own workers: answered,
+// no deadlock, and the new one serves.
+TEST(HttpRebind, FromWithinOneOfItsOwnRequests) {
+  struct MovingControl : FakeControl {
+    HttpApi* api = nullptr;
+    show::ApiConfig to;
+    Status reload() override {
+      auto moved = api->rebind(to);
+      if (!moved) return moved.error();
+      return ok();
+    }
+  } control;
+  HttpApi api{control, loopback_any_port()};
+  ASSERT_TRUE(api.start().ok());
+  const int port = ae::test::free_tcp_port();
+  control.api = &api;
+  control.to.listen = "127.0.0.1:" + std::to_string(port);
+  httplib::Client old_client("127.0.0.1", port_of(api));
+  old_client.set_read_timeout(5);
+  auto r = old_client.Post("/api/v1/reload", "", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200) << r->body;
+  httplib::Client client("127.0.0.1", port);
+  auto s = client.Get("/api/v1/state");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->status, 200);
 }
 
 }  // namespace

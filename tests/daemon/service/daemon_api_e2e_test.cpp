@@ -32,9 +32,7 @@ class DaemonApiE2e : public ::testing::Test {
     ASSERT_GT(api_port_, 0);
     sim_ = std::make_unique<Child>(td::modbus_sim_argv(sim_port_, log_), std::filesystem::path{}, dir_ / "sim.err");
     ASSERT_TRUE(ae::test::wait_for_port(sim_port_));
-    const auto text = std::regex_replace(td::rgb_show(td::modbus_address(sim_port_), 400, 50),
-                                         std::regex("127\\.0\\.0\\.1:0"), "127.0.0.1:" + std::to_string(api_port_));
-    td::write_file(show_, text);
+    td::write_file(show_, show_listening_on("127.0.0.1:" + std::to_string(api_port_)));
     daemon_ = std::make_unique<Child>(
         std::vector<std::string>{ae::test::executable("edutainerd").string(), "--config", show_.string(),
                                  "--devices-dir", ae::test::source_path("configs/devices").string()},
@@ -48,6 +46,11 @@ class DaemonApiE2e : public ::testing::Test {
       ::kill(daemon_->pid(), SIGTERM);
       EXPECT_EQ(daemon_->wait(10s), 0) << daemon_->err();
     }
+  }
+  /// The show on the simulator with its API on `listen` (line 2 of the file), `extra` in [api].
+  std::string show_listening_on(const std::string& listen, const std::string& extra = "") const {
+    return std::regex_replace(td::rgb_show(td::modbus_address(sim_port_), 400, 50), std::regex("127\\.0\\.0\\.1:0\""),
+                              listen + "\"" + extra);
   }
   nlohmann::json state() {
     auto r = client_->Get("/api/v1/state");
@@ -131,6 +134,68 @@ TEST_F(DaemonApiE2e, ALostDeviceShowsInItsHealthAndRecovers) {
   sim_->start();
   ASSERT_TRUE(ae::test::wait_for_port(sim_port_));
   EXPECT_TRUE(td::eventually([&] { return health() == "ok"; }, 6s)) << state().dump();
+}
+
+// SIGHUP with a new [api] listen: a busy address and one not on this machine are refused (the
+// old listener and the show kept, the log and the state naming show.toml:2 and api.listen); a
+// free one moves the API there, the old port stops accepting, and the show never stopped.
+TEST_F(DaemonApiE2e, AReloadThatMovesTheApiRebindsOnlyWhenTheNewAddressBinds) {
+  ASSERT_TRUE(td::eventually([&] { return health() == "ok"; }, 5s)) << daemon_->err();
+  httplib::Server squatter;  // holds a loopback port: busy
+  const int busy = squatter.bind_to_any_port("127.0.0.1");
+  ASSERT_GT(busy, 0);
+  const auto reload_fails = [&](const std::string& listen, const std::string& extra, const std::string& why) {
+    const auto failures = [&] { return td::count(daemon_->err(), "<3>reload failed"); };
+    const std::size_t before = failures();
+    td::write_file(show_, show_listening_on(listen, extra));
+    ::kill(daemon_->pid(), SIGHUP);
+    ASSERT_TRUE(td::eventually([&] { return failures() > before; }, 5s)) << daemon_->err();
+    const std::string log = daemon_->err().substr(daemon_->err().rfind("<3>reload failed"));
+    EXPECT_NE(log.find("show.toml:2:"), std::string::npos) << log;
+    EXPECT_NE(log.find("api.listen: the API cannot listen on " + listen), std::string::npos) << log;
+    EXPECT_NE(log.find(why), std::string::npos) << log;
+    EXPECT_NE(log.find("the API stays on 127.0.0.1:" + std::to_string(api_port_)), std::string::npos) << log;
+    const auto s = state();  // still on the old port
+    ASSERT_TRUE(s.contains("reload")) << daemon_->err();
+    EXPECT_EQ(s["reload"]["ok"], false);
+    EXPECT_NE(s["reload"]["message"].get<std::string>().find("api.listen"), std::string::npos) << s.dump();
+    EXPECT_EQ(s["stations"][0]["program"], "rgb");
+  };
+  reload_fails("127.0.0.1:" + std::to_string(busy), "", "Address already in use");
+  // TEST-NET-1 (RFC 5737) is on no interface here: the bind fails, nothing is sent anywhere.
+  const auto token = dir_ / "token";
+  td::write_file(token, "s3cret\n");
+  std::filesystem::permissions(token, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  reload_fails("192.0.2.1:8470", "\ntoken_file = \"token\"", "Cannot assign requested address");
+
+  const int moved = ae::test::free_tcp_port();
+  ASSERT_GT(moved, 0);
+  const std::size_t lines_before = td::read_light_log(log_).size();
+  td::write_file(show_, show_listening_on("127.0.0.1:" + std::to_string(moved)));
+  ::kill(daemon_->pid(), SIGHUP);
+  ASSERT_TRUE(td::eventually([&] { return daemon_->err().find("<6>reloaded") != std::string::npos; }, 5s))
+      << daemon_->err();
+  EXPECT_NE(daemon_->err().find("moved to http://127.0.0.1:" + std::to_string(moved) + "/"), std::string::npos)
+      << daemon_->err();
+  httplib::Client there("127.0.0.1", moved);
+  there.set_read_timeout(5, 0);
+  auto r = there.Get("/api/v1/state");
+  ASSERT_TRUE(r) << daemon_->err();
+  EXPECT_EQ(r->status, 200);
+  const auto s = nlohmann::json::parse(r->body, nullptr, false);
+  EXPECT_EQ(s["reload"]["ok"], true) << r->body;
+  EXPECT_EQ(s["stations"][0]["devices"][0]["health"], "ok") << r->body;
+  EXPECT_TRUE(td::eventually([&] { return !ae::test::tcp_port_open(api_port_); }, 5s))
+      << "the old port stops accepting";
+  EXPECT_TRUE(td::eventually([&] { return td::read_light_log(log_).size() > lines_before + 2; }, 3s))
+      << "the show runs on";
+
+  // POST /api/v1/reload on the new port moves it back: answered over the old connection.
+  td::write_file(show_, show_listening_on("127.0.0.1:" + std::to_string(api_port_)));
+  r = there.Post("/api/v1/reload", "{}", "application/json");
+  ASSERT_TRUE(r) << daemon_->err();
+  EXPECT_EQ(r->status, 200) << r->body;
+  EXPECT_TRUE(td::eventually([&] { return health() == "ok"; }, 5s)) << "back on the first port: " << daemon_->err();
 }
 
 }  // namespace

@@ -152,6 +152,13 @@ inline std::vector<std::pair<double, int>> rising_edges(const std::vector<LogLin
   return out;
 }
 
+/// How often `needle` occurs in `text`.
+inline std::size_t count(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + needle.size())) ++n;
+  return n;
+}
+
 /// Poll `done` every 20 ms until it holds or `timeout` passes.
 inline bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
