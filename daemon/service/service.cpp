@@ -233,6 +233,25 @@ void Service::record_lateness(ClockTime late) {
   else
     lateness_[lateness_next_] = late;
   lateness_next_ = (lateness_next_ + 1) % kLatenessSamples;
+  ++frames_run_;
+}
+
+void Service::record_missed(std::uint64_t slots) {
+  std::lock_guard lock(lateness_mutex_);
+  frames_missed_ += slots;
+}
+
+FrameState Service::frame_state() {
+  FrameState f;
+  {
+    std::lock_guard lock(mutex_);
+    f.hz = frame_hz_;
+  }
+  std::lock_guard lock(lateness_mutex_);
+  f.count = frames_run_;
+  f.missed = frames_missed_;
+  for (const ClockTime late : lateness_) f.late_max_ms = std::max(f.late_max_ms, seconds(late) * 1000.0);
+  return f;
 }
 
 std::vector<ClockTime> Service::frame_lateness() {
@@ -297,16 +316,20 @@ int Service::run(SignalFd* signals) {
       std::lock_guard lock(mutex_);
       if (engine_->safe_state_reached({mono, show::local_time_of(std::time(nullptr))}) || mono >= *stop_deadline) break;
     }
+    bool new_grid = false;
     {
       std::lock_guard lock(mutex_);
       if (frame_hz_changed_) {  // a reload changed the rate: a new grid from now
         start = clock_.now();
         period = period_of(frame_hz_);
         frame_hz_changed_ = false;
+        new_grid = true;
       }
     }
     // Absolute deadlines on one grid: a late frame skips to the next slot, nothing drifts.
+    const ClockTime previous = deadline;
     deadline = next_frame(start, period, clock_.now());
+    if (!new_grid && deadline > previous + period) record_missed(std::uint64_t((deadline - previous) / period) - 1);
     if (auto armed = timer->arm(deadline); !armed) {
       log_error(armed.error().message());
       break;
@@ -424,6 +447,7 @@ void Service::finish_stop() {
 }
 
 nlohmann::json Service::state() {
+  const FrameState frames = frame_state();  // before mutex_: the lateness ring is read outside the engine's lock
   std::lock_guard lock(mutex_);
   const show::Now t = now();
   DaemonState st;
@@ -432,6 +456,7 @@ nlohmann::json Service::state() {
   st.uptime_s = seconds(t.mono - started_);
   st.blackout = engine_->blacked_out();
   st.reload = reload_state_;
+  st.frames = frames;
   st.stations = engine_->view(t);
   st.lux_hours_per_year = lux_hours_;
   for (std::size_t i = 0; i < show.stations.size() && i < stations_.size(); ++i) {

@@ -119,6 +119,8 @@ class Service {
   void check_ready(ClockTime now);
   void log_health_changes();
   void record_lateness(ClockTime late);
+  void record_missed(std::uint64_t slots);
+  [[nodiscard]] FrameState frame_state();
   void handle_signals(SignalFd& signals, bool& stop);
   [[nodiscard]] Status reload_failed(const Error& error);  // under reload_mutex_
   [[nodiscard]] ClockTime begin_stop();                    // returns the latest time the loop keeps running
@@ -150,9 +152,11 @@ class Service {
   // frame loop only: the health each light had when last looked at, so changes are logged once
   std::map<const controller::Light*, controller::HealthState> health_seen_;
   std::uint64_t frames_ = 0;
-  std::mutex lateness_mutex_;
+  std::mutex lateness_mutex_;        // guards the four below
   std::vector<ClockTime> lateness_;  // ring of kLatenessSamples
   std::size_t lateness_next_ = 0;
+  std::uint64_t frames_run_ = 0;
+  std::uint64_t frames_missed_ = 0;  // grid slots skipped because the loop woke too late
 };
 
 }  // namespace ae::daemon

@@ -42,6 +42,11 @@ nlohmann::json state_json(const DaemonState& state) {
       {"uptime_s", state.uptime_s},
       {"blackout", state.blackout},
       {"reload", {{"ok", state.reload.ok}, {"message", state.reload.message}, {"at_s", state.reload.at_s}}},
+      {"frames",
+       {{"hz", state.frames.hz},
+        {"count", state.frames.count},
+        {"missed", state.frames.missed},
+        {"late_max_ms", state.frames.late_max_ms}}},
       {"stations", nlohmann::json::array()}};
   for (std::size_t i = 0; i < state.stations.size(); ++i) {
     const double lux = i < state.lux_hours_per_year.size() ? state.lux_hours_per_year[i] : 0.0;

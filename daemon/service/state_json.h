@@ -3,6 +3,7 @@
 // running daemon: the engine's station views, each light's health and counters, the last reload.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,21 @@ struct ReloadState {
   double at_s = 0.0;    // seconds since the daemon started (0: never reloaded)
 };
 
+/// The frame loop's timing: how many frames ran, how many slots were skipped because the loop
+/// woke more than a period late, and the latest wake-up over the recent frames.
+struct FrameState {
+  int hz = 0;
+  std::uint64_t count = 0;
+  std::uint64_t missed = 0;
+  double late_max_ms = 0.0;  // over the last Service::kLatenessSamples frames
+};
+
 struct DaemonState {
   std::string show_file;
   double uptime_s = 0.0;
   bool blackout = false;
   ReloadState reload;
+  FrameState frames;
   std::vector<show::StationView> stations;
   std::vector<double> lux_hours_per_year;         // per station
   std::vector<std::vector<DeviceState>> devices;  // per station, lights in config order

@@ -33,3 +33,8 @@ if(AE_WITH_HTTP AND TARGET httplib::httplib)
   ae_add_test(daemon_garbage_e2e_test SOURCES daemon_garbage_e2e_test.cpp
     DEPS httplib::httplib nlohmann_json::nlohmann_json LABELS "daemon;slow" TIMEOUT 180)
 endif()
+# daemon_load_e2e_test: 200 concurrent HTTP clients against edutainerd on loopback.
+if(AE_WITH_HTTP AND TARGET httplib::httplib)
+  ae_add_test(daemon_load_e2e_test SOURCES daemon_load_e2e_test.cpp
+    DEPS httplib::httplib nlohmann_json::nlohmann_json LABELS "daemon;slow" TIMEOUT 120)
+endif()

@@ -7,6 +7,7 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <optional>
 #include <thread>
 
 #include "controller/devices/system_links.h"
@@ -163,6 +164,7 @@ TEST(DaemonState, TheJsonHasTheContractsFields) {
   s.show_file = "/etc/edutainer/show.toml";
   s.uptime_s = 12.5;
   s.reload = {false, "show.toml:7: bad", 3.0};
+  s.frames = {50, 1234, 2, 7.5};
   show::StationView v;
   v.name = "knee";
   v.program = "rgb";
@@ -190,6 +192,10 @@ TEST(DaemonState, TheJsonHasTheContractsFields) {
   EXPECT_EQ(j["reload"]["ok"], false);
   EXPECT_EQ(j["reload"]["message"], "show.toml:7: bad");
   EXPECT_EQ(j["reload"]["at_s"], 3.0);
+  EXPECT_EQ(j["frames"]["hz"], 50);
+  EXPECT_EQ(j["frames"]["count"], 1234);
+  EXPECT_EQ(j["frames"]["missed"], 2);
+  EXPECT_EQ(j["frames"]["late_max_ms"], 7.5);
   const auto& st = j["stations"][0];
   EXPECT_EQ(st["name"], "knee");
   EXPECT_EQ(st["program"], "rgb");
@@ -311,6 +317,53 @@ TEST_F(DaemonServiceTest, ABrokenReloadKeepsTheRunningShowAndSaysWhereItIsWrong)
   j = s.state();
   EXPECT_EQ(j["reload"]["ok"], true);
   EXPECT_EQ(j["reload"]["message"], "");
+}
+
+// The reload asks the listener to move only when [api] changes, and a refusal fails the whole
+// reload: the running show stays, the state says why.
+TEST_F(DaemonServiceTest, AReloadMovesTheApiThroughItsListenerOnlyWhenApiChanges) {
+  struct FakeListener final : ApiListener {
+    std::vector<show::ApiConfig> asked;
+    std::optional<std::string> refuse;
+    Result<std::string> rebind(const show::ApiConfig& c) override {
+      asked.push_back(c);
+      if (refuse) return fail(ErrorKind::io, c.listen_at + ": " + *refuse);
+      return c.listen;
+    }
+  } listener;
+  auto service = make();
+  ASSERT_TRUE(service) << service.error().message();
+  Service& s = **service;
+  s.set_api_listener(&listener);
+  td::write_file(file_, td::rgb_show("sim:knee", 500, 40));  // same [api]: not moved
+  ASSERT_TRUE(s.reload());
+  EXPECT_TRUE(listener.asked.empty());
+
+  const auto moved_show = [](int dwell) {
+    auto text = td::rgb_show("sim:knee", dwell, 40);
+    return text.replace(text.find("127.0.0.1:0"), 11, "127.0.0.1:8471");
+  };
+  listener.refuse = "the API cannot listen on 127.0.0.1:8471: Address already in use";
+  td::write_file(file_, moved_show(600));
+  const auto refused = s.reload();
+  ASSERT_FALSE(refused);
+  ASSERT_EQ(listener.asked.size(), 1U);
+  EXPECT_EQ(listener.asked[0].listen, "127.0.0.1:8471");
+  EXPECT_EQ(listener.asked[0].listen_at, file_.string() + ":2:10: api.listen");
+  EXPECT_NE(refused.error().message().find("show.toml:2:10: api.listen: the API cannot listen"), std::string::npos)
+      << refused.error().message();
+  EXPECT_NE(refused.error().message().find("the API stays on 127.0.0.1:0"), std::string::npos);
+  auto j = s.state();
+  EXPECT_EQ(j["reload"]["ok"], false);
+  EXPECT_NE(j["reload"]["message"].get<std::string>().find("api.listen"), std::string::npos);
+  EXPECT_EQ(s.api_config().listen, "127.0.0.1:0") << "the running show (and its [api]) kept";
+
+  listener.refuse.reset();
+  ASSERT_TRUE(s.reload());
+  EXPECT_EQ(listener.asked.size(), 2U);
+  EXPECT_EQ(s.api_config().listen, "127.0.0.1:8471");
+  EXPECT_EQ(s.state()["reload"]["ok"], true);
+  s.set_api_listener(nullptr);
 }
 
 TEST_F(DaemonServiceTest, CreateRefusesBrokenShowsAndDevicesFolders) {
