@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -73,7 +75,8 @@ struct HttpApi::Impl {
   Control& control;
   show::ApiConfig config;
   HttpLimits limits;
-  std::optional<Router> router;
+  mutable std::mutex router_mutex;       // guards router: a reload may change the token
+  std::shared_ptr<const Router> router;  // what the requests are handed to
   Server server;
   std::thread thread;
   std::atomic<bool> finished{false};
@@ -97,7 +100,12 @@ struct HttpApi::Impl {
     request.origin = req.get_header_value("Origin");
     request.host = req.get_header_value("Host");
     request.body = req.body;
-    fill(res, router->handle(request));
+    std::shared_ptr<const Router> r;
+    {
+      std::lock_guard lock(router_mutex);
+      r = router;
+    }
+    fill(res, r->handle(request));
   }
 
   void install_handlers() {
@@ -149,7 +157,7 @@ Status HttpApi::Impl::start() {
   if (!listen) return listen.error().context(listen_at);
   auto token = required_token(*listen, config.token_file);
   if (!token) return token.error().context(config.token_at.empty() ? "[api]" : config.token_at);
-  router.emplace(control, *token, staff_page());
+  router = std::make_shared<const Router>(control, *token, staff_page());
   install_handlers();
 
   errno = 0;
@@ -200,6 +208,22 @@ Status HttpApi::start() {
 
 Result<std::string> HttpApi::rebind(show::ApiConfig config) {
   std::lock_guard lock(mutex_);
+  const bool same_address = config.listen == impl_->config.listen || config.listen == impl_->address;
+  if (impl_->thread.joinable() && same_address) {
+    // Only the token file changed: the address stays bound (binding it again would collide), the
+    // requests from now on are checked against the new token.
+    auto listen = parse_listen(config.listen);
+    if (!listen) return listen.error().context(config.listen_at.empty() ? "[api] listen" : config.listen_at);
+    auto token = required_token(*listen, config.token_file);
+    if (!token) return token.error().context(config.token_at.empty() ? "[api]" : config.token_at);
+    auto next = std::make_shared<const Router>(impl_->control, *token, staff_page());
+    {
+      std::lock_guard router(impl_->router_mutex);
+      impl_->router = std::move(next);
+    }
+    impl_->config = std::move(config);
+    return impl_->address;
+  }
   auto next = std::make_unique<Impl>(impl_->control, std::move(config), impl_->limits);
   if (auto started = next->start(); !started) return started.error();
   // The old server may be answering the very request that asked for this (POST /api/v1/reload):

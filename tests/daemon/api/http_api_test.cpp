@@ -309,5 +309,39 @@ TEST(HttpRebind, FromWithinOneOfItsOwnRequests) {
   EXPECT_EQ(s->status, 200);
 }
 
+// A new token file on the same address: the listener stays, the token changes; a bad one is
+// refused and the old rule stays.
+TEST(HttpRebind, ATokenChangeAloneKeepsTheListener) {
+  ae::test::TempDir dir;
+  FakeControl control;
+  HttpApi api{control, loopback_any_port()};
+  ASSERT_TRUE(api.start().ok());
+  show::ApiConfig same;
+  same.listen = api.address();
+  same.token_file = dir.path() / "token";
+  same.token_at = "show.toml:3:14: api.token_file";
+  std::ofstream(*same.token_file) << "s3cret\n";
+  ::chmod(same.token_file->c_str(), 0644);
+  auto r = api.rebind(same);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message().find("show.toml:3:14: api.token_file"), std::string::npos) << r.error().message();
+  httplib::Client client("127.0.0.1", port_of(api));
+  auto open = client.Post("/api/v1/blackout", "", "application/json");
+  ASSERT_TRUE(open);
+  EXPECT_EQ(open->status, 200) << "the old rule (no token on loopback) stays";
+
+  ::chmod(same.token_file->c_str(), 0600);
+  r = api.rebind(same);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(*r, same.listen);
+  auto none = client.Post("/api/v1/blackout", "", "application/json");
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->status, 401);
+  client.set_bearer_token_auth("s3cret");
+  auto right = client.Post("/api/v1/blackout", "", "application/json");
+  ASSERT_TRUE(right);
+  EXPECT_EQ(right->status, 200);
+}
+
 }  // namespace
 }  // namespace ae::daemon
