@@ -271,6 +271,35 @@ std::string key_location(const Table& table, std::string_view key) {
   return at;
 }
 
+/// The [api] table (defaults when absent), with where each key is for later errors.
+Result<ApiConfig> parse_api(Table& root, const std::filesystem::path& file) {
+  ApiConfig out;
+  out.listen_at = file.string() + ": api.listen";
+  out.token_at = file.string() + ": api.token_file";
+  auto api = root.optional_table("api");
+  if (!api) return api.error();
+  if (!api->has_value()) return out;
+  Table& a = **api;
+  out.listen_at = key_location(a, "listen");
+  out.token_at = key_location(a, "token_file");
+  auto listen = a.optional_string("listen");
+  if (!listen) return listen.error();
+  if (listen->has_value()) {
+    if ((*listen)->empty() || (*listen)->find(':') == std::string::npos)
+      return a.error_at("listen", fmt::format("\"{}\" is not HOST:PORT", **listen));
+    out.listen = **listen;
+  }
+  auto token = a.optional_string("token_file");
+  if (!token) return token.error();
+  if (token->has_value()) {
+    if ((*token)->empty()) return a.error_at("token_file", "empty path");
+    std::filesystem::path p{**token};
+    out.token_file = p.is_relative() ? file.parent_path() / p : p;
+  }
+  if (auto done = a.finish(); !done) return done.error();
+  return out;
+}
+
 }  // namespace
 
 Result<ShowConfig> parse_show(std::string_view text, const std::filesystem::path& file) {
@@ -279,31 +308,9 @@ Result<ShowConfig> parse_show(std::string_view text, const std::filesystem::path
   Table root = Table::root(*doc);
   ShowConfig show;
   show.file = file;
-  show.api.listen_at = file.string() + ": api.listen";
-  show.api.token_at = file.string() + ": api.token_file";
-
-  if (auto api = root.optional_table("api"); !api) {
-    return api.error();
-  } else if (api->has_value()) {
-    Table& a = **api;
-    show.api.listen_at = key_location(a, "listen");
-    show.api.token_at = key_location(a, "token_file");
-    auto listen = a.optional_string("listen");
-    if (!listen) return listen.error();
-    if (listen->has_value()) {
-      if ((*listen)->empty() || (*listen)->find(':') == std::string::npos)
-        return a.error_at("listen", fmt::format("\"{}\" is not HOST:PORT", **listen));
-      show.api.listen = **listen;
-    }
-    auto token = a.optional_string("token_file");
-    if (!token) return token.error();
-    if (token->has_value()) {
-      if ((*token)->empty()) return a.error_at("token_file", "empty path");
-      std::filesystem::path p{**token};
-      show.api.token_file = p.is_relative() ? file.parent_path() / p : p;
-    }
-    if (auto done = a.finish(); !done) return done.error();
-  }
+  auto api = parse_api(root, file);
+  if (!api) return api.error();
+  show.api = std::move(*api);
 
   auto hz = root.optional_integer("frame_hz", limits::min_frame_hz, limits::max_frame_hz);
   if (!hz) return hz.error();
