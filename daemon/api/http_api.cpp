@@ -228,7 +228,18 @@ Result<std::string> HttpApi::rebind(show::ApiConfig config) {
   if (auto started = next->start(); !started) return started.error();
   // The old server may be answering the very request that asked for this (POST /api/v1/reload):
   // it is stopped on a thread of its own, which waits for its requests in flight.
-  retiring_.emplace_back([old = std::move(impl_)] { old->stop(); });
+  // Those retired earlier and done are joined now, so months of reloads leave no threads behind.
+  std::erase_if(retiring_, [](Retiring& r) {
+    if (!*r.done) return false;
+    r.thread.join();
+    return true;
+  });
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  retiring_.push_back({std::thread([old = std::move(impl_), done] {
+                         old->stop();
+                         *done = true;
+                       }),
+                       done});
   impl_ = std::move(next);
   return impl_->address;
 }
@@ -239,13 +250,13 @@ std::string HttpApi::address() const {
 }
 
 void HttpApi::stop() {
-  std::vector<std::thread> retiring;
+  std::vector<Retiring> retiring;
   {
     std::lock_guard lock(mutex_);
     impl_->stop();
     retiring.swap(retiring_);
   }
-  for (auto& t : retiring) t.join();
+  for (auto& r : retiring) r.thread.join();
 }
 
 }  // namespace ae::daemon

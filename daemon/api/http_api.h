@@ -6,6 +6,7 @@
 // Built without AE_WITH_HTTP, start() fails saying so and the daemon runs without its API.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -46,7 +47,8 @@ class HttpApi {
   /// bound first: on any error (bad listen, token file, address taken or not on this machine)
   /// the running listener keeps serving and the error, naming the show file's key, is returned.
   /// Once bound, the old listener stops accepting and is stopped on a thread of its own, so this
-  /// may be called from one of its own requests (POST /api/v1/reload). Thread-safe.
+  /// may be called from one of its own requests (POST /api/v1/reload). Thread-safe, but not
+  /// while stop() runs (edutainerd detaches the reload from the API before it stops it).
   /// @return the new "HOST:PORT"
   [[nodiscard]] Result<std::string> rebind(show::ApiConfig config);
   /// "HOST:PORT" as bound (the real port when config.listen asked for port 0); "" before start.
@@ -58,7 +60,11 @@ class HttpApi {
   struct Impl;
   mutable std::mutex mutex_;  // guards impl_ and retiring_
   std::unique_ptr<Impl> impl_;
-  std::vector<std::thread> retiring_;  // old listeners being stopped after a rebind
+  struct Retiring {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
+  std::vector<Retiring> retiring_;  // old listeners being stopped after a rebind
 };
 
 }  // namespace ae::daemon
