@@ -392,7 +392,7 @@ Status Service::reload() {
     if (!moved)
       return reload_failed(
           fail(moved.error().kind(), moved.error().message() + "; the API stays on " + api_now.listen));
-    log_info("API and staff page moved to http://" + *moved + "/");
+    log_info("API and staff page now on http://" + *moved + "/");
   }
   const std::size_t stations = prepared->show.stations.size();
   install(std::move(*prepared));

@@ -175,7 +175,8 @@ TEST_F(DaemonApiE2e, AReloadThatMovesTheApiRebindsOnlyWhenTheNewAddressBinds) {
   ::kill(daemon_->pid(), SIGHUP);
   ASSERT_TRUE(td::eventually([&] { return daemon_->err().find("<6>reloaded") != std::string::npos; }, 5s))
       << daemon_->err();
-  EXPECT_NE(daemon_->err().find("moved to http://127.0.0.1:" + std::to_string(moved) + "/"), std::string::npos)
+  EXPECT_NE(daemon_->err().find("API and staff page now on http://127.0.0.1:" + std::to_string(moved) + "/"),
+            std::string::npos)
       << daemon_->err();
   httplib::Client there("127.0.0.1", moved);
   there.set_read_timeout(5, 0);
