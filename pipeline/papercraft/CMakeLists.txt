@@ -3,3 +3,10 @@
 # net output (OBJ, SVG, PDF), lit renders of the folded model. See README.md in this folder.
 # One library per stage, so each is readable and testable alone; net.h is the value they share.
 ae_add_module(papercraft_net HEADER_ONLY DEPS)
+
+# A. Paper mesh: box -> subdivided/decimated -> shrink-wrapped onto the structures (CGAL AABB tree
+# in closest_point.cpp only) -> offset; plus the per-layer wrapped meshes.
+ae_add_module(papercraft_mesh
+  SOURCES closest_point.cpp shrink_wrap.cpp enclosure.cpp paper_mesh.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface fmt::fmt
+  PRIVATE_DEPS CGAL::CGAL)
