@@ -19,6 +19,7 @@ namespace {
 
 constexpr double kMaxFoldDeg = 150;  // sharpest fold between two paper faces a move may create
 constexpr int kEncloseRounds = 40;
+constexpr int kWrapAttempts = 6;  // wraps with a growing offset before giving up on enclosure
 
 Status check_options(const PaperMeshOptions& o) {
   if (o.target_triangles < 12 || o.target_triangles > kMaxPaperTriangles)
@@ -150,16 +151,27 @@ Status enclose(GuardedMesh& g, const std::vector<mesh::Vec3f>& points, double ma
   }
 }
 
-/// One wrap onto a surface, then enclosure of its points, then the angle guard's check.
+/// One wrap onto a surface, then enclosure of its points. When the local pushes cannot enclose every
+/// point (a sharp corner under a large face: pushing one more vertex out would break the angle or
+/// fold guard), the wrap is redone from the same start with a larger offset: the further out the
+/// paper, the rounder the surface it settles on and the less its faces cut corners.
 Status wrap_onto(GuardedMesh& g, const ClosestFn& closest, const std::vector<mesh::Vec3f>& points,
                  const PaperMeshOptions& options, const std::string& what) {
-  WrapOptions w;
-  w.offset_mm = options.offset_mm;
-  w.min_angle_deg = options.min_angle_deg;
-  w.max_fold_deg = kMaxFoldDeg;
-  shrink_wrap(g, closest, w);
-  AE_TRY(enclose(g, points, std::max(0.5 * options.offset_mm, 0.1), what), "failed to wrap the " + what);
-  return ok();
+  const GuardedMesh start = g;
+  Status last = ok();
+  double offset = options.offset_mm;
+  for (int attempt = 0; attempt < kWrapAttempts; ++attempt) {
+    g = start;
+    WrapOptions w;
+    w.offset_mm = offset;
+    w.min_angle_deg = options.min_angle_deg;
+    w.max_fold_deg = kMaxFoldDeg;
+    shrink_wrap(g, closest, w);
+    last = enclose(g, points, std::max(0.5 * offset, 0.1), what);
+    if (last) return ok();
+    offset = 1.5 * offset + 1.0;
+  }
+  return last.error().context("failed to wrap the " + what);
 }
 
 std::vector<mesh::Vec3f> vertices_of(const std::vector<const mesh::TriMesh*>& meshes) {
