@@ -8,5 +8,5 @@ ae_add_module(papercraft_net HEADER_ONLY DEPS)
 # in closest_point.cpp only) -> offset; plus the per-layer wrapped meshes.
 ae_add_module(papercraft_mesh
   SOURCES closest_point.cpp shrink_wrap.cpp enclosure.cpp paper_mesh.cpp
-  DEPS ae::papercraft_net ae::mesh ae::firmware_iface fmt::fmt
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_parallel fmt::fmt
   PRIVATE_DEPS CGAL::CGAL)

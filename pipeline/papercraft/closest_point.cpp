@@ -54,9 +54,9 @@ Result<SurfaceIndex> SurfaceIndex::build(const std::vector<const mesh::TriMesh*>
     const mesh::TriMesh& mesh = *meshes[m];
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
       if (!finite(mesh.positions[v]))
-        return fail(ErrorKind::invalid_input,
-                    fmt::format("{}: \"{}\" vertex {} has a coordinate that is not a finite number", name,
-                                mesh.source, v));
+        return fail(
+            ErrorKind::invalid_input,
+            fmt::format("{}: \"{}\" vertex {} has a coordinate that is not a finite number", name, mesh.source, v));
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const mesh::Triangle& t = mesh.triangles[f];
       if (t[0] >= mesh.positions.size() || t[1] >= mesh.positions.size() || t[2] >= mesh.positions.size())

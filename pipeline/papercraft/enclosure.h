@@ -28,6 +28,7 @@ class InsideTest {
 };
 
 /// Indices into `points` of those not inside `closed` (winding number 0).
-[[nodiscard]] std::vector<std::size_t> points_outside(const mesh::TriMesh& closed, const std::vector<mesh::Vec3f>& points);
+[[nodiscard]] std::vector<std::size_t> points_outside(const mesh::TriMesh& closed,
+                                                      const std::vector<mesh::Vec3f>& points);
 
 }  // namespace ae::papercraft

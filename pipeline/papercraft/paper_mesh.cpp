@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "common/parallel/parallel_for.h"
 #include "pipeline/mesh/decimate.h"
 #include "pipeline/papercraft/closest_point.h"
 #include "pipeline/papercraft/enclosure.h"
@@ -23,8 +25,8 @@ constexpr int kWrapAttempts = 6;  // wraps with a growing offset before giving u
 
 Status check_options(const PaperMeshOptions& o) {
   if (o.target_triangles < 12 || o.target_triangles > kMaxPaperTriangles)
-    return fail(ErrorKind::invalid_input,
-                fmt::format("target of {} triangles is out of range (12 to {})", o.target_triangles, kMaxPaperTriangles));
+    return fail(ErrorKind::invalid_input, fmt::format("target of {} triangles is out of range (12 to {})",
+                                                      o.target_triangles, kMaxPaperTriangles));
   if (!std::isfinite(o.offset_mm) || o.offset_mm < 0 || o.offset_mm > kMaxPaperOffsetMm)
     return fail(ErrorKind::invalid_input,
                 fmt::format("offset of {} mm is out of range (0 to {} mm)", o.offset_mm, kMaxPaperOffsetMm));
@@ -115,19 +117,30 @@ mesh::TriMesh to_tri_mesh(const GuardedMesh& g, std::string source) {
 /// the point lies `margin` inside; repeated until the winding-number test finds every point inside.
 Status enclose(GuardedMesh& g, const std::vector<mesh::Vec3f>& points, double margin, const std::string& what) {
   const auto& tris = g.triangles();
+  // Pushing vertices out rarely uncovers a point that was inside, so the rounds re-test only the
+  // points outside so far; a full test of every point closes each batch of rounds.
+  std::vector<mesh::Vec3f> candidates = points;
+  bool full = true;
   for (int round = 0;; ++round) {
     const mesh::TriMesh current = to_tri_mesh(g, what);
-    const std::vector<std::size_t> outside = points_outside(current, points);
-    if (outside.empty()) return ok();
-    if (round == kEncloseRounds) {
-      const auto& p = points[outside.front()];
-      return fail(fmt::format("failed to make the {} enclose the structures: {} structure vertices stay outside "
-                              "after {} rounds of pushing it out, e.g. ({:.2f}, {:.2f}, {:.2f}) mm",
-                              what, outside.size(), kEncloseRounds, p[0], p[1], p[2]));
+    std::vector<mesh::Vec3f> outside;
+    for (const std::size_t i : points_outside(current, candidates)) outside.push_back(candidates[i]);
+    if (outside.empty()) {
+      if (full) return ok();
+      candidates = points;  // verify everything before saying so
+      full = true;
+      continue;
+    }
+    if (round >= kEncloseRounds) {
+      const auto& p = outside.front();
+      return fail(
+          fmt::format("failed to make the {} enclose the structures: {} structure vertices stay outside "
+                      "after {} rounds of pushing it out, e.g. ({:.2f}, {:.2f}, {:.2f}) mm",
+                      what, outside.size(), kEncloseRounds, p[0], p[1], p[2]));
     }
     std::vector<double> push(g.positions().size(), 0.0);
-    for (const std::size_t i : outside) {
-      const Vec3d s = to_vec3d(points[i]);
+    for (const mesh::Vec3f& point : outside) {
+      const Vec3d s = to_vec3d(point);
       std::size_t best = 0;
       double best_d2 = 1e300;
       for (std::size_t f = 0; f < tris.size(); ++f) {
@@ -145,9 +158,12 @@ Status enclose(GuardedMesh& g, const std::vector<mesh::Vec3f>& points, double ma
     for (std::uint32_t v = 0; v < push.size(); ++v)
       if (push[v] > 0) moved = g.try_move(v, g.positions()[v] + push[v] * g.vertex_normal(v)) > 0 || moved;
     if (!moved)
-      return fail(fmt::format("failed to make the {} enclose the structures: {} structure vertices are outside and "
-                              "no vertex can move out without folding the paper",
-                              what, outside.size()));
+      return fail(
+          fmt::format("failed to make the {} enclose the structures: {} structure vertices are outside and "
+                      "no vertex can move out without folding the paper",
+                      what, outside.size()));
+    candidates = std::move(outside);
+    full = false;
   }
 }
 
@@ -190,17 +206,26 @@ Result<PaperMeshes> make_paper_meshes(const std::vector<std::vector<const mesh::
   if (layers.empty()) return fail(ErrorKind::invalid_input, "failed to make the paper mesh: the scene has no layer");
 
   // One closest-point index per layer: the wrapped meshes use one each, the paper the nearest of all.
-  std::vector<SurfaceIndex> indices;
   mesh::Box3 box;
   for (std::size_t l = 0; l < layers.size(); ++l) {
-    const std::string name = fmt::format("layer {}", l + 1);
     if (layers[l].empty())
-      return fail(ErrorKind::invalid_input, fmt::format("failed to make the paper mesh: {} has no mesh", name));
-    auto index = SurfaceIndex::build(layers[l], name);
-    if (!index) return index.error().context("failed to make the paper mesh");
-    indices.push_back(std::move(index).value());
-    for (const auto* m : layers[l]) box.add(mesh::bounds(*m));
+      return fail(ErrorKind::invalid_input, fmt::format("failed to make the paper mesh: layer {} has no mesh", l + 1));
+    for (const auto* m : layers[l])
+      if (m != nullptr) box.add(mesh::bounds(*m));
   }
+  // One closest-point index per layer (built in parallel): the wrapped meshes use one each, the
+  // paper the nearest of all.
+  std::vector<std::optional<SurfaceIndex>> built(layers.size());
+  AE_TRY(parallel::parallel_for_status(layers.size(),
+                                       [&](std::size_t l) -> Status {
+                                         auto index = SurfaceIndex::build(layers[l], fmt::format("layer {}", l + 1));
+                                         if (!index) return index.error();
+                                         built[l] = std::move(index).value();
+                                         return ok();
+                                       }),
+         "failed to make the paper mesh");
+  std::vector<SurfaceIndex> indices;
+  for (auto& b : built) indices.push_back(std::move(*b));
 
   // The box, grown so the wrap starts clear of everything; then subdivided to the first level with
   // at least the target count.
@@ -242,7 +267,8 @@ Result<PaperMeshes> make_paper_meshes(const std::vector<std::vector<const mesh::
     w.iterations = 30;
     w.min_angle_deg = options.min_angle_deg;
     w.max_fold_deg = kMaxFoldDeg;
-    shrink_wrap(paper, [&](const Vec3d& p) { return onto_ellipsoid(p, centre, half); }, w);
+    shrink_wrap(
+        paper, [&](const Vec3d& p) { return onto_ellipsoid(p, centre, half); }, w);
   }
 
   // The paper: onto the union of the structures (the nearest of the layers' closest points).
@@ -263,20 +289,27 @@ Result<PaperMeshes> make_paper_meshes(const std::vector<std::vector<const mesh::
   out.paper = to_tri_mesh(paper, "paper");
   out.min_angle_deg = min_angle_deg(paper.positions(), paper.triangles());
   if (out.min_angle_deg < options.min_angle_deg)
-    return fail(fmt::format("failed to make the paper mesh: its smallest angle is {:.1f} degrees, below the guard of "
-                            "{:.1f} (try another triangle count or a smaller guard)",
-                            out.min_angle_deg, options.min_angle_deg));
+    return fail(
+        fmt::format("failed to make the paper mesh: its smallest angle is {:.1f} degrees, below the guard of "
+                    "{:.1f} (try another triangle count or a smaller guard)",
+                    out.min_angle_deg, options.min_angle_deg));
 
   // Each layer alone, from the paper's positions (so triangle f of a wrapped mesh lies under paper
   // triangle f) with the same connectivity.
-  for (std::size_t l = 0; l < layers.size(); ++l) {
-    const std::string name = fmt::format("wrapped mesh of layer {}", l + 1);
-    GuardedMesh g{paper.positions(), paper.triangles(), options.min_angle_deg, kMaxFoldDeg};
-    const SurfaceIndex& index = indices[l];
-    AE_TRY(wrap_onto(g, [&](const Vec3d& p) { return index.closest(p).point; }, vertices_of(layers[l]), options, name),
-           "failed to make the paper mesh");
-    out.wrapped.push_back(to_tri_mesh(g, name));
-  }
+  out.wrapped.resize(layers.size());
+  AE_TRY(parallel::parallel_for_status(
+             layers.size(),
+             [&](std::size_t l) -> Status {
+               const std::string name = fmt::format("wrapped mesh of layer {}", l + 1);
+               GuardedMesh g{paper.positions(), paper.triangles(), options.min_angle_deg, kMaxFoldDeg};
+               const SurfaceIndex& index = indices[l];
+               Status st = wrap_onto(
+                   g, [&](const Vec3d& p) { return index.closest(p).point; }, vertices_of(layers[l]), options, name);
+               if (!st) return st;
+               out.wrapped[l] = to_tri_mesh(g, name);
+               return ok();
+             }),
+         "failed to make the paper mesh");
   return out;
 }
 

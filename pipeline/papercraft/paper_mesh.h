@@ -27,9 +27,10 @@ struct PaperMeshOptions {
 };
 
 struct PaperMeshes {
-  mesh::TriMesh paper;                 // closed, genus 0, encloses every structure
-  std::vector<mesh::TriMesh> wrapped;  // per layer: same vertex count and triangles as paper, wrapped onto that layer alone
-  double min_angle_deg = 0;            // smallest triangle angle of the paper mesh (for the report)
+  mesh::TriMesh paper;  // closed, genus 0, encloses every structure
+  std::vector<mesh::TriMesh>
+      wrapped;               // per layer: same vertex count and triangles as paper, wrapped onto that layer alone
+  double min_angle_deg = 0;  // smallest triangle angle of the paper mesh (for the report)
 };
 
 /// The triangle count make_paper_meshes produces for a target: the target, plus one when it is odd.

@@ -27,7 +27,8 @@ double triangle_min_angle_deg(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
 
 double min_angle_deg(const std::vector<Vec3d>& positions, const std::vector<mesh::Triangle>& triangles) {
   double m = 180;
-  for (const auto& t : triangles) m = std::min(m, triangle_min_angle_deg(positions[t[0]], positions[t[1]], positions[t[2]]));
+  for (const auto& t : triangles)
+    m = std::min(m, triangle_min_angle_deg(positions[t[0]], positions[t[1]], positions[t[2]]));
   return m;
 }
 
@@ -72,8 +73,7 @@ bool GuardedMesh::acceptable(std::uint32_t v, const Vec3d& p) const {
     auto corner = [&](int k) { return t[k] == v ? p : positions_[t[k]]; };
     const double angle_after = triangle_min_angle_deg(corner(0), corner(1), corner(2));
     if (angle_after < min_angle_deg_) {
-      const double angle_before =
-          triangle_min_angle_deg(positions_[t[0]], positions_[t[1]], positions_[t[2]]);
+      const double angle_before = triangle_min_angle_deg(positions_[t[0]], positions_[t[1]], positions_[t[2]]);
       if (angle_after < angle_before) return false;  // below the guard and getting worse
     }
     const double la = norm(after), lb = norm(before);

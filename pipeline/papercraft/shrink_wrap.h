@@ -52,13 +52,13 @@ class GuardedMesh {
 };
 
 struct WrapOptions {
-  double offset_mm = 0;       // stop this far outside the surface
-  double min_angle_deg = 15;  // guard, see GuardedMesh
-  double max_fold_deg = 150;  // guard, see GuardedMesh
-  int iterations = 80;        // most sweeps over all vertices
-  double attraction = 0.5;    // fraction of the way to the target per sweep (damping)
-  double relaxation = 0.5;    // weight of the tangential Laplacian per sweep
-  double tolerance_mm = 1e-3; // stop when no vertex moved further than this in a sweep
+  double offset_mm = 0;        // stop this far outside the surface
+  double min_angle_deg = 15;   // guard, see GuardedMesh
+  double max_fold_deg = 150;   // guard, see GuardedMesh
+  int iterations = 80;         // most sweeps over all vertices
+  double attraction = 0.5;     // fraction of the way to the target per sweep (damping)
+  double relaxation = 0.5;     // weight of the tangential Laplacian per sweep
+  double tolerance_mm = 0.02;  // stop when no vertex moved further than this in a sweep
 };
 
 /// The surface to wrap onto: its closest point to a query point.

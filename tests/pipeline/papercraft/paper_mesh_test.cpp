@@ -251,9 +251,11 @@ TEST(InsideTest, RaysThroughEdgesAndVerticesCountOnce) {
   octa.positions = {{10, 0, 0}, {-10, 0, 0}, {0, 10, 0}, {0, -10, 0}, {0, 0, 10}, {0, 0, -10}};
   octa.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   const InsideTest o{octa};
-  for (const mesh::Vec3f p : {mesh::Vec3f{0, 0, 3}, mesh::Vec3f{0, 0, -9}, mesh::Vec3f{3, 0, 1}, mesh::Vec3f{0, -4, -2}})
+  for (const mesh::Vec3f p :
+       {mesh::Vec3f{0, 0, 3}, mesh::Vec3f{0, 0, -9}, mesh::Vec3f{3, 0, 1}, mesh::Vec3f{0, -4, -2}})
     EXPECT_EQ(o.winding_number(p), 1) << p[0] << " " << p[1] << " " << p[2];
-  for (const mesh::Vec3f p : {mesh::Vec3f{0, 0, 11}, mesh::Vec3f{0, 0, -11}, mesh::Vec3f{6, 0, 6}, mesh::Vec3f{0, 6, -6}})
+  for (const mesh::Vec3f p :
+       {mesh::Vec3f{0, 0, 11}, mesh::Vec3f{0, 0, -11}, mesh::Vec3f{6, 0, 6}, mesh::Vec3f{0, 6, -6}})
     EXPECT_EQ(o.winding_number(p), 0) << p[0] << " " << p[1] << " " << p[2];
   EXPECT_EQ(t.winding_number({5, 5, 5}), 1);
   EXPECT_EQ(t.winding_number({5, 5, 9.999f}), 1);
@@ -276,10 +278,10 @@ TEST(ShrinkWrap, GuardRejectsAFlipAndBacksOff) {
   std::vector<Vec3d> p = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {5, 5, 0}};
   std::vector<mesh::Triangle> t = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
   GuardedMesh g{p, t, 15, 150};
-  EXPECT_EQ(g.try_move(4, {90, 5, 0}), 0.0);       // far outside the square: even 1/8 of it flips a face
+  EXPECT_EQ(g.try_move(4, {90, 5, 0}), 0.0);  // far outside the square: even 1/8 of it flips a face
   EXPECT_EQ(g.positions()[4], (Vec3d{5, 5, 0}));
-  EXPECT_EQ(g.try_move(4, {6, 5, 0}), 1.0);        // a small move is fine
-  EXPECT_LT(g.try_move(4, {14, 5, 0}), 1.0);       // past the edge: backs off to a shorter step
+  EXPECT_EQ(g.try_move(4, {6, 5, 0}), 1.0);   // a small move is fine
+  EXPECT_LT(g.try_move(4, {14, 5, 0}), 1.0);  // past the edge: backs off to a shorter step
   EXPECT_GE(min_angle_deg(g.positions(), g.triangles()), 15.0 - 1e-9);
   EXPECT_LT(g.positions()[4][0], 10.0);
 }
