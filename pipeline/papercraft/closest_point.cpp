@@ -84,6 +84,12 @@ ClosestHit SurfaceIndex::closest(const Vec3d& p) const {
   return {{c.x(), c.y(), c.z()}, CGAL::squared_distance(q, c)};
 }
 
+ClosestHit SurfaceIndex::closest(const Vec3d& p, const Vec3d& hint) const {
+  const Point3 q{p[0], p[1], p[2]};
+  const Point3 c = impl_->tree.closest_point(q, Point3{hint[0], hint[1], hint[2]});
+  return {{c.x(), c.y(), c.z()}, CGAL::squared_distance(q, c)};
+}
+
 std::size_t SurfaceIndex::size() const { return impl_->triangles.size(); }
 
 }  // namespace ae::papercraft

@@ -39,6 +39,9 @@ class SurfaceIndex {
 
   /// The closest surface point to p (p finite).
   [[nodiscard]] ClosestHit closest(const Vec3d& p) const;
+  /// The same, searching only nearer than `hint` (any point, e.g. last sweep's answer or another
+  /// index's): much faster when the hint is close; returns the hint when nothing here is nearer.
+  [[nodiscard]] ClosestHit closest(const Vec3d& p, const Vec3d& hint) const;
   /// Triangles indexed.
   [[nodiscard]] std::size_t size() const;
 

@@ -268,14 +268,15 @@ Result<PaperMeshes> make_paper_meshes(const std::vector<std::vector<const mesh::
     w.min_angle_deg = options.min_angle_deg;
     w.max_fold_deg = kMaxFoldDeg;
     shrink_wrap(
-        paper, [&](const Vec3d& p) { return onto_ellipsoid(p, centre, half); }, w);
+        paper, [&](const Vec3d& p, const Vec3d*) { return onto_ellipsoid(p, centre, half); }, w);
   }
 
   // The paper: onto the union of the structures (the nearest of the layers' closest points).
-  const ClosestFn union_closest = [&](const Vec3d& p) {
-    ClosestHit best = indices.front().closest(p);
-    for (std::size_t l = 1; l < indices.size(); ++l)
-      if (const ClosestHit h = indices[l].closest(p); h.squared_distance < best.squared_distance) best = h;
+  // Each index searches only nearer than the best answer so far (the previous sweep's, then the
+  // previous layer's), so most of the trees are left after a few boxes.
+  const ClosestFn union_closest = [&](const Vec3d& p, const Vec3d* hint) {
+    ClosestHit best = hint != nullptr ? indices.front().closest(p, *hint) : indices.front().closest(p);
+    for (std::size_t l = 1; l < indices.size(); ++l) best = indices[l].closest(p, best.point);
     return best.point;
   };
   std::vector<mesh::Vec3f> all_points;
@@ -304,7 +305,11 @@ Result<PaperMeshes> make_paper_meshes(const std::vector<std::vector<const mesh::
                GuardedMesh g{paper.positions(), paper.triangles(), options.min_angle_deg, kMaxFoldDeg};
                const SurfaceIndex& index = indices[l];
                Status st = wrap_onto(
-                   g, [&](const Vec3d& p) { return index.closest(p).point; }, vertices_of(layers[l]), options, name);
+                   g,
+                   [&](const Vec3d& p, const Vec3d* hint) {
+                     return (hint != nullptr ? index.closest(p, *hint) : index.closest(p)).point;
+                   },
+                   vertices_of(layers[l]), options, name);
                if (!st) return st;
                out.wrapped[l] = to_tri_mesh(g, name);
                return ok();

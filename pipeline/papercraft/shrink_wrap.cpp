@@ -120,12 +120,14 @@ Vec3d GuardedMesh::neighbour_centroid(std::uint32_t v) const {
 int shrink_wrap(GuardedMesh& mesh, const ClosestFn& closest, const WrapOptions& options) {
   const auto n = static_cast<std::uint32_t>(mesh.positions().size());
   int sweep = 0;
+  std::vector<Vec3d> hints(n);
   while (sweep < options.iterations) {
     ++sweep;
     double largest = 0;
     for (std::uint32_t v = 0; v < n; ++v) {
       const Vec3d p = mesh.positions()[v];
-      const Vec3d q = closest(p);
+      const Vec3d q = closest(p, sweep > 1 ? &hints[v] : nullptr);
+      hints[v] = q;
       const Vec3d normal = mesh.vertex_normal(v);
       const Vec3d away = p - q;
       const double d = norm(away);

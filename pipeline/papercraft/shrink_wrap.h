@@ -61,8 +61,9 @@ struct WrapOptions {
   double tolerance_mm = 0.02;  // stop when no vertex moved further than this in a sweep
 };
 
-/// The surface to wrap onto: its closest point to a query point.
-using ClosestFn = std::function<Vec3d(const Vec3d&)>;
+/// The surface to wrap onto: its closest point to a query point. `hint`, when not null, is this
+/// vertex's answer of the sweep before (a point on the surface near the answer, to speed it up).
+using ClosestFn = std::function<Vec3d(const Vec3d& p, const Vec3d* hint)>;
 
 /// Shrink-wrap the mesh in place (vertices in index order each sweep, so the result is deterministic).
 /// The target of a vertex p with closest surface point q is q + offset·(p − q)/|p − q|: the wrap

@@ -235,6 +235,13 @@ TEST(SurfaceIndex, ClosestPointIsOnTheTriangleNotTheNearestVertex) {
   const ClosestHit e = index->closest({7, 7, 0});  // beyond the hypotenuse: its midpoint
   EXPECT_NEAR(e.point[0], 5, 1e-9);
   EXPECT_NEAR(e.point[1], 5, 1e-9);
+  // With a hint: the same answer, or the hint itself when nothing is nearer.
+  const ClosestHit with_hint = index->closest({2, 3, 5}, {10, 0, 0});
+  EXPECT_NEAR(with_hint.point[0], 2, 1e-12);
+  EXPECT_NEAR(with_hint.squared_distance, 25, 1e-9);
+  const ClosestHit kept = index->closest({2, 3, 5}, {2, 3, 4});
+  EXPECT_EQ(kept.point, (Vec3d{2, 3, 4}));
+  EXPECT_NEAR(kept.squared_distance, 1, 1e-12);
 }
 
 TEST(InsideTest, RaysThroughEdgesAndVerticesCountOnce) {
