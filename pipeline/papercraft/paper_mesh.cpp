@@ -20,7 +20,7 @@ namespace ae::papercraft {
 namespace {
 
 constexpr double kMaxFoldDeg = 150;  // sharpest fold between two paper faces a move may create
-constexpr int kEncloseRounds = 40;
+constexpr int kEncloseRounds = 16;  // rounds of local pushes before a wrap with a larger offset
 constexpr int kWrapAttempts = 6;  // wraps with a growing offset before giving up on enclosure
 
 Status check_options(const PaperMeshOptions& o) {

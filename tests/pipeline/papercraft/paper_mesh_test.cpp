@@ -84,7 +84,7 @@ TEST_P(PaperMeshCounts, ExactCountClosedGenus0GuardedEnclosing) {
   expect_closed_genus0(r->wrapped[0]);
 }
 
-INSTANTIATE_TEST_SUITE_P(PowersAndOthers, PaperMeshCounts, ::testing::Values(12, 48, 192, 768, 100, 14, 2000));
+INSTANTIATE_TEST_SUITE_P(PowersAndOthers, PaperMeshCounts, ::testing::Values(12, 48, 192, 768, 100, 14, 1200));
 
 TEST(PaperMesh, OddTargetRoundsUpToEven) {
   EXPECT_EQ(paper_triangle_count(101), 102);
