@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -49,6 +50,30 @@ inline double smallest_angle_deg(const mesh::TriMesh& m) {
     s = std::min({s, angle_deg(a, b, c), angle_deg(b, c, a), angle_deg(c, a, b)});
   }
   return s;
+}
+
+/// Largest angle between the normals of two faces sharing an edge, degrees (a flipped face shows as ~180).
+inline double largest_fold_deg(const mesh::TriMesh& m) {
+  auto normal = [&](const mesh::Triangle& t) {
+    const auto &a = m.positions[t[0]], &b = m.positions[t[1]], &c = m.positions[t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& x : n) x /= l;
+    return n;
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> first;
+  double largest = 0;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto key = std::minmax(m.triangles[f][k], m.triangles[f][(k + 1) % 3]);
+      const auto [it, fresh] = first.emplace(key, f);
+      if (fresh) continue;
+      const auto n1 = normal(m.triangles[it->second]), n2 = normal(m.triangles[f]);
+      const double c = std::clamp(n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2], -1.0, 1.0);
+      largest = std::max(largest, std::acos(c) * 180.0 / M_PI);
+    }
+  return largest;
 }
 
 /// Generalised winding number (sum of signed solid angles / 4π, van Oosterom and Strackee).

@@ -103,6 +103,7 @@ TEST(PaperMesh, TwoSeparatedSpheresAreBothEnclosedAndEachWrappedAlone) {
   expect_closed_genus0(r->paper);
   EXPECT_GE(smallest_angle_deg(r->paper), 15.0 - 1e-3);
   EXPECT_EQ(count_outside(r->paper, {&scene.left, &scene.right}), 0u);
+  EXPECT_LE(test::largest_fold_deg(r->paper), 150.0 + 1e-3);  // the fold guard: no face folded back
   ASSERT_EQ(r->wrapped.size(), 2u);
   for (std::size_t l = 0; l < 2; ++l) {
     SCOPED_TRACE(l);
@@ -137,7 +138,22 @@ TEST(PaperMesh, LShapeWithConcaveCornerIsEnclosed) {
     expect_closed_genus0(r->paper);
     EXPECT_GE(smallest_angle_deg(r->paper), 15.0 - 1e-3);
     EXPECT_EQ(count_outside(r->paper, {&a, &b}), 0u);
+    EXPECT_LE(test::largest_fold_deg(r->paper), 150.0 + 1e-3);
   }
+}
+
+TEST(PaperMesh, FarFromTheOriginAndTinyScenesWork) {
+  const mesh::TriMesh far = ae::test::icosphere(2, 20.0, {1e5, -2e4, 3e3});
+  auto r = make_paper_meshes({{&far}}, with_target(192));
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  expect_closed_genus0(r->paper);
+  EXPECT_EQ(count_outside(r->paper, {&far}), 0u);
+  const mesh::TriMesh tiny = ae::test::icosphere(2, 0.05);  // 0.1 mm across, offset 5 mm
+  auto t = make_paper_meshes({{&tiny}}, with_target(48));
+  ASSERT_TRUE(t.ok()) << t.error().message();
+  expect_closed_genus0(t->paper);
+  EXPECT_EQ(count_outside(t->paper, {&tiny}), 0u);
+  EXPECT_GE(smallest_angle_deg(t->paper), 15.0 - 1e-3);
 }
 
 TEST(PaperMesh, DeterministicForTheSameInput) {
