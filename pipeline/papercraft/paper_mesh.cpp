@@ -19,9 +19,10 @@
 namespace ae::papercraft {
 namespace {
 
-constexpr double kMaxFoldDeg = 150;  // sharpest fold between two paper faces a move may create
-constexpr int kEncloseRounds = 16;  // rounds of local pushes before a wrap with a larger offset
-constexpr int kWrapAttempts = 6;  // wraps with a growing offset before giving up on enclosure
+constexpr double kMaxFoldDeg = 150;        // sharpest fold between two paper faces a move may create
+constexpr int kEncloseRounds = 16;         // rounds of local pushes before a wrap with a larger offset
+constexpr std::size_t kPushSample = 1024;  // outside points used per push round, at most
+constexpr int kWrapAttempts = 6;           // wraps with a growing offset before giving up on enclosure
 
 Status check_options(const PaperMeshOptions& o) {
   if (o.target_triangles < 12 || o.target_triangles > kMaxPaperTriangles)
@@ -139,8 +140,13 @@ Status enclose(GuardedMesh& g, const std::vector<mesh::Vec3f>& points, double ma
                       what, outside.size(), kEncloseRounds, p[0], p[1], p[2]));
     }
     std::vector<double> push(g.positions().size(), 0.0);
-    for (const mesh::Vec3f& point : outside) {
-      const Vec3d s = to_vec3d(point);
+    std::vector<Vec3d> normals(g.positions().size());
+    for (std::uint32_t v = 0; v < normals.size(); ++v) normals[v] = g.vertex_normal(v);
+    // Thousands of outside points mostly ask for the same pushes: a regular sample of them is
+    // enough per round (the next round sees whichever are still outside).
+    const std::size_t stride = 1 + outside.size() / kPushSample;
+    for (std::size_t i = 0; i < outside.size(); i += stride) {
+      const Vec3d s = to_vec3d(outside[i]);
       std::size_t best = 0;
       double best_d2 = 1e300;
       for (std::size_t f = 0; f < tris.size(); ++f) {
@@ -149,14 +155,12 @@ Status enclose(GuardedMesh& g, const std::vector<mesh::Vec3f>& points, double ma
         const double d2 = dot(s - q, s - q);
         if (d2 < best_d2) best_d2 = d2, best = f;
       }
-      for (const std::uint32_t v : tris[best]) {
-        const Vec3d n = g.vertex_normal(v);
-        push[v] = std::max(push[v], std::max(0.0, dot(s - g.positions()[v], n)) + margin);
-      }
+      for (const std::uint32_t v : tris[best])
+        push[v] = std::max(push[v], std::max(0.0, dot(s - g.positions()[v], normals[v])) + margin);
     }
     bool moved = false;
     for (std::uint32_t v = 0; v < push.size(); ++v)
-      if (push[v] > 0) moved = g.try_move(v, g.positions()[v] + push[v] * g.vertex_normal(v)) > 0 || moved;
+      if (push[v] > 0) moved = g.try_move(v, g.positions()[v] + push[v] * normals[v]) > 0 || moved;
     if (!moved)
       return fail(
           fmt::format("failed to make the {} enclose the structures: {} structure vertices are outside and "
