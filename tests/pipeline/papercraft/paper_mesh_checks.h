@@ -76,6 +76,55 @@ inline double largest_fold_deg(const mesh::TriMesh& m) {
   return largest;
 }
 
+/// Pairs of faces sharing no vertex that intersect (an edge of one crosses the other): a paper that
+/// passes through itself cannot be folded. Brute force with a bounding-box filter (test meshes only).
+inline std::size_t self_intersections(const mesh::TriMesh& m) {
+  using V = std::array<double, 3>;
+  auto at = [&](std::uint32_t i) { return V{m.positions[i][0], m.positions[i][1], m.positions[i][2]}; };
+  auto sub = [](const V& a, const V& b) { return V{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  auto crs = [](const V& a, const V& b) {
+    return V{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  auto dt = [](const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  // Segment pq against triangle abc (Moller-Trumbore, strict inside).
+  auto hits = [&](const V& p, const V& q, const V& a, const V& b, const V& c) {
+    const V d = sub(q, p), e1 = sub(b, a), e2 = sub(c, a), h = crs(d, e2);
+    const double det = dt(e1, h);
+    if (std::fabs(det) < 1e-12) return false;
+    const V s = sub(p, a);
+    const double u = dt(s, h) / det;
+    if (u <= 0 || u >= 1) return false;
+    const V qq = crs(s, e1);
+    const double v = dt(d, qq) / det;
+    if (v <= 0 || u + v >= 1) return false;
+    const double t = dt(e2, qq) / det;
+    return t > 0 && t < 1;
+  };
+  std::vector<mesh::Box3> boxes(m.triangles.size());
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    for (const auto i : m.triangles[f]) boxes[f].add(m.positions[i]);
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    for (std::size_t g = f + 1; g < m.triangles.size(); ++g) {
+      const auto &tf = m.triangles[f], &tg = m.triangles[g];
+      bool shared = false;
+      for (const auto i : tf)
+        for (const auto j : tg) shared = shared || i == j;
+      if (shared) continue;
+      const auto &bf = boxes[f], &bg = boxes[g];
+      if (bf.max[0] < bg.min[0] || bg.max[0] < bf.min[0] || bf.max[1] < bg.min[1] || bg.max[1] < bf.min[1] ||
+          bf.max[2] < bg.min[2] || bg.max[2] < bf.min[2])
+        continue;
+      bool x = false;
+      for (int k = 0; k < 3 && !x; ++k) {
+        x = hits(at(tf[k]), at(tf[(k + 1) % 3]), at(tg[0]), at(tg[1]), at(tg[2])) ||
+            hits(at(tg[k]), at(tg[(k + 1) % 3]), at(tf[0]), at(tf[1]), at(tf[2]));
+      }
+      n += x ? 1 : 0;
+    }
+  return n;
+}
+
 /// Generalised winding number (sum of signed solid angles / 4π, van Oosterom and Strackee).
 inline double winding(const mesh::TriMesh& m, const mesh::Vec3f& p) {
   double total = 0;

@@ -49,6 +49,7 @@ TEST(PaperMeshRealData, PelvisAt48IsClosedEnclosingAndGuarded) {
   EXPECT_GE(test::smallest_angle_deg(r->paper), 15.0 - 1e-3);
   EXPECT_EQ(test::count_outside(r->paper, all), 0u);
   EXPECT_LE(test::largest_fold_deg(r->paper), 150.0 + 1e-3);
+  EXPECT_EQ(test::self_intersections(r->paper), 0u);
   ASSERT_EQ(r->wrapped.size(), 3u);
   for (std::size_t l = 0; l < 3; ++l) {
     SCOPED_TRACE(l);
