@@ -180,8 +180,13 @@ Status wrap_onto(GuardedMesh& g, const ClosestFn& closest, const std::vector<mes
   const GuardedMesh start = g;
   Status last = ok();
   double offset = options.offset_mm;
+  // Grid cells about as large as the faces will be on the structures (finer than at the start).
+  double edges = 0;
+  for (const auto& t : start.triangles()) edges += norm(start.positions()[t[0]] - start.positions()[t[1]]);
+  const double cell = std::max(0.5 * edges / static_cast<double>(start.triangles().size()), 1e-3);
   for (int attempt = 0; attempt < kWrapAttempts; ++attempt) {
     g = start;
+    g.avoid_self_intersection(cell);
     WrapOptions w;
     w.offset_mm = offset;
     w.min_angle_deg = options.min_angle_deg;

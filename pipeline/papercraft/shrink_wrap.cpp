@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <utility>
 
@@ -15,6 +16,36 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 double angle_at(const Vec3d& p, const Vec3d& q, const Vec3d& r) {
   const Vec3d u = q - p, w = r - p;
   return std::atan2(norm(cross(u, w)), dot(u, w));
+}
+
+using Corners = std::array<Vec3d, 3>;
+
+/// Does segment pq cross the interior of triangle abc? (Moller-Trumbore, strict.)
+bool segment_crosses(const Vec3d& p, const Vec3d& q, const Corners& t) {
+  const Vec3d d = q - p, e1 = t[1] - t[0], e2 = t[2] - t[0], h = cross(d, e2);
+  const double det = dot(e1, h);
+  if (std::fabs(det) < 1e-14 * dot(e1, e1) * norm(d) * norm(e2) || det == 0) return false;
+  const Vec3d s = p - t[0];
+  const double u = dot(s, h) / det;
+  if (u <= 0 || u >= 1) return false;
+  const Vec3d qq = cross(s, e1);
+  const double v = dot(d, qq) / det;
+  if (v <= 0 || u + v >= 1) return false;
+  const double w = dot(e2, qq) / det;
+  return w > 0 && w < 1;
+}
+
+/// Two triangles with no shared vertex intersect when an edge of one crosses the other (coplanar
+/// overlaps are not seen; the fold and flip guards keep neighbours from getting there).
+bool triangles_intersect(const Corners& a, const Corners& b) {
+  for (int k = 0; k < 3; ++k)
+    if (segment_crosses(a[k], a[(k + 1) % 3], b) || segment_crosses(b[k], b[(k + 1) % 3], a)) return true;
+  return false;
+}
+
+std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) {
+  auto u = [](std::int64_t c) { return static_cast<std::uint64_t>(c + (1 << 20)) & 0x1fffffu; };
+  return u(x) | (u(y) << 21) | (u(z) << 42);
 }
 
 }  // namespace
@@ -91,13 +122,96 @@ bool GuardedMesh::acceptable(std::uint32_t v, const Vec3d& p) const {
   return true;
 }
 
+std::array<std::int64_t, 6> GuardedMesh::face_cells(std::uint32_t f, std::uint32_t moved, const Vec3d& p) const {
+  std::array<std::int64_t, 6> r{};
+  for (int axis = 0; axis < 3; ++axis) {
+    double lo = 1e300, hi = -1e300;
+    for (const std::uint32_t i : triangles_[f]) {
+      const double c = (i == moved ? p : positions_[i])[axis];
+      lo = std::min(lo, c), hi = std::max(hi, c);
+    }
+    r[axis] = static_cast<std::int64_t>(std::floor(lo / cell_mm_));
+    r[3 + axis] = static_cast<std::int64_t>(std::floor(hi / cell_mm_));
+  }
+  return r;
+}
+
+void GuardedMesh::grid_insert(std::uint32_t f, bool insert) {
+  const auto c = face_cells(f, kNone, {});
+  for (std::int64_t x = c[0]; x <= c[3]; ++x)
+    for (std::int64_t y = c[1]; y <= c[4]; ++y)
+      for (std::int64_t z = c[2]; z <= c[5]; ++z) {
+        auto& cell = grid_[cell_key(x, y, z)];
+        if (insert)
+          cell.push_back(f);
+        else
+          cell.erase(std::find(cell.begin(), cell.end(), f));
+      }
+}
+
+void GuardedMesh::avoid_self_intersection(double cell_mm) {
+  grid_.clear();
+  cell_mm_ = cell_mm;
+  if (!(cell_mm_ > 0)) return;
+  for (std::uint32_t f = 0; f < triangles_.size(); ++f) grid_insert(f, true);
+}
+
+bool GuardedMesh::creates_intersection(std::uint32_t v, const Vec3d& p) const {
+  auto corners = [&](std::uint32_t f, std::uint32_t moved) {
+    Corners c;
+    for (int k = 0; k < 3; ++k) c[k] = triangles_[f][k] == moved ? p : positions_[triangles_[f][k]];
+    return c;
+  };
+  auto box_of = [](const Corners& c) {
+    std::array<double, 6> b{};
+    for (int a = 0; a < 3; ++a) {
+      b[a] = std::min({c[0][a], c[1][a], c[2][a]});
+      b[3 + a] = std::max({c[0][a], c[1][a], c[2][a]});
+    }
+    return b;
+  };
+  if (mark_.size() != triangles_.size()) mark_.assign(triangles_.size(), 0);
+  for (const std::uint32_t f : vertex_faces_[v]) {
+    const Corners after = corners(f, v);
+    const auto fb = box_of(after);
+    const auto c = face_cells(f, v, p);
+    if ((c[3] - c[0] + 1) * (c[4] - c[1] + 1) * (c[5] - c[2] + 1) > 4096) return true;  // a huge jump: refuse
+    if (++stamp_ == 0) std::fill(mark_.begin(), mark_.end(), 0), stamp_ = 1;
+    const auto& tf = triangles_[f];
+    for (std::int64_t x = c[0]; x <= c[3]; ++x)
+      for (std::int64_t y = c[1]; y <= c[4]; ++y)
+        for (std::int64_t z = c[2]; z <= c[5]; ++z) {
+          const auto it = grid_.find(cell_key(x, y, z));
+          if (it == grid_.end()) continue;
+          for (const std::uint32_t g : it->second) {
+            if (mark_[g] == stamp_) continue;
+            mark_[g] = stamp_;
+            const auto& tg = triangles_[g];
+            if (tg[0] == tf[0] || tg[0] == tf[1] || tg[0] == tf[2] || tg[1] == tf[0] || tg[1] == tf[1] ||
+                tg[1] == tf[2] || tg[2] == tf[0] || tg[2] == tf[1] || tg[2] == tf[2])
+              continue;  // shares a vertex (every other face around v does)
+            const Corners other = corners(g, kNone);
+            const auto gb = box_of(other);
+            if (fb[0] > gb[3] || gb[0] > fb[3] || fb[1] > gb[4] || gb[1] > fb[4] || fb[2] > gb[5] || gb[2] > fb[5])
+              continue;
+            if (triangles_intersect(after, other) && !triangles_intersect(corners(f, kNone), other)) return true;
+          }
+        }
+  }
+  return false;
+}
+
 double GuardedMesh::try_move(std::uint32_t v, const Vec3d& to) {
   const Vec3d from = positions_[v];
   const Vec3d step = to - from;
   for (double s = 1.0; s >= 0.125; s *= 0.5) {
     const Vec3d p = from + s * step;
-    if (acceptable(v, p)) {
+    if (acceptable(v, p) && (cell_mm_ <= 0 || !creates_intersection(v, p))) {
+      if (cell_mm_ > 0)
+        for (const std::uint32_t f : vertex_faces_[v]) grid_insert(f, false);
       positions_[v] = p;
+      if (cell_mm_ > 0)
+        for (const std::uint32_t f : vertex_faces_[v]) grid_insert(f, true);
       return s;
     }
   }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <unordered_map>
 #include <vector>
 
 #include "pipeline/mesh/tri_mesh.h"
@@ -27,6 +28,10 @@ class GuardedMesh {
   GuardedMesh(std::vector<Vec3d> positions, std::vector<mesh::Triangle> triangles, double min_angle_deg,
               double max_fold_deg);
 
+  /// Also refuse moves that make a face pass through another face sharing no vertex with it (the
+  /// paper could not be folded). Faces are binned on a uniform grid of `cell_mm` cubes, kept up to date.
+  void avoid_self_intersection(double cell_mm);
+
   /// Move vertex v towards `to`: the whole way if the guards allow, else 1/2, 1/4, 1/8 of it, else not.
   /// @return the fraction of the move made (0 when rejected)
   double try_move(std::uint32_t v, const Vec3d& to);
@@ -41,6 +46,9 @@ class GuardedMesh {
  private:
   [[nodiscard]] bool acceptable(std::uint32_t v, const Vec3d& p) const;
   [[nodiscard]] Vec3d face_cross(std::uint32_t f, std::uint32_t moved, const Vec3d& p) const;
+  [[nodiscard]] bool creates_intersection(std::uint32_t v, const Vec3d& p) const;
+  [[nodiscard]] std::array<std::int64_t, 6> face_cells(std::uint32_t f, std::uint32_t moved, const Vec3d& p) const;
+  void grid_insert(std::uint32_t f, bool insert);
 
   std::vector<Vec3d> positions_;
   std::vector<mesh::Triangle> triangles_;
@@ -49,6 +57,10 @@ class GuardedMesh {
   std::vector<std::array<std::uint32_t, 3>> face_neighbours_;  // face across edge (t[k], t[k+1])
   double min_angle_deg_;
   double min_fold_cos_;
+  double cell_mm_ = 0;                                                  // > 0: the self-intersection guard is on
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid_;  // cell key -> faces touching it
+  mutable std::vector<std::uint32_t> mark_;  // per face: the stamp of the last check that saw it
+  mutable std::uint32_t stamp_ = 0;
 };
 
 struct WrapOptions {

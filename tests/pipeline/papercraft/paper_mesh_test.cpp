@@ -80,6 +80,7 @@ TEST_P(PaperMeshCounts, ExactCountClosedGenus0GuardedEnclosing) {
   expect_closed_genus0(r->paper);
   EXPECT_GE(smallest_angle_deg(r->paper), 15.0 - 1e-3);
   EXPECT_EQ(count_outside(r->paper, {&sphere}), 0u);
+  EXPECT_EQ(test::self_intersections(r->paper), 0u);
   ASSERT_EQ(r->wrapped.size(), 1u);
   expect_closed_genus0(r->wrapped[0]);
 }
@@ -104,6 +105,7 @@ TEST(PaperMesh, TwoSeparatedSpheresAreBothEnclosedAndEachWrappedAlone) {
   EXPECT_GE(smallest_angle_deg(r->paper), 15.0 - 1e-3);
   EXPECT_EQ(count_outside(r->paper, {&scene.left, &scene.right}), 0u);
   EXPECT_LE(test::largest_fold_deg(r->paper), 150.0 + 1e-3);  // the fold guard: no face folded back
+  EXPECT_EQ(test::self_intersections(r->paper), 0u);
   ASSERT_EQ(r->wrapped.size(), 2u);
   for (std::size_t l = 0; l < 2; ++l) {
     SCOPED_TRACE(l);
@@ -139,6 +141,7 @@ TEST(PaperMesh, LShapeWithConcaveCornerIsEnclosed) {
     EXPECT_GE(smallest_angle_deg(r->paper), 15.0 - 1e-3);
     EXPECT_EQ(count_outside(r->paper, {&a, &b}), 0u);
     EXPECT_LE(test::largest_fold_deg(r->paper), 150.0 + 1e-3);
+    EXPECT_EQ(test::self_intersections(r->paper), 0u);
   }
 }
 
