@@ -22,7 +22,7 @@ inline constexpr double kMaxPaperMinAngleDeg = 30;
 struct PaperMeshOptions {
   int target_triangles = 48;  // 12·4^k are exact subdivisions; other counts: the next level up, decimated
                               // (a closed genus-0 mesh has an even count: odd targets round up by one)
-  double offset_mm = 5;       // pushed out along the normal after wrapping
+  double offset_mm = 5;       // pushed out along the normal: the wrap settles this far outside the structures
   double min_angle_deg = 15;  // guard: no triangle below it after relaxation
 };
 

@@ -312,5 +312,26 @@ TEST(ShrinkWrap, GuardRejectsAFlipAndBacksOff) {
   EXPECT_LT(g.positions()[4][0], 10.0);
 }
 
+TEST(ShrinkWrap, SelfIntersectionGuardKeepsAFaceFromPassingThroughAnother) {
+  // Two separate triangles, B above A; lifting A's first corner through B's plane makes A pierce B.
+  const std::vector<Vec3d> p = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {-5, -5, 5}, {15, -5, 5}, {-5, 15, 5}};
+  const std::vector<mesh::Triangle> t = {{0, 1, 2}, {3, 4, 5}};
+  auto as_mesh = [&](const GuardedMesh& g) {
+    mesh::TriMesh m;
+    for (const Vec3d& x : g.positions()) m.positions.push_back(to_vec3f(x));
+    m.triangles = g.triangles();
+    return m;
+  };
+  GuardedMesh free_mesh{p, t, 0, 180};
+  EXPECT_EQ(free_mesh.try_move(0, {0, 0, 10}), 1.0);
+  EXPECT_EQ(test::self_intersections(as_mesh(free_mesh)), 1u);  // the check can fail
+  GuardedMesh guarded{p, t, 0, 180};
+  guarded.avoid_self_intersection(2.0);
+  EXPECT_LT(guarded.try_move(0, {0, 0, 10}), 1.0);
+  EXPECT_EQ(test::self_intersections(as_mesh(guarded)), 0u);
+  EXPECT_EQ(guarded.try_move(0, {0, 0, 2}), 1.0);  // staying below B is fine
+  EXPECT_EQ(guarded.positions()[0], (Vec3d{0, 0, 2}));
+}
+
 }  // namespace
 }  // namespace ae::papercraft
