@@ -2,4 +2,4 @@
 ae_add_test(papercraft_mesh_test SOURCES paper_mesh_test.cpp DEPS ae::papercraft_mesh)
 ae_add_test(papercraft_mesh_real_data_test SOURCES paper_mesh_real_data_test.cpp DEPS ae::papercraft_mesh
   LABELS shared_data slow)
-ae_add_test(papercraft_mesh_sweep_test SOURCES paper_mesh_sweep_test.cpp DEPS ae::papercraft_mesh LABELS slow TIMEOUT 300)
+ae_add_test(papercraft_mesh_sweep_test SOURCES paper_mesh_sweep_test.cpp DEPS ae::papercraft_mesh LABELS slow TIMEOUT 600)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Every even count from 12 to 64 and a few large ones on the non-convex two-sphere scene: exact
-// count, closed, genus 0, guarded, enclosing. Slow (label `slow`): many full runs.
+// count, closed, genus 0, guarded, enclosing, not passing through itself. Slow (label `slow`): many full runs.
 #include <gtest/gtest.h>
 
 #include "pipeline/papercraft/paper_mesh.h"
@@ -26,6 +26,9 @@ TEST(PaperMeshSweep, ManyCountsOnTwoSpheres) {
     test::expect_closed_genus0(r->paper);
     EXPECT_GE(test::smallest_angle_deg(r->paper), 15.0 - 1e-3);
     EXPECT_EQ(test::count_outside(r->paper, {&left, &right}), 0u);
+    if (n <= 500) {  // brute force: small counts only
+      EXPECT_EQ(test::self_intersections(r->paper), 0u);
+    }
   }
 }
 
