@@ -30,9 +30,12 @@ InsideTest::InsideTest(const mesh::TriMesh& closed) : mesh_{closed}, box_{mesh::
     mesh::Box3 b;
     for (const auto i : t) b.add(closed.positions[i]);
     for (int y = cell(b.min[1], 1); y <= cell(b.max[1], 1); ++y)
-      for (int x = cell(b.min[0], 0); x <= cell(b.max[0], 0); ++x)
-        grid_[static_cast<std::size_t>(y * cells_ + x)].push_back(f);
+      for (int x = cell(b.min[0], 0); x <= cell(b.max[0], 0); ++x) grid_[index(x, y)].push_back(f);
   }
+}
+
+std::size_t InsideTest::index(int x, int y) const {
+  return static_cast<std::size_t>(y) * static_cast<std::size_t>(cells_) + static_cast<std::size_t>(x);
 }
 
 int InsideTest::cell(float v, int axis) const {
@@ -48,7 +51,7 @@ int InsideTest::winding_number(const mesh::Vec3f& p) const {
     return 0;
   const double px = p[0], py = p[1], pz = p[2];
   int winding = 0;
-  for (const std::size_t f : grid_[static_cast<std::size_t>(cell(p[1], 1) * cells_ + cell(p[0], 0))]) {
+  for (const std::size_t f : grid_[index(cell(p[0], 0), cell(p[1], 1))]) {
     const auto& t = mesh_.triangles[f];
     const auto& a = mesh_.positions[t[0]];
     const auto& b = mesh_.positions[t[1]];

@@ -25,6 +25,7 @@ class InsideTest {
   int cells_ = 1;
   std::vector<std::vector<std::size_t>> grid_;  // triangles whose x-y bounds touch each cell
   [[nodiscard]] int cell(float v, int axis) const;
+  [[nodiscard]] std::size_t index(int x, int y) const;
 };
 
 /// Indices into `points` of those not inside `closed` (winding number 0).
