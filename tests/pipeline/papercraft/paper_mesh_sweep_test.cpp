@@ -32,5 +32,28 @@ TEST(PaperMeshSweep, ManyCountsOnTwoSpheres) {
   }
 }
 
+TEST(PaperMeshSweep, LShapeAt768HasNoSelfIntersection) {
+  // Two boxes joined at a corner: before the self-intersection guard, the paper's sheets met and
+  // crossed in the concave corner at this count.
+  auto box = [](std::array<float, 3> lo, std::array<float, 3> hi) {
+    mesh::TriMesh m;
+    for (int i = 0; i < 8; ++i)
+      m.positions.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
+    m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    return m;
+  };
+  const mesh::TriMesh a = box({0, 0, 0}, {60, 15, 15});
+  const mesh::TriMesh b = box({0, 15, 0}, {15, 60, 15});
+  PaperMeshOptions o;
+  o.target_triangles = 768;
+  auto r = make_paper_meshes({{&a, &b}}, o);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  test::expect_closed_genus0(r->paper);
+  EXPECT_GE(test::smallest_angle_deg(r->paper), 15.0 - 1e-3);
+  EXPECT_EQ(test::count_outside(r->paper, {&a, &b}), 0u);
+  EXPECT_EQ(test::self_intersections(r->paper), 0u);
+}
+
 }  // namespace
 }  // namespace ae::papercraft

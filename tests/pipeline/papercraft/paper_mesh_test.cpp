@@ -133,7 +133,7 @@ TEST(PaperMesh, TwoSeparatedSpheresAreBothEnclosedAndEachWrappedAlone) {
 TEST(PaperMesh, LShapeWithConcaveCornerIsEnclosed) {
   const mesh::TriMesh a = box({0, 0, 0}, {60, 15, 15});
   const mesh::TriMesh b = box({0, 15, 0}, {15, 60, 15});
-  for (const int n : {48, 768}) {
+  for (const int n : {48, 192}) {  // 768: paper_mesh_sweep_test (slow)
     SCOPED_TRACE(n);
     auto r = make_paper_meshes({{&a, &b}}, with_target(n));
     ASSERT_TRUE(r.ok()) << r.error().message();
