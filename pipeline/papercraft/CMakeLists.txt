@@ -3,3 +3,9 @@
 # net output (OBJ, SVG, PDF), lit renders of the folded model. See README.md in this folder.
 # One library per stage, so each is readable and testable alone; net.h is the value they share.
 ae_add_module(papercraft_net HEADER_ONLY DEPS)
+
+# Native unfolder (issue 9 §2): topology checks, island growing with exact overlap tests, glue tabs,
+# the single-piece search.
+ae_add_module(papercraft_unfold
+  SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
