@@ -55,7 +55,28 @@ class Grower {
       : in_{input},
         topo_{*input.topology},
         tri_{*input.triangles},
-        cell_{std::max(1.0, std::round(input.cell_mm * kSnapPerMm))} {}
+        cell_{std::max(1.0, std::round(input.cell_mm * kSnapPerMm))} {
+    std::uint32_t vertices = 0;
+    for (const NetEdge& e : topo_.edges) vertices = std::max(vertices, e.vertices[1] + 1);
+    vertex_start_.assign(vertices + 1, 0);
+    for (const NetEdge& e : topo_.edges) ++vertex_start_[e.vertices[0] + 1], ++vertex_start_[e.vertices[1] + 1];
+    std::partial_sum(vertex_start_.begin(), vertex_start_.end(), vertex_start_.begin());
+    vertex_edges_.resize(vertex_start_.back());
+    std::vector<std::uint32_t> fill(vertex_start_.begin(), vertex_start_.end() - 1);
+    for (std::uint32_t i = 0; i < topo_.edges.size(); ++i)
+      for (std::uint32_t v : topo_.edges[i].vertices) vertex_edges_[fill[v]++] = i;
+    defect_deg_.assign(vertices, 360.0);
+    for (std::size_t f = 0; f < tri_.size(); ++f)
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto& c = in_.canonical[f];
+        const Vec2d& p = c[k];
+        const Vec2d& q = c[(k + 1) % 3];
+        const Vec2d& r = c[(k + 2) % 3];
+        const double angle = std::atan2(std::abs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])),
+                                        (q[0] - p[0]) * (r[0] - p[0]) + (q[1] - p[1]) * (r[1] - p[1]));
+        defect_deg_[tri_[f][k]] -= angle * 180.0 / 3.14159265358979323846;
+      }
+  }
 
   Growth run(const std::vector<std::uint32_t>& order,
              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& forced) {
@@ -211,6 +232,7 @@ class Grower {
     const std::uint32_t u = tri_[fa][sa], v = tri_[fa][(sa + 1) % 3];
     const Vec2d au = g_.corners[fa][sa], av = g_.corners[fa][(sa + 1) % 3];
     const Vec2d bv = g_.corners[fb][sb], bu = g_.corners[fb][(sb + 1) % 3];
+    if (leaves_narrow_wedge(u, e, a, b) || leaves_narrow_wedge(v, e, a, b)) return;
     const Rigid t = along_edge(au, av, bu, bv);
     Island& A = islands_[a];
     const Island& B = islands_[b];
@@ -287,6 +309,21 @@ class Grower {
     for (const PlacedTab& tab : new_tabs_) add_tab(tab, a);
   }
 
+  /// Whether joining e would close the fan around vertex w except one cut edge, leaving a wedge as
+  /// wide as w's angle defect: below the tab's side angle no tab fits there at any height, so the
+  /// closing-tab test would refuse the join anyway (this only answers it before anything moves).
+  bool leaves_narrow_wedge(std::uint32_t w, std::uint32_t e, std::uint32_t a, std::uint32_t b) const {
+    if (defect_deg_[w] >= kTabSideDeg - 1) return false;
+    int cuts = 0;
+    for (std::uint32_t i = vertex_start_[w]; i < vertex_start_[w + 1]; ++i) {
+      const std::uint32_t e2 = vertex_edges_[i];
+      for (std::uint32_t f : topo_.edges[e2].faces)
+        if (g_.island[f] != a && g_.island[f] != b) return false;
+      if (e2 != e && !g_.joined[e2]) ++cuts;
+    }
+    return cuts == 1;
+  }
+
   bool copies_coincide(const std::array<Vec2d, 3>& moved_g, std::uint32_t g, std::uint8_t s, std::uint32_t h) const {
     for (int k = 0; k < 2; ++k) {
       const std::uint32_t vert = tri_[g][(s + k) % 3];
@@ -344,6 +381,8 @@ class Grower {
   std::vector<std::uint32_t> stamp_;
   std::uint32_t query_ = 0;
   std::vector<std::uint8_t> forced_, has_tab_;
+  std::vector<std::uint32_t> vertex_start_, vertex_edges_;  // edges around each vertex (CSR)
+  std::vector<double> defect_deg_;                          // 360° less the face angles at each vertex
   // Scratch of one join attempt.
   std::vector<std::array<Vec2d, 3>> moved_;
   std::vector<Element> moved_elems_, new_tab_elems_;

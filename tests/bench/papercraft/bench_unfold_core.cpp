@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The unfolder alone (no files): icospheres of radius 50 mm and their star-shaped, non-convex
-// variants, A4 with 10 mm margins, 5 mm tabs. Best of --repeat runs. Prints key=value lines.
+// The unfolder alone (no files): paper-mesh-like wrapped boxes of 48, 192, 768 faces, icospheres of
+// radius 50 mm and their star-shaped, non-convex variants, A4 with 10 mm margins, 5 mm tabs. Best of --repeat runs.
+// Prints key=value lines.
 //   bench_unfold_core [--repeat N] [--single-piece SECONDS]
 #include <fmt/format.h>
 
@@ -53,6 +54,8 @@ int main(int argc, char** argv) {
     }
   }
   ae::papercraft::UnfoldOptions options;
+  for (int level = 1; level <= 3; ++level)
+    run(ae::test::wrapped_box(level), fmt::format("wrapped_box{}", 12 << (2 * level)), options, repeat);
   for (int level = 2; level <= 4; ++level) {
     run(ae::test::icosphere(level, 50), fmt::format("icosphere{}", 20 << (2 * level)), options, repeat);
     run(ae::test::star_sphere(level), fmt::format("star{}", 20 << (2 * level)), options, repeat);
@@ -60,6 +63,8 @@ int main(int argc, char** argv) {
   if (single_piece >= 0) {
     options.single_piece = true;
     options.time_budget_s = single_piece;
+    for (int level = 1; level <= 3; ++level)
+      run(ae::test::wrapped_box(level), fmt::format("wrapped_box{}", 12 << (2 * level)), options, 1);
     for (int level = 2; level <= 3; ++level)
       run(ae::test::icosphere(level, 50), fmt::format("icosphere{}", 20 << (2 * level)), options, 1);
   }

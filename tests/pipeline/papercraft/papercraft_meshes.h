@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "pipeline/mesh/tri_mesh.h"
@@ -58,6 +60,43 @@ inline mesh::TriMesh star_sphere(int level) {
     p = {static_cast<float>(x * r), static_cast<float>(y * r), static_cast<float>(z * r)};
   }
   m.source = "star sphere";
+  return m;
+}
+
+/// Every triangle split into four at its edge midpoints, `levels` times (12 · 4^k faces from a box).
+inline mesh::TriMesh subdivided(mesh::TriMesh m, int levels) {
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      if (auto it = mid.find(key); it != mid.end()) return it->second;
+      const auto& p = m.positions[a];
+      const auto& q = m.positions[b];
+      m.positions.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
+      return mid[key] = static_cast<std::uint32_t>(m.positions.size() - 1);
+    };
+    std::vector<mesh::Triangle> next;
+    for (const auto& t : m.triangles) {
+      const std::uint32_t a = midpoint(t[0], t[1]), b = midpoint(t[1], t[2]), c = midpoint(t[2], t[0]);
+      next.push_back({t[0], a, c});
+      next.push_back({t[1], b, a});
+      next.push_back({t[2], c, b});
+      next.push_back({a, b, c});
+    }
+    m.triangles.swap(next);
+  }
+  return m;
+}
+
+/// A paper-mesh-like shape: a box subdivided `levels` times, its vertices pushed onto an ellipsoid
+/// (semi-axes 60, 45, 90 mm) around its centre, as a shrink-wrap would leave it.
+inline mesh::TriMesh wrapped_box(int levels) {
+  mesh::TriMesh m = subdivided(prism({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, 2), levels);
+  for (auto& p : m.positions) {
+    const double x = p[0], y = p[1], z = p[2] - 1.0, l = std::sqrt(x * x + y * y + z * z);
+    p = {static_cast<float>(60 * x / l), static_cast<float>(45 * y / l), static_cast<float>(90 * z / l)};
+  }
+  m.source = "wrapped box";
   return m;
 }
 

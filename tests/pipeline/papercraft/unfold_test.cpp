@@ -258,6 +258,13 @@ TEST(Unfold, FoldKindsFollowTheDihedral) {
   EXPECT_EQ(mountains, 17);
 }
 
+TEST(Unfold, PaperMeshLikeBoxes) {
+  unfold_ok(test::subdivided(test::cube(), 1));
+  unfold_ok(test::wrapped_box(1));
+  unfold_ok(test::wrapped_box(2));
+  unfold_ok(test::wrapped_box(3));
+}
+
 TEST(Unfold, Icosphere80) { unfold_ok(test::icosphere(1, 50)); }
 TEST(Unfold, Icosphere320) { unfold_ok(test::icosphere(2, 50)); }
 TEST(Unfold, Icosphere1280) { unfold_ok(test::icosphere(3, 50)); }
