@@ -101,8 +101,8 @@ class Grower {
     for (const auto& [edge, face] : forced) {
       forced_[edge] = 1;
       const std::uint8_t side = side_of(edge, face);
-      PlacedTab tab{edge, face, side, full_height(edge), {}};
-      tab.polygon = tab_polygon(g_.corners[face], side, tab.height);
+      PlacedTab tab{edge, face, side, tab_shapes(edge_length(edge), in_.tab_mm)[0], {}};
+      tab.polygon = tab_polygon(g_.corners[face], side, tab.shape);
       add_tab(tab, face);
     }
     for (std::uint32_t e : order)
@@ -133,8 +133,8 @@ class Grower {
     el.island = island;
     return el;
   }
-  static std::array<Vec2d, 4> tab_polygon(const std::array<Vec2d, 3>& c, std::uint8_t side, double height) {
-    return tab_trapezoid(c[side], c[(side + 1) % 3], c[(side + 2) % 3], height);
+  static std::array<Vec2d, 4> tab_polygon(const std::array<Vec2d, 3>& c, std::uint8_t side, const TabShape& shape) {
+    return tab_trapezoid(c[side], c[(side + 1) % 3], c[(side + 2) % 3], shape);
   }
   std::uint8_t side_of(std::uint32_t edge, std::uint32_t face) const {
     return topo_.edges[edge].faces[0] == face ? topo_.edge_sides[edge][0] : topo_.edge_sides[edge][1];
@@ -142,11 +142,10 @@ class Grower {
   std::uint32_t mate(std::uint32_t edge, std::uint32_t face) const {
     return topo_.edges[edge].faces[0] == face ? topo_.edges[edge].faces[1] : topo_.edges[edge].faces[0];
   }
-  double full_height(std::uint32_t edge) const {
-    const NetEdge& e = topo_.edges[edge];
-    const auto& c = in_.canonical[e.faces[0]];
+  double edge_length(std::uint32_t edge) const {
+    const auto& c = in_.canonical[topo_.edges[edge].faces[0]];
     const std::uint8_t s = topo_.edge_sides[edge][0];
-    return full_tab_height(distance(c[s], c[(s + 1) % 3]), in_.tab_mm);
+    return distance(c[s], c[(s + 1) % 3]);
   }
   /// Blender's rule: the face with the smaller area / perimeter ratio carries the tab first.
   std::array<std::uint32_t, 2> tab_faces(std::uint32_t edge) const {
@@ -262,7 +261,7 @@ class Grower {
     moved_tabs_.clear();
     for (std::uint32_t id : B.tabs) {
       const PlacedTab& tab = g_.tabs[id - tri_.size()];
-      moved_tabs_.push_back(tab_polygon(moved_[slot_[tab.face]], tab.side, tab.height));
+      moved_tabs_.push_back(tab_polygon(moved_[slot_[tab.face]], tab.side, tab.shape));
       moved_elems_.push_back(tab_element(moved_tabs_.back(), a));
       if (hits_island(moved_elems_.back(), a)) return;
     }
@@ -315,13 +314,20 @@ class Grower {
   bool leaves_narrow_wedge(std::uint32_t w, std::uint32_t e, std::uint32_t a, std::uint32_t b) const {
     if (defect_deg_[w] >= kTabSideDeg - 1) return false;
     int cuts = 0;
+    std::uint32_t leaf = 0;
     for (std::uint32_t i = vertex_start_[w]; i < vertex_start_[w + 1]; ++i) {
       const std::uint32_t e2 = vertex_edges_[i];
       for (std::uint32_t f : topo_.edges[e2].faces)
         if (g_.island[f] != a && g_.island[f] != b) return false;
-      if (e2 != e && !g_.joined[e2]) ++cuts;
+      if (e2 != e && !g_.joined[e2]) ++cuts, leaf = e2;
     }
-    return cuts == 1;
+    if (cuts != 1) return false;
+    // The lowest candidate starts half way along the leaf edge, its near top corner must stay inside
+    // the wedge: h <= (L/2 + h / tan(side)) * tan(defect). 10 % margin: this only ever refuses early.
+    const double length = edge_length(leaf);
+    const double h = kTabShrink.back() * full_tab_height(length / 2, in_.tab_mm);
+    const double rad = 3.14159265358979323846 / 180.0;
+    return h > 1.1 * (length / 2 + h / std::tan(kTabSideDeg * rad)) * std::tan(std::max(0.0, defect_deg_[w]) * rad);
   }
 
   bool copies_coincide(const std::array<Vec2d, 3>& moved_g, std::uint32_t g, std::uint8_t s, std::uint32_t h) const {
@@ -338,12 +344,12 @@ class Grower {
   /// the preferred side, then on the other; checked against A, moved B and this join's other new tabs.
   bool place_closing_tab(std::uint32_t e2, std::uint32_t g, std::size_t i) {
     const std::uint32_t island = g_.island[mate(e2, g)];
-    const double full = full_height(e2);
+    const auto shapes = tab_shapes(edge_length(e2), in_.tab_mm);
     for (std::uint32_t face : tab_faces(e2)) {
       const std::uint8_t side = side_of(e2, face);
       const std::array<Vec2d, 3>& c = face == g ? moved_[i] : g_.corners[face];
-      for (double shrink : kTabShrink) {
-        PlacedTab tab{e2, face, side, full * shrink, tab_polygon(c, side, full * shrink)};
+      for (const TabShape& shape : shapes) {
+        PlacedTab tab{e2, face, side, shape, tab_polygon(c, side, shape)};
         const Element el = tab_element(tab.polygon, island);
         if (hits_island(el, island) || hits_any(el, moved_elems_) || hits_any(el, new_tab_elems_)) continue;
         new_tabs_.push_back(tab);
@@ -356,12 +362,12 @@ class Grower {
 
   /// A tab for a cut edge between two islands, on whichever side it fits.
   bool place_final_tab(std::uint32_t e) {
-    const double full = full_height(e);
+    const auto shapes = tab_shapes(edge_length(e), in_.tab_mm);
     for (std::uint32_t face : tab_faces(e)) {
       const std::uint8_t side = side_of(e, face);
       const std::uint32_t island = g_.island[face];
-      for (double shrink : kTabShrink) {
-        PlacedTab tab{e, face, side, full * shrink, tab_polygon(g_.corners[face], side, full * shrink)};
+      for (const TabShape& shape : shapes) {
+        PlacedTab tab{e, face, side, shape, tab_polygon(g_.corners[face], side, shape)};
         if (hits_island(tab_element(tab.polygon, island), island)) continue;
         add_tab(tab, island);
         return true;

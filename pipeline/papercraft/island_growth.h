@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/papercraft/net.h"
+#include "pipeline/papercraft/tabs.h"
 #include "pipeline/papercraft/topology.h"
 
 namespace ae::papercraft {
@@ -29,7 +30,7 @@ struct GrowthInput {
 struct PlacedTab {
   std::uint32_t edge = 0, face = 0;
   std::uint8_t side = 0;  // the face's side carrying it
-  double height = 0;
+  TabShape shape;
   std::array<Vec2d, 4> polygon{};
 };
 

@@ -44,7 +44,7 @@ TEST(Overlap2d, HullAndRectangleFit) {
 
 TEST(Tabs, TrapezoidSitsOutsideItsFace) {
   const Vec2d a{0, 0}, b{10, 0}, c{5, -8};
-  const auto t = tab_trapezoid(a, b, c, 3);
+  const auto t = tab_trapezoid(a, b, c, TabShape{3, 0, 1});
   EXPECT_EQ(t[0], a);
   EXPECT_EQ(t[1], b);
   EXPECT_NEAR(t[2][1], 3, 1e-12);
@@ -54,6 +54,15 @@ TEST(Tabs, TrapezoidSitsOutsideItsFace) {
   const Vec2d tp[4] = {t[0], t[1], t[2], t[3]};
   EXPECT_FALSE(interiors_overlap(snap_poly(tp, 4), tri(a, b, c)));
   EXPECT_DOUBLE_EQ(full_tab_height(10, 5), 4);
+  const auto half = tab_trapezoid(a, b, c, TabShape{1, 0.5, 1});
+  EXPECT_EQ(half[0], (Vec2d{5, 0}));
+  EXPECT_EQ(half[1], b);
+  const auto shapes = tab_shapes(10, 5);
+  EXPECT_DOUBLE_EQ(shapes[0].height, 4);
+  EXPECT_DOUBLE_EQ(shapes[2].height, 1);
+  EXPECT_DOUBLE_EQ(shapes[3].height, 2);  // 40 % of the half edge
+  EXPECT_DOUBLE_EQ(shapes[3].from, 0.5);
+  EXPECT_DOUBLE_EQ(shapes[4].to, 0.5);
   EXPECT_DOUBLE_EQ(full_tab_height(100, 5), 5);
 }
 

@@ -163,10 +163,13 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
     ASSERT_TRUE(tab.face == edge.faces[0] || tab.face == edge.faces[1]);
     ++tabs_of[tab.edge];
     ASSERT_EQ(tab.polygon.size(), 4U);
-    for (std::uint32_t v : edge.vertices) {
-      const Vec2d c = corner_of(tab.face, v);
-      EXPECT_TRUE(len2(tab.polygon[0], c) < 1e-9 || len2(tab.polygon[1], c) < 1e-9) << "tab " << tab.edge << " base";
+    // Its base lies on its face's copy of the edge (the whole edge or a part of it).
+    const Vec2d p = corner_of(tab.face, edge.vertices[0]), q = corner_of(tab.face, edge.vertices[1]);
+    for (int k = 0; k < 2; ++k) {
+      const Vec2d& b = tab.polygon[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(len2(p, b) + len2(b, q), len2(p, q), 1e-9) << "tab " << tab.edge << " base off its edge";
     }
+    EXPECT_GT(len2(tab.polygon[0], tab.polygon[1]), 0.49 * len2(p, q)) << "tab " << tab.edge;
   }
   for (std::size_t e = 0; e < net.edges.size(); ++e)
     EXPECT_EQ(tabs_of[e], net.edges[e].kind == EdgeKind::cut ? 1 : 0) << "edge " << e;
