@@ -38,11 +38,25 @@ Growth search_single_piece(const GrowthInput& input, std::vector<std::uint32_t> 
     if (seconds(clock.now() - start) >= search.time_budget_s) break;
     const std::vector<std::uint32_t> cut = seams(current, *input.topology);
     if (cut.empty()) break;
-    // Move: one seam edge to a random earlier place in the order (mostly near the front).
+    // Move: a seam edge to a random earlier place in the order (mostly near the front), or a fold to
+    // a random later place (mostly near the end), so the growth cuts somewhere else instead.
     std::vector<std::uint32_t> candidate = order;
-    const std::uint32_t edge = cut[std::uniform_int_distribution<std::size_t>{0, cut.size() - 1}(rng)];
+    bool earlier = unit(rng) < 0.5;
+    std::uint32_t edge = cut[std::uniform_int_distribution<std::size_t>{0, cut.size() - 1}(rng)];
+    if (!earlier) {
+      // A random fold: a few draws suffice, a net is mostly folds (else keep the seam move).
+      std::uint32_t fold = edge;
+      for (int draw = 0; draw < 64 && !current.joined[fold]; ++draw)
+        fold = static_cast<std::uint32_t>(std::uniform_int_distribution<std::size_t>{0, candidate.size() - 1}(rng));
+      earlier = !current.joined[fold];
+      if (!earlier) edge = fold;
+    }
     const auto from = static_cast<std::size_t>(std::find(candidate.begin(), candidate.end(), edge) - candidate.begin());
-    const auto to = static_cast<std::size_t>(std::floor(static_cast<double>(from) * unit(rng) * unit(rng)));
+    const double r = unit(rng) * unit(rng);
+    const auto to =
+        earlier ? static_cast<std::size_t>(std::floor(static_cast<double>(from) * r))
+                : candidate.size() - 1 -
+                      static_cast<std::size_t>(std::floor(static_cast<double>(candidate.size() - 1 - from) * r));
     candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(from));
     candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(to), edge);
     Growth g = grow_with_tabs(input, candidate);
