@@ -268,6 +268,22 @@ TEST(Unfold, PaperMeshLikeBoxes) {
   unfold_ok(test::wrapped_box(3));
 }
 
+TEST(Unfold, TwoSeparateShellsUnfoldTogether) {
+  mesh::TriMesh m = test::cube();
+  const mesh::TriMesh t = test::tetrahedron();
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (const auto& p : t.positions) m.positions.push_back({p[0] + 100, p[1], p[2]});
+  for (const auto& tri : t.triangles) m.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+  const Net net = unfold_ok(m);
+  EXPECT_EQ(net.pieces.size(), 2U);
+}
+
+TEST(Unfold, UnusedVerticesAreIgnored) {
+  mesh::TriMesh m = test::cube();
+  m.positions.push_back({1e4F, 1e4F, 1e4F});
+  EXPECT_EQ(unfold_ok(m).pieces.size(), 1U);
+}
+
 TEST(Unfold, Icosphere80) { unfold_ok(test::icosphere(1, 50)); }
 TEST(Unfold, Icosphere320) { unfold_ok(test::icosphere(2, 50)); }
 TEST(Unfold, Icosphere1280) { unfold_ok(test::icosphere(3, 50)); }
