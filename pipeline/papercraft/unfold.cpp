@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "pipeline/papercraft/island_growth.h"
 #include "pipeline/papercraft/overlap_2d.h"
@@ -90,8 +91,47 @@ std::vector<std::uint32_t> edge_order(const mesh::TriMesh& m, const MeshTopology
   return order;
 }
 
+/// A rotation and translation of a piece: q -> (c·x − s·y + tx, s·x + c·y + ty).
+struct Frame {
+  double c = 1, s = 0, tx = 0, ty = 0;
+  [[nodiscard]] Vec2d operator()(const Vec2d& q) const { return {c * q[0] - s * q[1] + tx, s * q[0] + c * q[1] + ty}; }
+};
+
+/// The frame that puts a piece upright in the w x h printable area (box from (0, 0)), smallest box
+/// first, among rotations laying an edge of its faces' hull (the one growing checked, with room for
+/// the tabs) or of its whole outline's hull horizontal. Nothing when none fits.
+std::optional<Frame> upright_frame(const std::vector<Vec2d>& face_hull, const std::vector<Vec2d>& outline_hull,
+                                   double w, double h) {
+  std::vector<double> angles{0};
+  for (const auto* hull : {&face_hull, &outline_hull})
+    for (std::size_t i = 0; i < hull->size(); ++i) {
+      const Vec2d& a = (*hull)[i];
+      const Vec2d& b = (*hull)[(i + 1) % hull->size()];
+      angles.push_back(-std::atan2(b[1] - a[1], b[0] - a[0]));
+    }
+  std::optional<Frame> best;
+  double best_area = 0;
+  for (double angle : angles)
+    for (int quarter = 0; quarter < 2; ++quarter) {
+      Frame f{std::cos(angle + quarter * kPi / 2), std::sin(angle + quarter * kPi / 2), 0, 0};
+      double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+      for (const Vec2d& q : outline_hull) {
+        const Vec2d r = f(q);
+        lo_x = std::min(lo_x, r[0]), lo_y = std::min(lo_y, r[1]), hi_x = std::max(hi_x, r[0]),
+        hi_y = std::max(hi_y, r[1]);
+      }
+      const double area = (hi_x - lo_x) * (hi_y - lo_y);
+      if (hi_x - lo_x > w || hi_y - lo_y > h || (best && area >= best_area)) continue;
+      f.tx = -lo_x;
+      f.ty = -lo_y;
+      best = f;
+      best_area = area;
+    }
+  return best;
+}
+
 /// The Net from a finished growth: pieces largest first, corners and tabs moved so each piece's box
-/// starts at (0, 0), every cut edge labelled and given its tab.
+/// starts at (0, 0) upright in the printable area, every cut edge labelled and given its tab.
 Result<Net> make_net(const Growth& g, const MeshTopology& topo, const UnfoldOptions& options) {
   const std::size_t faces = g.corners.size();
   Net net;
@@ -127,36 +167,34 @@ Result<Net> make_net(const Growth& g, const MeshTopology& topo, const UnfoldOpti
   if (net.tabs.size() != static_cast<std::size_t>(label))
     return fail(fmt::format("internal error: {} tabs for {} cut edges", net.tabs.size(), label));
 
-  // Piece-local frames: each piece's bounding box (faces and tabs) starts at the origin.
+  // Piece-local frames: each piece turned upright inside the printable area, its box from (0, 0).
   const std::size_t pieces = net.pieces.size();
-  std::vector<Vec2d> low(pieces, Vec2d{1e300, 1e300});
-  std::vector<std::vector<Vec2d>> outline(pieces);
-  auto add = [&](std::size_t p, const Vec2d& q) {
-    low[p] = {std::min(low[p][0], q[0]), std::min(low[p][1], q[1])};
-    outline[p].push_back(q);
-  };
-  for (std::uint32_t f = 0; f < faces; ++f)
-    for (const Vec2d& q : net.corners[f]) add(static_cast<std::size_t>(net.face_piece[f]), q);
-  for (const Tab& t : net.tabs)
-    for (const Vec2d& q : t.polygon) add(static_cast<std::size_t>(net.face_piece[t.face]), q);
+  std::vector<std::vector<Vec2d>> face_points(pieces), outline(pieces);
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    const auto p = static_cast<std::size_t>(net.face_piece[f]);
+    face_points[p].insert(face_points[p].end(), net.corners[f].begin(), net.corners[f].end());
+  }
+  for (std::size_t p = 0; p < pieces; ++p) outline[p] = face_points[p];
+  for (const Tab& t : net.tabs) {
+    const auto p = static_cast<std::size_t>(net.face_piece[t.face]);
+    outline[p].insert(outline[p].end(), t.polygon.begin(), t.polygon.end());
+  }
   const double w = options.sheet.width_mm - 2 * options.sheet.margin_mm;
   const double h = options.sheet.height_mm - 2 * options.sheet.margin_mm;
-  for (std::size_t p = 0; p < pieces; ++p)
-    if (!fits_rectangle(convex_hull(outline[p]), w, h))
+  std::vector<Frame> frames(pieces);
+  for (std::size_t p = 0; p < pieces; ++p) {
+    const std::optional<Frame> frame = upright_frame(convex_hull(face_points[p]), convex_hull(outline[p]), w, h);
+    if (!frame)
       return fail(
           ErrorKind::invalid_input,
           fmt::format("piece {} with its tabs does not fit the printable area of {} ({:g} x {:g} mm); try smaller tabs",
                       p + 1, options.sheet.name, w, h));
+    frames[p] = *frame;
+  }
   for (std::uint32_t f = 0; f < faces; ++f)
-    for (Vec2d& q : net.corners[f]) {
-      const Vec2d& o = low[static_cast<std::size_t>(net.face_piece[f])];
-      q = {q[0] - o[0], q[1] - o[1]};
-    }
+    for (Vec2d& q : net.corners[f]) q = frames[static_cast<std::size_t>(net.face_piece[f])](q);
   for (Tab& t : net.tabs)
-    for (Vec2d& q : t.polygon) {
-      const Vec2d& o = low[static_cast<std::size_t>(net.face_piece[t.face])];
-      q = {q[0] - o[0], q[1] - o[1]};
-    }
+    for (Vec2d& q : t.polygon) q = frames[static_cast<std::size_t>(net.face_piece[t.face])](q);
   return net;
 }
 

@@ -207,6 +207,15 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
                                   << " mm^2";
       }
     EXPECT_TRUE(fits_some_rotation(all, w, h)) << "piece " << p + 1 << " does not fit " << w << " x " << h;
+    // And it comes upright: its box starts at (0, 0) inside the printable area as it is.
+    double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+    for (const Vec2d& q : all)
+      lo_x = std::min(lo_x, q[0]), lo_y = std::min(lo_y, q[1]), hi_x = std::max(hi_x, q[0]),
+      hi_y = std::max(hi_y, q[1]);
+    EXPECT_NEAR(lo_x, 0, 1e-9);
+    EXPECT_NEAR(lo_y, 0, 1e-9);
+    EXPECT_LE(hi_x, w + 1e-9) << "piece " << p + 1;
+    EXPECT_LE(hi_y, h + 1e-9) << "piece " << p + 1;
   }
 }
 
