@@ -19,6 +19,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAxisWeight = 0.2;  // measured on icospheres: 44 -> 17 pieces at 320 faces, 268 -> 87 at 5120
+constexpr double kMinTabMm = 0.1;
 constexpr std::size_t kMaxFaces = std::size_t{1} << 22;  // island ids in the broad-phase key
 
 Status check_options(const UnfoldOptions& o) {
@@ -34,6 +35,9 @@ Status check_options(const UnfoldOptions& o) {
                             s.width_mm, s.height_mm));
   if (!std::isfinite(o.tab_mm) || o.tab_mm <= 0)
     return fail(ErrorKind::invalid_input, fmt::format("tab height {:g} mm must be a positive number", o.tab_mm));
+  if (o.tab_mm < kMinTabMm)
+    return fail(ErrorKind::invalid_input,
+                fmt::format("tab height {:g} mm is below {:g} mm, too small to glue", o.tab_mm, kMinTabMm));
   if (o.tab_mm > std::min(w, h) / 4)
     return fail(ErrorKind::invalid_input,
                 fmt::format("tab height {:g} mm is too large for the printable area {:g} x {:g} mm (at most {:g} mm)",

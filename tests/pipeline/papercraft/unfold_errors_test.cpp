@@ -108,6 +108,9 @@ TEST(UnfoldErrors, BadTabHeights) {
     o.tab_mm = tab;
     EXPECT_NE(error_of(test::cube(), o).find("must be a positive number"), std::string::npos) << tab;
   }
+  o.tab_mm = 1e-9;
+  EXPECT_NE(error_of(test::cube(), o).find("tab height 1e-09 mm is below 0.1 mm, too small to glue"),
+            std::string::npos);
   o.tab_mm = 1000;
   EXPECT_NE(error_of(test::cube(), o).find("tab height 1000 mm is too large for the printable area 190 x 277 mm"),
             std::string::npos);
