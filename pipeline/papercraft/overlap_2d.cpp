@@ -7,7 +7,8 @@
 namespace ae::papercraft {
 namespace {
 
-__extension__ typedef __int128 Int128;  // products of two 1e-6 mm coordinates overflow int64
+// Products of two 1e-6 mm coordinates overflow int64. (`using` would draw -Wpedantic.)
+__extension__ typedef __int128 Int128;  // NOLINT(modernize-use-using)
 
 /// Twice the signed area's sign: the orientation of a convex polygon (0 when degenerate).
 int polygon_sign(const IPoly& poly) {

@@ -83,12 +83,13 @@ bool fits_some_rotation(const std::vector<Vec2d>& points, double w, double h) {
   return false;
 }
 
-/// Every invariant of a Net against its mesh; failures name the face, edge or piece.
-void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOptions& o) {
+Vec2d corner_of(const mesh::TriMesh& m, const Net& net, std::uint32_t f, std::uint32_t v) {
+  const auto& t = m.triangles[f];
+  return net.corners[f][static_cast<std::size_t>(std::find(t.begin(), t.end(), v) - t.begin())];
+}
+
+void expect_congruent(const mesh::TriMesh& m, const Net& net) {
   const std::size_t faces = m.triangles.size();
-  ASSERT_EQ(net.corners.size(), faces);
-  ASSERT_EQ(net.face_piece.size(), faces);
-  ASSERT_EQ(net.edges.size(), 3 * faces / 2);
   // Congruent and printed side up (negative shoelace in y-down page coordinates).
   for (std::size_t f = 0; f < faces; ++f) {
     const auto& t = m.triangles[f];
@@ -100,6 +101,10 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
     const double shoelace = (c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) - (c[1][1] - c[0][1]) * (c[2][0] - c[0][0]);
     ASSERT_LT(shoelace, 0) << "face " << f << " is mirrored";
   }
+}
+
+void expect_pieces(const mesh::TriMesh& m, const Net& net) {
+  const std::size_t faces = m.triangles.size();
   // Pieces: numbered 1..N, largest first, each face in exactly one.
   std::vector<int> seen(faces, 0);
   for (std::size_t p = 0; p < net.pieces.size(); ++p) {
@@ -114,14 +119,13 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
     }
   }
   for (std::size_t f = 0; f < faces; ++f) ASSERT_EQ(seen[f], 1) << "face " << f;
+}
+
+void expect_edges(const mesh::TriMesh& m, const Net& net, const UnfoldOptions& o) {
   // Edges: each 3D edge once; folds join true neighbours edge to edge; cut edges labelled 1..K.
   std::set<std::pair<std::uint32_t, std::uint32_t>> distinct;
   std::set<int> labels;
   std::size_t cuts = 0;
-  auto corner_of = [&](std::uint32_t f, std::uint32_t v) {
-    const auto& t = m.triangles[f];
-    return net.corners[f][static_cast<std::size_t>(std::find(t.begin(), t.end(), v) - t.begin())];
-  };
   for (std::size_t e = 0; e < net.edges.size(); ++e) {
     const NetEdge& edge = net.edges[e];
     ASSERT_LT(edge.vertices[0], edge.vertices[1]);
@@ -139,7 +143,8 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
       EXPECT_EQ(edge.label, 0);
       ASSERT_EQ(net.face_piece[edge.faces[0]], net.face_piece[edge.faces[1]]) << "fold " << e << " between pieces";
       for (std::uint32_t v : edge.vertices)
-        EXPECT_LT(len2(corner_of(edge.faces[0], v), corner_of(edge.faces[1], v)), 1e-6) << "fold " << e << " gapes";
+        EXPECT_LT(len2(corner_of(m, net, edge.faces[0], v), corner_of(m, net, edge.faces[1], v)), 1e-6)
+            << "fold " << e << " gapes";
       const double d = std::abs(edge.dihedral_deg);
       EXPECT_EQ(edge.kind == EdgeKind::flat, d < o.flat_fold_deg) << "edge " << e;
       if (edge.kind == EdgeKind::mountain) {
@@ -154,6 +159,9 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
   if (!labels.empty()) {
     EXPECT_EQ(*labels.rbegin(), static_cast<int>(cuts));
   }
+}
+
+void expect_tabs(const mesh::TriMesh& m, const Net& net) {
   // Tabs: exactly one per cut edge, based on its face's copy of the edge.
   std::vector<int> tabs_of(net.edges.size(), 0);
   for (const Tab& tab : net.tabs) {
@@ -164,7 +172,7 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
     ++tabs_of[tab.edge];
     ASSERT_EQ(tab.polygon.size(), 4U);
     // Its base lies on its face's copy of the edge (the whole edge or a part of it).
-    const Vec2d p = corner_of(tab.face, edge.vertices[0]), q = corner_of(tab.face, edge.vertices[1]);
+    const Vec2d p = corner_of(m, net, tab.face, edge.vertices[0]), q = corner_of(m, net, tab.face, edge.vertices[1]);
     for (int k = 0; k < 2; ++k) {
       const Vec2d& b = tab.polygon[static_cast<std::size_t>(k)];
       EXPECT_NEAR(len2(p, b) + len2(b, q), len2(p, q), 1e-9) << "tab " << tab.edge << " base off its edge";
@@ -173,6 +181,9 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
   }
   for (std::size_t e = 0; e < net.edges.size(); ++e)
     EXPECT_EQ(tabs_of[e], net.edges[e].kind == EdgeKind::cut ? 1 : 0) << "edge " << e;
+}
+
+void expect_no_overlap_and_fit(const Net& net, const UnfoldOptions& o) {
   // No overlap inside a piece (faces and tabs), and each piece fits the printable area.
   const double w = o.sheet.width_mm - 2 * o.sheet.margin_mm, h = o.sheet.height_mm - 2 * o.sheet.margin_mm;
   for (std::size_t p = 0; p < net.pieces.size(); ++p) {
@@ -217,6 +228,18 @@ void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOption
     EXPECT_LE(hi_x, w + 1e-9) << "piece " << p + 1;
     EXPECT_LE(hi_y, h + 1e-9) << "piece " << p + 1;
   }
+}
+
+/// Every invariant of a Net against its mesh; failures name the face, edge or piece.
+void expect_valid_net(const mesh::TriMesh& m, const Net& net, const UnfoldOptions& o) {
+  ASSERT_EQ(net.corners.size(), m.triangles.size());
+  ASSERT_EQ(net.face_piece.size(), m.triangles.size());
+  ASSERT_EQ(net.edges.size(), 3 * m.triangles.size() / 2);
+  expect_congruent(m, net);
+  expect_pieces(m, net);
+  expect_edges(m, net, o);
+  expect_tabs(m, net);
+  expect_no_overlap_and_fit(net, o);
 }
 
 bool same_net(const Net& a, const Net& b) {
