@@ -23,18 +23,18 @@ std::array<Vec2d, 4> tab_trapezoid(const Vec2d& edge_a, const Vec2d& edge_b, con
                                    const TabShape& shape) {
   const double height = shape.height;
   const auto along = [&](double t) {
-    if (t == 0) return edge_a;  // the exact corners, so a full-edge tab meets its face edge to edge
-    if (t == 1) return edge_b;
     return Vec2d{edge_a[0] + t * (edge_b[0] - edge_a[0]), edge_a[1] + t * (edge_b[1] - edge_a[1])};
   };
   const Vec2d a = along(shape.from), b = along(shape.to);
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double dx = edge_b[0] - edge_a[0], dy = edge_b[1] - edge_a[1];
   const double len = std::hypot(dx, dy);
   const double ux = dx / len, uy = dy / len;
   double nx = -uy, ny = ux;
-  if (nx * (opposite[0] - a[0]) + ny * (opposite[1] - a[1]) > 0) nx = -nx, ny = -ny;  // away from the face
+  if (nx * (opposite[0] - edge_a[0]) + ny * (opposite[1] - edge_a[1]) > 0) nx = -nx, ny = -ny;  // away from the face
   const double inset = height / std::tan(kTabSideDeg * 3.14159265358979323846 / 180.0);
-  return {a, b, Vec2d{b[0] + nx * height - ux * inset, b[1] + ny * height - uy * inset},
+  // The base is always the exact edge corners (so the tab meets its face edge to edge, with no
+  // rounding sliver); a partial base only moves the top corners, the tab then tapers to that end.
+  return {edge_a, edge_b, Vec2d{b[0] + nx * height - ux * inset, b[1] + ny * height - uy * inset},
           Vec2d{a[0] + nx * height + ux * inset, a[1] + ny * height + uy * inset}};
 }
 

@@ -20,6 +20,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAxisWeight = 0.2;  // measured on icospheres: 44 -> 17 pieces at 320 faces, 268 -> 87 at 5120
 constexpr double kMinTabMm = 0.1;
+constexpr std::size_t kPolishMaxFaces = 200;             // without --single-piece: search steps up to this size
+constexpr std::size_t kPolishWork = 4000;                // steps x faces
 constexpr std::size_t kMaxFaces = std::size_t{1} << 22;  // island ids in the broad-phase key
 
 Status check_options(const UnfoldOptions& o) {
@@ -67,10 +69,10 @@ std::array<Vec2d, 3> canonical_triangle(const mesh::TriMesh& m, const mesh::Tria
 }
 
 /// Blender's order: flat and convex folds first (half weight), concave ones last, long edges earlier;
-/// then edges running along z (the patient's long axis) before those around it, so pieces grow as bands
-/// around the body whose vertices keep two cut edges each (a vertex with one cut edge leaves a wedge as
+/// then edges running along `axis` (z: the patient's long axis) before those around it, so pieces grow
+/// as bands around it whose vertices keep two cut edges each (a vertex with one cut edge leaves a wedge as
 /// narrow as its angle defect, where no tab fits).
-std::vector<std::uint32_t> edge_order(const mesh::TriMesh& m, const MeshTopology& topo,
+std::vector<std::uint32_t> edge_order(const mesh::TriMesh& m, int axis, const MeshTopology& topo,
                                       const std::vector<std::array<Vec2d, 3>>& canonical) {
   const std::size_t n = topo.edges.size();
   std::vector<double> length(n), priority(n);
@@ -85,7 +87,7 @@ std::vector<std::uint32_t> edge_order(const mesh::TriMesh& m, const MeshTopology
     const double angle = topo.edges[e].dihedral_deg * kPi / 180;
     const auto& pa = m.positions[topo.edges[e].vertices[0]];
     const auto& pb = m.positions[topo.edges[e].vertices[1]];
-    const double dz = std::abs(double{pb[2]} - pa[2]) / length3(pa, pb);
+    const double dz = std::abs(double{pb[axis]} - pa[axis]) / length3(pa, pb);
     priority[e] = (angle >= 0 ? 0.5 * angle / kPi : -angle / kPi) - 0.05 * length[e] / mean - kAxisWeight * dz;
   }
   std::vector<std::uint32_t> order(n);
@@ -236,15 +238,29 @@ Result<Net> unfold(const mesh::TriMesh& paper, const UnfoldOptions& options) {
   input.tab_mm = options.tab_mm;
   input.cell_mm = std::max(total / (3.0 * static_cast<double>(paper.triangles.size())), longest / 8);
 
-  const std::vector<std::uint32_t> order = edge_order(paper, *topo, input.canonical);
-  Growth growth;
-  if (options.single_piece) {
+  // Bands around z, then y, then x: the fewest pieces (then the largest largest piece) is kept.
+  std::vector<std::uint32_t> order = edge_order(paper, 2, *topo, input.canonical);
+  Growth growth = grow_with_tabs(input, order);
+  for (int axis : {1, 0}) {
+    std::vector<std::uint32_t> other = edge_order(paper, axis, *topo, input.canonical);
+    Growth g = grow_with_tabs(input, other);
+    if (g.islands < growth.islands || (g.islands == growth.islands && g.largest > growth.largest)) {
+      growth = std::move(g);
+      order = std::move(other);
+    }
+  }
+  if (growth.islands > 1 && (options.single_piece || paper.triangles.size() <= kPolishMaxFaces)) {
     SinglePieceSearch search;
-    search.time_budget_s = options.time_budget_s;
     search.seed = options.seed;
+    if (options.single_piece) {
+      search.time_budget_s = options.time_budget_s;
+    } else {
+      // Small meshes (the paper mesh is 48 faces by default) get a few search steps for free: a
+      // fixed count, so the net stays deterministic; a few milliseconds.
+      search.time_budget_s = 1e9;
+      search.max_iterations = static_cast<int>(kPolishWork / paper.triangles.size());
+    }
     growth = search_single_piece(input, order, search);
-  } else {
-    growth = grow_with_tabs(input, order);
   }
   return make_net(growth, *topo, options);
 }

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
     }
   }
   ae::papercraft::UnfoldOptions options;
+  run(ae::test::subdivided(ae::test::cube(), 1), "cube48", options, repeat);
   for (int level = 1; level <= 3; ++level)
     run(ae::test::wrapped_box(level), fmt::format("wrapped_box{}", 12 << (2 * level)), options, repeat);
   for (int level = 2; level <= 4; ++level) {
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
   if (single_piece >= 0) {
     options.single_piece = true;
     options.time_budget_s = single_piece;
+    run(ae::test::subdivided(ae::test::cube(), 1), "cube48", options, 1);
     for (int level = 1; level <= 3; ++level)
       run(ae::test::wrapped_box(level), fmt::format("wrapped_box{}", 12 << (2 * level)), options, 1);
     for (int level = 2; level <= 3; ++level)

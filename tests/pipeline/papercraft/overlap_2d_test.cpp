@@ -55,8 +55,11 @@ TEST(Tabs, TrapezoidSitsOutsideItsFace) {
   EXPECT_FALSE(interiors_overlap(snap_poly(tp, 4), tri(a, b, c)));
   EXPECT_DOUBLE_EQ(full_tab_height(10, 5), 4);
   const auto half = tab_trapezoid(a, b, c, TabShape{1, 0.5, 1});
-  EXPECT_EQ(half[0], (Vec2d{5, 0}));
+  EXPECT_EQ(half[0], a);  // the base stays the whole edge
   EXPECT_EQ(half[1], b);
+  EXPECT_GT(half[3][0], 5);  // the top starts past the middle
+  const Vec2d hp[4] = {half[0], half[1], half[2], half[3]};
+  EXPECT_FALSE(interiors_overlap(snap_poly(hp, 4), tri(a, b, c)));
   const auto shapes = tab_shapes(10, 5);
   EXPECT_DOUBLE_EQ(shapes[0].height, 4);
   EXPECT_DOUBLE_EQ(shapes[2].height, 1);

@@ -171,13 +171,13 @@ void expect_tabs(const mesh::TriMesh& m, const Net& net) {
     ASSERT_TRUE(tab.face == edge.faces[0] || tab.face == edge.faces[1]);
     ++tabs_of[tab.edge];
     ASSERT_EQ(tab.polygon.size(), 4U);
-    // Its base lies on its face's copy of the edge (the whole edge or a part of it).
+    // Its base is its face's copy of the edge.
     const Vec2d p = corner_of(m, net, tab.face, edge.vertices[0]), q = corner_of(m, net, tab.face, edge.vertices[1]);
     for (int k = 0; k < 2; ++k) {
       const Vec2d& b = tab.polygon[static_cast<std::size_t>(k)];
       EXPECT_NEAR(len2(p, b) + len2(b, q), len2(p, q), 1e-9) << "tab " << tab.edge << " base off its edge";
     }
-    EXPECT_GT(len2(tab.polygon[0], tab.polygon[1]), 0.49 * len2(p, q)) << "tab " << tab.edge;
+    EXPECT_NEAR(len2(tab.polygon[0], tab.polygon[1]), len2(p, q), 1e-12) << "tab " << tab.edge;
   }
   for (std::size_t e = 0; e < net.edges.size(); ++e)
     EXPECT_EQ(tabs_of[e], net.edges[e].kind == EdgeKind::cut ? 1 : 0) << "edge " << e;
@@ -357,9 +357,13 @@ TEST(Unfold, SinglePieceSearchNeverWorsensAndIsDeterministic) {
   o.seed = 7;
   const Net searched = unfold_ok(m, o);
   EXPECT_LE(searched.pieces.size(), greedy.pieces.size());
-  o.time_budget_s = 0;  // the budget stops the search before its first move
-  const Net none = unfold_ok(m, o);
-  EXPECT_EQ(none.pieces.size(), greedy.pieces.size());
+  o.time_budget_s = 0;               // the budget stops the search before its first move: no better than the default's
+  const Net none = unfold_ok(m, o);  // few fixed steps on meshes this small
+  EXPECT_GE(none.pieces.size(), greedy.pieces.size());
+  // The default run's search steps are counted, not timed: the same net every time.
+  auto again = unfold(m, {});
+  ASSERT_TRUE(again.ok());
+  EXPECT_TRUE(same_net(greedy, *again));
 }
 
 }  // namespace
