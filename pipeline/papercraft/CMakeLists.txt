@@ -3,3 +3,7 @@
 # net output (OBJ, SVG, PDF), lit renders of the folded model. See README.md in this folder.
 # One library per stage, so each is readable and testable alone; net.h is the value they share.
 ae_add_module(papercraft_net HEADER_ONLY DEPS)
+# Packing onto pages and the net files (net.obj, paper.obj, SVG, PDF, report.json).
+ae_add_module(papercraft_output
+  SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
+  DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)

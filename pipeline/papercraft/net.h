@@ -64,6 +64,10 @@ struct Net {
   std::vector<NetEdge> edges;
   std::vector<Tab> tabs;  // exactly one per cut edge
   int pages = 0;          // after pack_pieces()
+  // Appended by the net writers (netout): per face its paper-mesh triangle, so corners[f][k] lies at
+  // vertex face_vertices[f][k]; tells the writers which side of a face is which edge (labels on
+  // the mate edge). Empty: they match sides by geometry (joined sides coincide, then by length).
+  std::vector<std::array<std::uint32_t, 3>> face_vertices;
 };
 
 }  // namespace ae::papercraft

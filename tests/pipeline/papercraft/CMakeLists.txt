@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# Packing and the net files, on hand-made nets (net_fixtures.h), independent of the unfolder.
+ae_add_test(papercraft_pack_test SOURCES pack_test.cpp DEPS ae::papercraft_output)
+ae_add_test(papercraft_net_obj_test SOURCES net_obj_test.cpp DEPS ae::papercraft_output)
+ae_add_test(papercraft_net_svg_test SOURCES net_svg_test.cpp DEPS ae::papercraft_output pugixml::pugixml opencv::imgcodecs)
+ae_add_test(papercraft_net_pdf_test SOURCES net_pdf_test.cpp DEPS ae::papercraft_output fmt::fmt)
+ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::papercraft_output)
