@@ -27,7 +27,7 @@ namespace {
 constexpr double kPtPerMm = 72.0 / 25.4;
 
 // Legend strip typography and geometry. Sizes in pt, lengths in mm.
-constexpr double kPadMm = 1.5;  // above and below the strip's content
+constexpr double kPadMm = 1.5;           // above and below the strip's content
 constexpr double kTitlePt = 8.0;
 constexpr double kMinTitlePt = 6.0;
 constexpr double kEntryPt = 7.0;
@@ -36,7 +36,7 @@ constexpr double kSwatchMm = 3.2;
 constexpr double kRowMm = 4.2;
 constexpr double kSwatchTextGapMm = 1.5;
 constexpr double kColumnGapMm = 4.0;
-constexpr double kEntryShare = 0.62;  // of the strip width, when there is a right block
+constexpr double kEntryShare = 0.62;     // of the strip width, when there is a right block
 constexpr double kCaptionPt = 6.0;
 constexpr double kSmallPt = 5.5;
 constexpr double kMinSmallPt = 4.0;
@@ -45,7 +45,7 @@ constexpr double kMaxBarMm = 60.0;
 constexpr double kRulePt = 0.3;
 constexpr double kHairlinePt = 0.25;
 constexpr double kBarPt = 0.5;
-constexpr double kCropOffsetMm = 3.0;  // gap between the trim corner and its marks
+constexpr double kCropOffsetMm = 3.0;    // gap between the trim corner and its marks
 constexpr double kCropLengthMm = 6.0;
 
 double mm(double v) { return v * kPtPerMm; }
@@ -201,10 +201,9 @@ Status draw_entries(const Canvas& c, const std::vector<LegendEntry>& entries, do
     const double room_w = column_w - swatch - mm(kSwatchTextGapMm) - mm(kColumnGapMm) / 2;
     const auto size = fit_size(c.regular, label, kEntryPt, kMinEntryPt, room_w);
     if (!size)
-      return fail(
-          fmt::format("entry \"{}\" does not fit in {:.0f} mm ({} column(s)); shorten it or raise "
-                      "legend_height_mm",
-                      entry_label(e), room_w / kPtPerMm, columns));
+      return fail(fmt::format("entry \"{}\" does not fit in {:.0f} mm ({} column(s)); shorten it or raise "
+                              "legend_height_mm",
+                              entry_label(e), room_w / kPtPerMm, columns));
     set_black_fill(c);
     draw_text(c, c.regular, *size, tx, sy_top - swatch / 2 - *size * 0.35, label);
   }
@@ -229,10 +228,9 @@ Status draw_small_type(const Canvas& c, const Legend& legend, double x, double t
       draw_text(c, c.regular, size, x, top - size * 0.8 - static_cast<double>(i) * size * kLeading, lines[i]);
     return ok();
   }
-  return fail(
-      fmt::format("the notes and attribution need {} lines at {} pt, the strip has room for {:.1f} mm; "
-                  "shorten them or raise legend_height_mm",
-                  needed, kMinSmallPt, (top - bottom) / kPtPerMm));
+  return fail(fmt::format("the notes and attribution need {} lines at {} pt, the strip has room for {:.1f} mm; "
+                          "shorten them or raise legend_height_mm",
+                          needed, kMinSmallPt, (top - bottom) / kPtPerMm));
 }
 
 Status draw_legend(const Canvas& c, const cv::Rect& area, const Legend& legend) {
@@ -270,8 +268,7 @@ Status draw_legend(const Canvas& c, const cv::Rect& area, const Legend& legend) 
   const double entries_w = legend.entries.empty() ? 0.0 : (has_right ? w * kEntryShare : w);
   const double right_x = legend.entries.empty() ? x0 : x0 + entries_w + mm(kColumnGapMm);
   const double right_w = x0 + w - right_x;
-  if (!legend.entries.empty())
-    AE_TRY(draw_entries(c, legend.entries, x0, cursor, bottom, entries_w), "failed to place the entries");
+  if (!legend.entries.empty()) AE_TRY(draw_entries(c, legend.entries, x0, cursor, bottom, entries_w), "failed to place the entries");
 
   double right_top = cursor;
   if (has_bar) {
@@ -312,7 +309,8 @@ void set_box(HPDF_Page page, const char* key, double left, double bottom, double
 }
 
 Status check_inputs(const cv::Mat& cmy, const PageLayout& layout, const PageSpec& spec) {
-  if (cmy.type() != CV_32FC3) return fail(fmt::format("the image must be CV_32FC3 (C, M, Y), got type {}", cmy.type()));
+  if (cmy.type() != CV_32FC3)
+    return fail(fmt::format("the image must be CV_32FC3 (C, M, Y), got type {}", cmy.type()));
   if (cmy.cols != layout.width_px || cmy.rows != layout.height_px)
     return fail(fmt::format("the image is {} x {} px, the page is {} x {} px", cmy.cols, cmy.rows, layout.width_px,
                             layout.height_px));
@@ -320,11 +318,10 @@ Status check_inputs(const cv::Mat& cmy, const PageLayout& layout, const PageSpec
   if (!expected.ok()) return expected.error();
   if (expected->width_px != layout.width_px || expected->height_px != layout.height_px ||
       expected->bleed_mm != layout.bleed_mm)
-    return fail(
-        fmt::format("the layout ({} x {} px, bleed {} mm) does not come from this page spec ({} x {} px, "
-                    "bleed {} mm at {} dpi)",
-                    layout.width_px, layout.height_px, layout.bleed_mm, expected->width_px, expected->height_px,
-                    expected->bleed_mm, spec.dpi));
+    return fail(fmt::format("the layout ({} x {} px, bleed {} mm) does not come from this page spec ({} x {} px, "
+                            "bleed {} mm at {} dpi)",
+                            layout.width_px, layout.height_px, layout.bleed_mm, expected->width_px,
+                            expected->height_px, expected->bleed_mm, spec.dpi));
   return ok();
 }
 
