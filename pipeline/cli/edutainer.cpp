@@ -20,6 +20,7 @@
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/page_image_heap.h"
 #include "pipeline/cli/plan_command.h"
+#include "pipeline/cli/unfold_command.h"
 
 namespace {
 
@@ -149,6 +150,17 @@ int run(int argc, char** argv) {
   plan->add_flag("--json", pl.json, "Print the ranking as JSON");
   plan->add_flag("--quiet,-q", pl.quiet, "No progress output");
 
+  cli::UnfoldFlags u;
+  auto* unfold = app.add_subcommand("unfold", "Unfold a closed mesh into a papercraft net: paper.obj, net.obj, net-N.svg, net.pdf, report.json");
+  unfold->add_option("mesh", u.mesh, "Mesh file (OBJ, STL, PLY, OFF, VTK, VTP): closed, manifold, genus 0")->required();
+  unfold->add_option("--out", u.out, "Output folder (created; the previous set is replaced only on success)")->required();
+  unfold->add_option("--page", u.page, help("Paper (default A4)", cli::page_choices()));
+  unfold->add_option("--margin", u.margin_mm, "Page margin in mm (0-100, default 10)");
+  unfold->add_option("--tab", u.tab_mm, "Glue tab height in mm (up to 50, default 5)");
+  unfold->add_option("--scale", u.scale, "Scale the mesh's coordinates (mm) by S (up to 1000, default 1)");
+  unfold->add_flag("--single-piece", u.single_piece, "Search towards one piece (10 s budget)");
+  unfold->add_flag("--quiet,-q", u.quiet, "No progress output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -162,6 +174,10 @@ int run(int argc, char** argv) {
   if (plan->parsed()) {
     app::StreamProgress progress(stderr, pl.quiet);
     return cli::run_plan_command(pl, progress, std::cout, std::cerr);
+  }
+  if (unfold->parsed()) {
+    app::StreamProgress progress(stderr, u.quiet);
+    return cli::run_unfold_command(u, app::native_unfolder(), progress, std::cout, std::cerr);
   }
   if (verify->parsed()) return cli::run_verify_command(v, std::cout, std::cerr);
   if (chart->parsed()) return cli::run_chart_command(ch, std::cout, std::cerr);

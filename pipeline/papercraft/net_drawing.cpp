@@ -247,7 +247,7 @@ Result<PageDrawing> draw_page(const Net& net, int page) {
       if (area(net.corners[f]) > area(net.corners[largest])) largest = f;
     const double size = std::clamp(1.2 * inradius(net.corners[largest]), 2.0, 6.0);
     d.piece_numbers.push_back(
-        {centroid(net.corners[largest]), std::to_string(piece.number), size, static_cast<std::uint32_t>(p)});
+        {centroid(net.corners[largest]), "P" + std::to_string(piece.number), size, static_cast<std::uint32_t>(p)});
   }
   return d;
 }

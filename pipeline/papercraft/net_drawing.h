@@ -4,6 +4,7 @@
 // files always agree. Pure function, no I/O.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,13 @@ struct PageDrawing {
   std::vector<Segment> valley;    // valley folds; flat folds are not drawn
   std::vector<TabOutline> tabs;
   std::vector<TextMark> edge_labels;    // per cut edge: one on its tab, one inside the mate face by its edge
-  std::vector<TextMark> piece_numbers;  // in each piece's largest face
+  std::vector<TextMark> piece_numbers;  // "P1", "P2", ... in each piece's largest face (not a bare integer: that is an edge label)
 };
+
+/// The radius of the circle drawn around a piece number, wide enough for its text.
+[[nodiscard]] inline double piece_circle_radius(const TextMark& m) {
+  return m.size_mm * std::max(0.75, 0.33 * static_cast<double>(m.text.size()));
+}
 
 /// The drawing of page `page` (1-based) of a packed net. Errors: page out of range, an inconsistent
 /// net (an edge naming a missing face, a fold between faces of different pieces, a tab on a fold).

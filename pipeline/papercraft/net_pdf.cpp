@@ -103,7 +103,7 @@ void draw_margins(const Canvas& c, const Net& net, int page) {
   const double left = std::max(net.sheet.margin_mm, 3.0);
   const double top_base = c.y(m * 0.5) - kNotePt * 0.35;
   const std::string hint =
-      page == 1 ? "Start with piece 1, then 2, 3, ...: cut along the solid lines, fold, glue each tab under the "
+      page == 1 ? "Start with piece P1, then P2, P3, ...: cut along the solid lines, fold, glue each tab under the "
                   "edge with its number."
                 : fmt::format("Page {} of {}: glue each tab under the edge with its number.", page, net.pages);
   text_at(c, c.regular, kNotePt, c.x(left), top_base, hint);
@@ -177,7 +177,7 @@ Result<std::string> net_pdf_bytes(const Net& net, const NetTextures* textures) {
     for (const TextMark& m : drawing->edge_labels) centred_label(c, c.regular, m);
     for (const TextMark& m : drawing->piece_numbers) {
       set_style(c, Style::hairline);
-      HPDF_Page_Circle(c.page, c.x(m.at[0]), c.y(m.at[1]), static_cast<HPDF_REAL>(0.75 * m.size_mm * kPtPerMm));
+      HPDF_Page_Circle(c.page, c.x(m.at[0]), c.y(m.at[1]), static_cast<HPDF_REAL>(piece_circle_radius(m) * kPtPerMm));
       HPDF_Page_Stroke(c.page);
       centred_label(c, c.bold, m);
     }

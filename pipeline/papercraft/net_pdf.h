@@ -14,7 +14,7 @@ namespace ae::papercraft {
 /// The page texture (when given) as one /DeviceCMYK image with K = 0 at textures->dpi, over it in
 /// 100 % K vectors: cut lines solid 0.3 mm, mountain folds dashed, valley folds dash-dot (0.2 mm;
 /// flat folds hidden), edge labels, circled piece numbers; in the margins the assembly hint (page 1:
-/// "start with piece 1 ..."), a key to the line styles, "page N of M" and a 50 mm scale bar. Tabs
+/// "Start with piece P1 ..."), a key to the line styles, "page N of M" and a 50 mm scale bar. Tabs
 /// are outlined, not filled, so the texture's bleed shows on them. Byte-deterministic.
 [[nodiscard]] Result<std::string> net_pdf_bytes(const Net& net, const NetTextures* textures);
 

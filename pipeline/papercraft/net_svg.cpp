@@ -126,7 +126,7 @@ Result<std::string> net_svg_text(const Net& net, int page, const NetTextures* te
         "<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" style=\"fill:none;stroke:#000000;stroke-width:0.2\"/>\n"
         "<text class=\"piece-number\" data-piece=\"{}\" x=\"{:.3f}\" y=\"{:.3f}\" font-size=\"{:.2f}\" "
         "font-weight=\"bold\">{}</text>\n",
-        m.at[0], m.at[1], 0.75 * m.size_mm, m.text, m.at[0], m.at[1] + 0.35 * m.size_mm, m.size_mm, m.text);
+        m.at[0], m.at[1], piece_circle_radius(m), m.text, m.at[0], m.at[1] + 0.35 * m.size_mm, m.size_mm, m.text);
   }
   out += layer("labels", labels, "font-family:Helvetica,Arial,sans-serif;text-anchor:middle;fill:#000000");
   out += "</svg>\n";

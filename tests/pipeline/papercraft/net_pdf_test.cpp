@@ -44,12 +44,13 @@ TEST(NetPdf, EveryPageAtTrueSizeWithLabelsHintsAndScaleBar) {
   EXPECT_THAT(info, HasSubstr(fmt::format("Pages:           {}\n", net.pages)));
   EXPECT_THAT(info, HasSubstr("Page size:       595.276 x 841.89 pts (A4)"));
   const std::string text = poppler("pdftotext", file);
-  EXPECT_THAT(text, HasSubstr("Start with piece 1"));
+  EXPECT_THAT(text, HasSubstr("Start with piece P1, then P2"));
   EXPECT_THAT(text, HasSubstr("50 mm: print at 100 %"));
   EXPECT_THAT(text, HasSubstr(fmt::format("page {} of {}", net.pages, net.pages)));
   EXPECT_THAT(text, HasSubstr("mountain"));
   EXPECT_THAT(text, HasSubstr("valley"));
-  EXPECT_THAT(text, HasSubstr("320"));  // the last piece's number, the last cut edge's label
+  EXPECT_THAT(text, HasSubstr("P320"));  // the last piece's number
+  EXPECT_THAT(text, HasSubstr("480"));   // the last cut edge's label
 }
 
 TEST(NetPdf, LetterAndA3Sizes) {
