@@ -2,16 +2,20 @@
 // The one place the unfold run meets the unfolder (contract section B: papercraft::unfold and
 // papercraft::check_unfoldable in library papercraft_unfold).
 #include "pipeline/app/unfold.h"
+#include "pipeline/papercraft/unfold.h"
 
 namespace ae::app {
 
 Unfolder native_unfolder() {
-  // SEAM: until branch `unfold` is merged this build has no unfolder; wire papercraft::unfold here.
-  const auto missing = [] {
-    return fail("this build has no unfolder (pipeline/papercraft/unfold.h, library papercraft_unfold, is not linked)");
-  };
-  return {[missing](const mesh::TriMesh&) -> Status { return missing(); },
-          [missing](const mesh::TriMesh&, const UnfoldRun&) -> Result<papercraft::Net> { return missing(); }};
+  return {[](const mesh::TriMesh& paper) { return papercraft::check_unfoldable(paper); },
+          [](const mesh::TriMesh& paper, const UnfoldRun& run) {
+            papercraft::UnfoldOptions options;
+            options.sheet = run.sheet;
+            options.tab_mm = run.tab_mm;
+            options.single_piece = run.single_piece;
+            options.time_budget_s = run.time_budget_s;
+            return papercraft::unfold(paper, options);
+          }};
 }
 
 }  // namespace ae::app

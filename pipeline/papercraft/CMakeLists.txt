@@ -7,3 +7,9 @@ ae_add_module(papercraft_net HEADER_ONLY DEPS)
 ae_add_module(papercraft_output
   SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
   DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
+
+# Native unfolder (issue 9 §2): topology checks, island growing with exact overlap tests, glue tabs,
+# the single-piece search.
+ae_add_module(papercraft_unfold
+  SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
