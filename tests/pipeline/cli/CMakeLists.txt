@@ -11,6 +11,7 @@ ae_add_test(cli_plan_command_test SOURCES plan_command_test.cpp DEPS ae::edutain
 # verify --light-log on a real edutainer-sim log (driven by mbpoll) and on hostile logs.
 ae_add_test(cli_verify_light_log_test SOURCES verify_light_log_cli_test.cpp TIMEOUT 120 LABELS slow)
 add_dependencies(cli_verify_light_log_test edutainer edutainer-sim)
-# `edutainer unfold`: hostile flags and mesh paths, exit 2 before any work (some 20 runs of the binary).
-ae_add_test(cli_unfold_test SOURCES unfold_cli_test.cpp TIMEOUT 120 LABELS slow)
+# `edutainer unfold` end to end (icosphere, open mesh, too large a face) and hostile flags and mesh
+# paths, exit 2 before any work (some 25 runs of the binary).
+ae_add_test(cli_unfold_test SOURCES unfold_cli_test.cpp DEPS nlohmann_json::nlohmann_json TIMEOUT 120 LABELS slow)
 add_dependencies(cli_unfold_test edutainer)

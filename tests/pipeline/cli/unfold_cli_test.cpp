@@ -7,6 +7,9 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "tests/support/icosphere.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
@@ -23,6 +26,55 @@ fs::path write_tetrahedron(const TempDir& tmp) {
   const fs::path file = tmp / "tetra.obj";
   std::ofstream(file) << "v 0 0 0\nv 60 0 0\nv 24 54 0\nv 18 21 48\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
   return file;
+}
+
+void write_obj(const fs::path& file, const mesh::TriMesh& m) {
+  std::ofstream out(file);
+  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+}
+
+TEST(UnfoldCli, AnIcosphereBecomesANetOnItsPages) {
+  TempDir tmp;
+  const fs::path mesh = tmp / "ico.obj";
+  write_obj(mesh, icosphere(2, 50));
+  const auto run = run_command(edutainer() + " unfold " + quote(mesh.string()) +
+                               " --page a3 --margin 8 --tab 4 --out " + quote((tmp / "out").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("320 faces"));
+  const auto report = nlohmann::json::parse(read_text(tmp / "out" / "report.json"));
+  EXPECT_EQ(report["faces"], 320);
+  EXPECT_EQ(report["sheet"]["name"], "A3");
+  EXPECT_EQ(report["sheet"]["margin_mm"], 8);
+  EXPECT_EQ(report["tab_mm"], 4);
+  EXPECT_EQ(report["cut_edges"], report["tabs"]);
+  EXPECT_LT(report["max_edge_length_error"].get<double>(), 1e-3);
+  const int pages = report["pages"];
+  ASSERT_GE(pages, 1);
+  for (const char* f : {"paper.obj", "net.obj", "net.pdf"}) EXPECT_TRUE(fs::is_regular_file(tmp / "out" / f)) << f;
+  for (int p = 1; p <= pages; ++p)
+    EXPECT_TRUE(fs::is_regular_file(tmp / "out" / ("net-" + std::to_string(p) + ".svg")));
+  EXPECT_FALSE(fs::exists(tmp / "out" / ("net-" + std::to_string(pages + 1) + ".svg")));
+  EXPECT_THAT(read_text(tmp / "out" / "net-1.svg"), HasSubstr("width=\"297mm\" height=\"420mm\""));
+}
+
+TEST(UnfoldCli, MeshesThatCannotBeUnfoldedExitTwoAndWriteNothing) {
+  TempDir tmp;
+  mesh::TriMesh open = icosphere(1, 40);
+  open.triangles.pop_back();
+  write_obj(tmp / "open.obj", open);
+  write_obj(tmp / "ico.obj", icosphere(1, 40));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {quote((tmp / "open.obj").string()), "open edge"},
+      {quote((tmp / "ico.obj").string()) + " --scale 20", "face"},  // a face wider than the page
+  };
+  for (const auto& [args, want] : cases) {
+    SCOPED_TRACE(args);
+    const auto run = run_command(edutainer() + " unfold -q " + args + " --out " + quote((tmp / "out").string()));
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_THAT(run.output, HasSubstr(want));
+    EXPECT_FALSE(fs::exists(tmp / "out"));
+  }
 }
 
 TEST(UnfoldCli, HostileNumbersAndNamesExitTwoNamingTheFlag) {
