@@ -140,17 +140,40 @@ double inradius(const std::array<Vec2d, 3>& c) {
 std::string label_text(int label) { return std::to_string(label); }
 
 // The mate's label: inside the face, just off the middle of its side, small enough for the face.
-TextMark mate_label(const Net& net, std::uint32_t f, const Segment& s, std::uint32_t e) {
-  const auto& c = net.corners[f];
-  const double size = std::clamp(std::min(0.25 * dist(s.a, s.b), 1.1 * inradius(c)), 1.0, 3.0);
-  const Vec2d m = mid(s.a, s.b);
-  const Vec2d to = centroid(c);
-  const double d = dist(m, to);
-  const double offset = std::min(0.6 * size + 0.5, 0.6 * d);
-  const Vec2d at = d > 0 ? Vec2d{m[0] + (to[0] - m[0]) * offset / d, m[1] + (to[1] - m[1]) * offset / d} : m;
-  return {at, label_text(net.edges[e].label), size, e};
+// Where a label goes: a point the side's own label is nearer to than to any other side, so a
+// reader matching each label to its nearest cut side (the net checker does) finds the right one.
+
+/// The unit normal of `s` pointing to the side of `towards`.
+Vec2d normal_towards(const Segment& s, const Vec2d& towards) {
+  const double len = dist(s.a, s.b);
+  if (len == 0) return {0, 0};
+  Vec2d n{-(s.b[1] - s.a[1]) / len, (s.b[0] - s.a[0]) / len};
+  if ((towards[0] - s.a[0]) * n[0] + (towards[1] - s.a[1]) * n[1] < 0) n = {-n[0], -n[1]};
+  return n;
 }
 
+// The mate's label: inside the face, straight in from the middle of its side. The middle of a
+// side lies half the other sides' heights from them, so a quarter of the smaller height keeps it
+// nearest its own side; a sixth of its own height keeps it clear of the face's centre.
+TextMark mate_label(const Net& net, std::uint32_t f, const Segment& s, std::uint32_t e) {
+  const auto& c = net.corners[f];
+  const double len = dist(s.a, s.b);
+  const double size = std::clamp(std::min(0.25 * len, 1.1 * inradius(c)), 1.0, 3.0);
+  const double twice_area = 2 * area(c);
+  double other_height = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec2d &a = c[k], &b = c[(k + 1) % 3];
+    const bool own = dist(mid(a, b), mid(s.a, s.b)) <= 1e-9;
+    if (!own && dist(a, b) > 0) other_height = std::min(other_height, twice_area / dist(a, b));
+  }
+  const double own_height = len > 0 ? twice_area / len : 0;
+  const double offset = std::min({0.6 * size + 0.5, own_height / 6, 0.9 * other_height / 4});
+  const Vec2d m = mid(s.a, s.b), n = normal_towards(s, centroid(c));
+  return {{m[0] + n[0] * offset, m[1] + n[1] * offset}, label_text(net.edges[e].label), size, e};
+}
+
+// The tab's label: on the tab, just out from the middle of its base, nearer the base than the
+// tab's own slanted sides (and so than any face beyond them).
 TextMark tab_label(const Net& net, const Tab& tab, const Segment& base) {
   Vec2d sum{0, 0};
   double height = 0;
@@ -159,8 +182,11 @@ TextMark tab_label(const Net& net, const Tab& tab, const Segment& base) {
     height = std::max(height, point_line_distance(p, base));
   }
   const double n = static_cast<double>(std::max<std::size_t>(tab.polygon.size(), 1));
-  const double size = std::clamp(std::min(0.7 * height, 0.25 * dist(base.a, base.b)), 1.0, 3.0);
-  return {{sum[0] / n, sum[1] / n}, label_text(net.edges[tab.edge].label), size, tab.edge};
+  const double len = dist(base.a, base.b);
+  const double size = std::clamp(std::min(0.6 * height, 0.25 * len), 1.0, 3.0);
+  const double offset = std::min({0.5 * size + 0.3, 0.4 * height, 0.2 * len});
+  const Vec2d m = mid(base.a, base.b), out = normal_towards(base, {sum[0] / n, sum[1] / n});
+  return {{m[0] + out[0] * offset, m[1] + out[1] * offset}, label_text(net.edges[tab.edge].label), size, tab.edge};
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ std::string layer(const char* id, const std::string& body, const char* style = n
 std::string lines(const std::vector<Segment>& segments) {
   std::string out;
   for (const Segment& s : segments)
-    fmt::format_to(std::back_inserter(out), "<line x1=\"{:.4f}\" y1=\"{:.4f}\" x2=\"{:.4f}\" y2=\"{:.4f}\"/>\n", s.a[0],
+    fmt::format_to(std::back_inserter(out), "<line x1=\"{:.6f}\" y1=\"{:.6f}\" x2=\"{:.6f}\" y2=\"{:.6f}\"/>\n", s.a[0],
                    s.a[1], s.b[0], s.b[1]);
   return out;
 }
@@ -104,7 +104,7 @@ Result<std::string> net_svg_text(const Net& net, int page, const NetTextures* te
     const Tab& tab = net.tabs[t.tab];
     std::string points;
     for (const Vec2d& p : t.polygon)
-      fmt::format_to(std::back_inserter(points), "{}{:.4f},{:.4f}", points.empty() ? "" : " ", p[0], p[1]);
+      fmt::format_to(std::back_inserter(points), "{}{:.6f},{:.6f}", points.empty() ? "" : " ", p[0], p[1]);
     fmt::format_to(std::back_inserter(tabs),
                    "<polygon points=\"{}\" data-edge=\"{}\" data-face=\"{}\" data-label=\"{}\"/>\n", points, tab.edge,
                    tab.face, net.edges[tab.edge].label);
@@ -118,17 +118,18 @@ Result<std::string> net_svg_text(const Net& net, int page, const NetTextures* te
   for (const TextMark& m : drawing->edge_labels)
     fmt::format_to(
         std::back_inserter(labels),
-        "<text class=\"edge-label\" data-edge=\"{}\" x=\"{:.3f}\" y=\"{:.3f}\" font-size=\"{:.2f}\">{}</text>\n",
-        m.edge, m.at[0], m.at[1] + 0.35 * m.size_mm, m.size_mm, m.text);
+        "<text class=\"edge-label\" data-edge=\"{}\" x=\"{:.4f}\" y=\"{:.4f}\" font-size=\"{:.2f}\">{}</text>\n",
+        m.edge, m.at[0], m.at[1], m.size_mm, m.text);
   for (const TextMark& m : drawing->piece_numbers) {
     fmt::format_to(
         std::back_inserter(labels),
         "<circle cx=\"{:.3f}\" cy=\"{:.3f}\" r=\"{:.3f}\" style=\"fill:none;stroke:#000000;stroke-width:0.2\"/>\n"
         "<text class=\"piece-number\" data-piece=\"{}\" x=\"{:.3f}\" y=\"{:.3f}\" font-size=\"{:.2f}\" "
         "font-weight=\"bold\">{}</text>\n",
-        m.at[0], m.at[1], piece_circle_radius(m), m.text, m.at[0], m.at[1] + 0.35 * m.size_mm, m.size_mm, m.text);
+        m.at[0], m.at[1], piece_circle_radius(m), m.text, m.at[0], m.at[1], m.size_mm, m.text);
   }
-  out += layer("labels", labels, "font-family:Helvetica,Arial,sans-serif;text-anchor:middle;fill:#000000");
+  out += layer("labels", labels,
+               "font-family:Helvetica,Arial,sans-serif;text-anchor:middle;dominant-baseline:central;fill:#000000");
   out += "</svg>\n";
   return out;
 }
