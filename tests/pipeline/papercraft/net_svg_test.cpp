@@ -185,5 +185,30 @@ TEST(NetSvg, BadPagesAndTexturesAreErrors) {
   EXPECT_THAT(wrong.error().message(), HasSubstr("must be CV_32FC3"));
 }
 
+TEST(NetSvg, AnInconsistentNetIsAnErrorNamingWhatDisagrees) {
+  const Net good = packed(tetrahedron(), join_none);
+  Net fold_across = good;
+  fold_across.edges[0].kind = EdgeKind::mountain;  // between two single-face pieces
+  std::erase_if(fold_across.tabs, [](const Tab& t) { return t.edge == 0; });
+  Net tab_on_fold = packed(tetrahedron(), join_all);
+  for (NetEdge& e : tab_on_fold.edges) e.kind = e.kind == EdgeKind::cut ? EdgeKind::valley : e.kind;
+  Net bad_face = good;
+  bad_face.edges[1].faces[1] = 99;
+  Net bad_tab = good;
+  bad_tab.tabs[0].edge = 1000;
+  const std::vector<std::pair<const Net*, std::string>> cases = {
+      {&fold_across, "edge 0 is a fold between faces"},
+      {&tab_on_fold, "which is a fold"},
+      {&bad_face, "edge 1 names face 99, the net has 4"},
+      {&bad_tab, "tab 0 names edge 1000"},
+  };
+  for (const auto& [net, want] : cases) {
+    SCOPED_TRACE(want);
+    auto svg = net_svg_text(*net, 1, nullptr);
+    ASSERT_FALSE(svg.ok());
+    EXPECT_THAT(svg.error().message(), HasSubstr(want));
+  }
+}
+
 }  // namespace
 }  // namespace ae::test
