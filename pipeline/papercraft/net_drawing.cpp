@@ -172,20 +172,44 @@ TextMark mate_label(const Net& net, std::uint32_t f, const Segment& s, std::uint
   return {{m[0] + n[0] * offset, m[1] + n[1] * offset}, label_text(net.edges[e].label), size, e};
 }
 
-// The tab's label: on the tab, just out from the middle of its base, nearer the base than the
-// tab's own slanted sides (and so than any face beyond them).
+double point_segment_distance(const Vec2d& p, const Segment& s) {
+  const double vx = s.b[0] - s.a[0], vy = s.b[1] - s.a[1];
+  const double len2 = vx * vx + vy * vy;
+  const double t = len2 > 0 ? std::clamp(((p[0] - s.a[0]) * vx + (p[1] - s.a[1]) * vy) / len2, 0.0, 1.0) : 0.0;
+  return dist(p, {s.a[0] + t * vx, s.a[1] + t * vy});
+}
+
+// The tab's label: on the tab, just out from the middle of the part of the edge the tab stands on
+// (a tab may cover only part of its edge), less far out than the tab's own outline is from that
+// point, so no face beyond the outline is nearer to the label than the tab's base.
 TextMark tab_label(const Net& net, const Tab& tab, const Segment& base) {
+  const double len = dist(base.a, base.b);
+  const Vec2d dir = len > 0 ? Vec2d{(base.b[0] - base.a[0]) / len, (base.b[1] - base.a[1]) / len} : Vec2d{1, 0};
+  const double eps = 1e-6 * std::max(1.0, len);
   Vec2d sum{0, 0};
-  double height = 0;
+  double height = 0, lo = len, hi = 0;
+  int on_base = 0;
   for (const Vec2d& p : tab.polygon) {
     sum[0] += p[0], sum[1] += p[1];
-    height = std::max(height, point_line_distance(p, base));
+    const double h = point_line_distance(p, base);
+    height = std::max(height, h);
+    if (h > eps) continue;
+    const double t = (p[0] - base.a[0]) * dir[0] + (p[1] - base.a[1]) * dir[1];
+    lo = std::min(lo, t), hi = std::max(hi, t), ++on_base;
   }
-  const double n = static_cast<double>(std::max<std::size_t>(tab.polygon.size(), 1));
-  const double len = dist(base.a, base.b);
-  const double size = std::clamp(std::min(0.6 * height, 0.25 * len), 1.0, 3.0);
-  const double offset = std::min({0.5 * size + 0.3, 0.4 * height, 0.2 * len});
-  const Vec2d m = mid(base.a, base.b), out = normal_towards(base, {sum[0] / n, sum[1] / n});
+  if (on_base < 2) lo = 0, hi = len;
+  const Vec2d m{base.a[0] + dir[0] * (lo + hi) / 2, base.a[1] + dir[1] * (lo + hi) / 2};
+  double clearance = std::numeric_limits<double>::infinity();
+  const std::size_t n = tab.polygon.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Segment edge{tab.polygon[k], tab.polygon[(k + 1) % n]};
+    if (point_line_distance(edge.a, base) <= eps && point_line_distance(edge.b, base) <= eps) continue;
+    clearance = std::min(clearance, point_segment_distance(m, edge));
+  }
+  const double size = std::clamp(std::min(0.6 * height, 0.25 * (hi - lo)), 1.0, 3.0);
+  const double offset = std::min({0.5 * size + 0.3, 0.4 * height, 0.45 * clearance});
+  const double count = static_cast<double>(std::max<std::size_t>(n, 1));
+  const Vec2d out = normal_towards(base, {sum[0] / count, sum[1] / count});
   return {{m[0] + out[0] * offset, m[1] + out[1] * offset}, label_text(net.edges[tab.edge].label), size, tab.edge};
 }
 
