@@ -58,6 +58,22 @@ TEST(UnfoldCli, AnIcosphereBecomesANetOnItsPages) {
   EXPECT_THAT(read_text(tmp / "out" / "net-1.svg"), HasSubstr("width=\"297mm\" height=\"420mm\""));
 }
 
+TEST(UnfoldCli, ARealOrganFromTheAtlas) {
+  // A closed, non-convex organ surface (1082 faces) straight from the VTK file.
+  const fs::path mesh = shared_data("spl-abdominal-atlas/Data/Model_111_right_adrenal_gland.vtk");
+  AE_SKIP_UNLESS_EXISTS(mesh);
+  TempDir tmp;
+  const auto run = run_command(edutainer() + " unfold -q " + quote(mesh.string()) + " --page Letter --out " +
+                               quote((tmp / "out").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto report = nlohmann::json::parse(read_text(tmp / "out" / "report.json"));
+  EXPECT_EQ(report["faces"], 1082);
+  EXPECT_EQ(report["sheet"]["name"], "Letter");
+  EXPECT_GT(report["folds"]["valley"].get<int>(), 0);  // non-convex
+  EXPECT_LT(report["max_edge_length_error"].get<double>(), 1e-3);
+  EXPECT_TRUE(fs::is_regular_file(tmp / "out" / "net.pdf"));
+}
+
 TEST(UnfoldCli, MeshesThatCannotBeUnfoldedExitTwoAndWriteNothing) {
   TempDir tmp;
   mesh::TriMesh open = icosphere(1, 40);
