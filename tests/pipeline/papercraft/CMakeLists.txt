@@ -7,3 +7,4 @@ ae_add_test(papercraft_net_pdf_test SOURCES net_pdf_test.cpp DEPS ae::papercraft
 ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::papercraft_output)
 ae_add_test(papercraft_unfold_test SOURCES unfold_test.cpp unfold_errors_test.cpp overlap_2d_test.cpp
   DEPS ae::papercraft_unfold clipper::clipper)
+ae_add_test(papercraft_single_piece_test SOURCES single_piece_test.cpp DEPS ae::papercraft_unfold LABELS slow)
