@@ -2,7 +2,8 @@
 # Packing and the net files, on hand-made nets (net_fixtures.h), independent of the unfolder.
 ae_add_test(papercraft_pack_test SOURCES pack_test.cpp DEPS ae::papercraft_output)
 ae_add_test(papercraft_net_obj_test SOURCES net_obj_test.cpp DEPS ae::papercraft_output)
-ae_add_test(papercraft_net_svg_test SOURCES net_svg_test.cpp DEPS ae::papercraft_output pugixml::pugixml opencv::imgcodecs)
+# The SVG test also checks label placement on the real unfolder's net.
+ae_add_test(papercraft_net_svg_test SOURCES net_svg_test.cpp DEPS ae::papercraft_output ae::papercraft_unfold pugixml::pugixml opencv::imgcodecs)
 ae_add_test(papercraft_net_pdf_test SOURCES net_pdf_test.cpp DEPS ae::papercraft_output fmt::fmt)
 ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::papercraft_output)
 ae_add_test(papercraft_unfold_test SOURCES unfold_test.cpp unfold_errors_test.cpp overlap_2d_test.cpp

@@ -13,8 +13,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "pipeline/papercraft/pack.h"
+#include "pipeline/papercraft/unfold.h"
 #include "pipeline/print/page.h"
 #include "tests/pipeline/papercraft/net_fixtures.h"
+#include "tests/support/icosphere.h"
 
 namespace ae::test {
 namespace {
@@ -183,6 +185,61 @@ TEST(NetSvg, BadPagesAndTexturesAreErrors) {
   auto wrong = net_svg_text(net, 1, &tex);
   ASSERT_FALSE(wrong.ok());
   EXPECT_THAT(wrong.error().message(), HasSubstr("must be CV_32FC3"));
+}
+
+double segment_distance(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
+  const double vx = b[0] - a[0], vy = b[1] - a[1], len2 = vx * vx + vy * vy;
+  const double t = len2 > 0 ? std::clamp(((p[0] - a[0]) * vx + (p[1] - a[1]) * vy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p[0] - a[0] - t * vx, p[1] - a[1] - t * vy);
+}
+
+TEST(NetSvg, EachEdgeLabelIsNearestToASideOfItsOwnEdge) {
+  // The real unfolder's net of a 1280-face sphere: every label's nearest cut face side on its page
+  // is a side of the edge it names, so a reader matching labels to sides by distance gets them right.
+  const mesh::TriMesh paper = icosphere(3, 50);
+  papercraft::UnfoldOptions options;
+  auto unfolded = papercraft::unfold(paper, options);
+  ASSERT_TRUE(unfolded.ok()) << unfolded.error().message();
+  Net net = std::move(unfolded).value();
+  net.face_vertices.assign(paper.triangles.begin(), paper.triangles.end());
+  ASSERT_TRUE(pack_pieces(net).ok());
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> edge_of;
+  for (std::uint32_t e = 0; e < net.edges.size(); ++e)
+    edge_of[{net.edges[e].vertices[0], net.edges[e].vertices[1]}] = e;
+  std::map<std::uint32_t, int> seen;
+  for (int page = 1; page <= net.pages; ++page) {
+    auto svg = net_svg_text(net, page, nullptr);
+    ASSERT_TRUE(svg.ok()) << svg.error().message();
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_string(svg->c_str()));
+    for (const pugi::xml_node t : layer(doc, "labels").children("text")) {
+      if (std::string(t.attribute("class").value()) != "edge-label") continue;
+      const Vec2d at{t.attribute("x").as_double(), t.attribute("y").as_double()};
+      double best = 1e300;
+      std::uint32_t nearest = 0;
+      for (std::uint32_t f = 0; f < net.corners.size(); ++f) {
+        if (net.pieces[net.face_piece[f]].page != page) continue;
+        for (int k = 0; k < 3; ++k) {
+          const auto key = std::minmax(paper.triangles[f][k], paper.triangles[f][(k + 1) % 3]);
+          const std::uint32_t e = edge_of.at({key.first, key.second});
+          if (net.edges[e].kind != EdgeKind::cut) continue;
+          const double d = segment_distance(at, net.corners[f][k], net.corners[f][(k + 1) % 3]);
+          if (d < best) best = d, nearest = e;
+        }
+      }
+      const std::uint32_t named = t.attribute("data-edge").as_uint();
+      EXPECT_EQ(nearest, named) << "label " << t.text().get() << " on page " << page;
+      EXPECT_EQ(std::string(t.text().get()), std::to_string(net.edges[named].label));
+      ++seen[named];
+    }
+  }
+  int cuts = 0;
+  for (std::uint32_t e = 0; e < net.edges.size(); ++e) {
+    if (net.edges[e].kind != EdgeKind::cut) continue;
+    ++cuts;
+    EXPECT_EQ(seen[e], 2) << "edge " << e;
+  }
+  EXPECT_GT(cuts, 0);
 }
 
 TEST(NetSvg, AnInconsistentNetIsAnErrorNamingWhatDisagrees) {
