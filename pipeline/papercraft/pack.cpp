@@ -173,6 +173,41 @@ void transform_piece(Net& net, int piece, double angle, bool turn, double x, dou
       for (Vec2d& p : tab.polygon) move(p);
 }
 
+struct Placement {
+  int page = 0;  // 1-based
+  Spot spot;
+};
+
+struct Plan {
+  int pages = 0;
+  std::vector<Placement> placements;  // per piece
+};
+
+/// Boxes in `order` onto pages of width x height. The gap is added to every box and to the page,
+/// so it lies only between boxes. Every box fits an empty page (best_box chose it so).
+Plan plan_pages(const std::vector<Box>& boxes, const std::vector<int>& order, double width, double height) {
+  Plan plan;
+  plan.placements.resize(boxes.size());
+  std::vector<MaxRectsPage> pages;
+  for (const int i : order) {
+    const Box& b = boxes[static_cast<std::size_t>(i)];
+    const double w = b.w + kPieceGapMm, h = b.h + kPieceGapMm;
+    std::size_t page = 0;
+    std::optional<Spot> spot;
+    for (; page < pages.size() && !spot; ++page) spot = pages[page].find(w, h);
+    if (!spot) {
+      pages.emplace_back(width + kPieceGapMm, height + kPieceGapMm);
+      page = pages.size();
+      spot = pages.back().find(w, h);
+    }
+    if (!spot) spot = Spot{{0, 0, w, h}, 0, false};  // cannot happen: fits() held for this box
+    pages[page - 1].place(spot->rect);
+    plan.placements[static_cast<std::size_t>(i)] = {static_cast<int>(page), *spot};
+  }
+  plan.pages = static_cast<int>(pages.size());
+  return plan;
+}
+
 }  // namespace
 
 std::vector<Vec2d> piece_points(const Net& net, int piece) {
@@ -222,33 +257,30 @@ Status pack_pieces(Net& net) {
     boxes[static_cast<std::size_t>(i)] = *box;
   }
 
-  // Largest first; the gap is added to every box and to the page, so it lies only between boxes.
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const Box& p = boxes[static_cast<std::size_t>(a)];
-    const Box& q = boxes[static_cast<std::size_t>(b)];
-    return p.w * p.h > q.w * q.h;
-  });
-  std::vector<MaxRectsPage> pages;
-  for (const int i : order) {
-    const Box& b = boxes[static_cast<std::size_t>(i)];
-    const double w = b.w + kPieceGapMm, h = b.h + kPieceGapMm;
-    std::size_t page = 0;
-    std::optional<Spot> spot;
-    for (; page < pages.size() && !spot; ++page) spot = pages[page].find(w, h);
-    if (!spot) {
-      pages.emplace_back(width + kPieceGapMm, height + kPieceGapMm);
-      page = pages.size();
-      spot = pages.back().find(w, h);
-      if (!spot)
-        return fail(fmt::format("piece {} does not fit an empty page", net.pieces[static_cast<std::size_t>(i)].number));
-    }
-    pages[page - 1].place(spot->rect);
-    transform_piece(net, i, b.angle, spot->turn, sheet.margin_mm + spot->rect.x, sheet.margin_mm + spot->rect.y);
-    net.pieces[static_cast<std::size_t>(i)].page = static_cast<int>(page);
+  // Three orders (largest area, longest side, tallest first); the one needing fewest pages wins,
+  // the first of equals.
+  const auto by = [&](auto key) {
+    std::vector<int> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return key(boxes[static_cast<std::size_t>(a)]) > key(boxes[static_cast<std::size_t>(b)]);
+    });
+    return order;
+  };
+  std::optional<Plan> best;
+  for (const std::vector<int>& order :
+       {by([](const Box& b) { return b.w * b.h; }), by([](const Box& b) { return std::max(b.w, b.h); }),
+        by([](const Box& b) { return std::min(b.w, b.h); })}) {
+    Plan plan = plan_pages(boxes, order, width, height);
+    if (!best || plan.pages < best->pages) best = std::move(plan);
   }
-  net.pages = static_cast<int>(pages.size());
+  for (int i = 0; i < n; ++i) {
+    const Placement& p = best->placements[static_cast<std::size_t>(i)];
+    const Box& b = boxes[static_cast<std::size_t>(i)];
+    transform_piece(net, i, b.angle, p.spot.turn, sheet.margin_mm + p.spot.rect.x, sheet.margin_mm + p.spot.rect.y);
+    net.pieces[static_cast<std::size_t>(i)].page = p.page;
+  }
+  net.pages = best->pages;
   return ok();
 }
 

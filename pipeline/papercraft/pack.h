@@ -18,7 +18,7 @@ inline constexpr double kPieceGapMm = 2.0;
 
 /// Rotate and translate every piece (its corners and its tabs) onto pages inside the margins, no two
 /// pieces' bounding boxes closer than kPieceGapMm; sets Piece::page (1-based) and Net::pages; as few
-/// pages as a max-rects packer (best short side fit, largest box first, 90° turns) finds. Each piece
+/// pages as a max-rects packer (best short side fit, 90° turns; the best of three box orders) finds. Each piece
 /// is first turned to its minimum-area box (angles of its convex hull's edges); a piece whose box
 /// fits the printable area at no angle is an error naming the piece and both sizes. Rotation keeps
 /// orientation (no mirroring), so the printed side stays the outside.
