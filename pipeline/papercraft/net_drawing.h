@@ -35,8 +35,9 @@ struct PageDrawing {
   std::vector<Segment> mountain;  // mountain folds, and every tab's base (a tab folds away from the reader)
   std::vector<Segment> valley;    // valley folds; flat folds are not drawn
   std::vector<TabOutline> tabs;
-  std::vector<TextMark> edge_labels;    // per cut edge: one on its tab, one inside the mate face by its edge
-  std::vector<TextMark> piece_numbers;  // "P1", "P2", ... in each piece's largest face (not a bare integer: that is an edge label)
+  std::vector<TextMark> edge_labels;  // per cut edge: one on its tab, one inside the mate face by its edge
+  std::vector<TextMark>
+      piece_numbers;  // "P1", "P2", ... in each piece's largest face (not a bare integer: that is an edge label)
 };
 
 /// The radius of the circle drawn around a piece number, wide enough for its text.
