@@ -7,5 +7,5 @@ ae_add_module(papercraft_net HEADER_ONLY DEPS)
 # Texture: per-face views of each structure, inked and multiplied like the 2D print (texture.h).
 ae_add_module(papercraft_texture
   SOURCES texture.cpp flatten.cpp
-  DEPS ae::papercraft_net ae::mesh ae::render ae::camera ae::optics opencv::opencv
+  DEPS ae::papercraft_net ae::mesh ae::render ae::camera ae::optics ae::common_parallel opencv::opencv
   PRIVATE_DEPS fmt::fmt)

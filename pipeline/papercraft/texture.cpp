@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "common/parallel/parallel_for.h"
 #include "pipeline/camera/camera.h"
 #include "pipeline/render/composite.h"
 
@@ -194,6 +195,68 @@ struct LayerRaster {
   cv::Mat mask;     // CV_8UC1
 };
 
+/// A layer's meshes merged into one (indices offset, order kept, so vertex normals come out as the
+/// renderer computes them for the separate meshes), and its longest edge: the cull margin.
+struct MergedLayer {
+  mesh::TriMesh mesh;
+  double max_edge_mm = 0;
+};
+
+MergedLayer merge_layer(const std::vector<const mesh::TriMesh*>& meshes) {
+  MergedLayer out;
+  for (const mesh::TriMesh* m : meshes) {
+    if (!m || m->triangles.empty()) continue;
+    const auto base = std::uint32_t(out.mesh.positions.size());
+    out.mesh.positions.insert(out.mesh.positions.end(), m->positions.begin(), m->positions.end());
+    for (const mesh::Triangle& t : m->triangles) {
+      out.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+      for (int i = 0; i < 3; ++i)
+        out.max_edge_mm = std::max(
+            out.max_edge_mm, norm(sub(position(*m, t[std::size_t(i)]), position(*m, t[std::size_t((i + 1) % 3)]))));
+    }
+  }
+  return out;
+}
+
+/// The triangles of `layer` that can reach the view (their bounds overlap its box grown by the
+/// layer's longest edge, so every vertex of a visible triangle keeps all its faces and its normal
+/// is the one the whole mesh gives). The renderer then only transforms what one face can see.
+mesh::TriMesh cull_to_view(const MergedLayer& layer, const FaceView& view) {
+  const camera::Camera& c = view.camera;
+  const Vec3d r = c.right(), u = cross(r, c.forward()), f = c.forward();
+  const double m = layer.max_edge_mm, hh = c.ortho_half_height, hw = hh * c.aspect;
+  const std::vector<mesh::Vec3f>& pos = layer.mesh.positions;
+  std::vector<std::array<float, 3>> at(pos.size());
+  for (std::size_t v = 0; v < pos.size(); ++v) {
+    const Vec3d p{pos[v][0], pos[v][1], pos[v][2]};
+    const Vec3d d = sub(p, c.target);
+    at[v] = {float(dot(d, r)), float(dot(d, u)), float(dot(sub(p, c.eye), f))};
+  }
+  const float lo[3] = {float(-hw - m), float(-hh - m), float(c.near - m)};
+  const float hi[3] = {float(hw + m), float(hh + m), float(c.far + m)};
+  mesh::TriMesh out;
+  std::vector<std::uint32_t> remap(pos.size(), UINT32_MAX);
+  for (const mesh::Triangle& t : layer.mesh.triangles) {
+    bool overlaps = true;
+    for (int k = 0; k < 3 && overlaps; ++k) {
+      const float a = at[t[0]][std::size_t(k)], b = at[t[1]][std::size_t(k)], e = at[t[2]][std::size_t(k)];
+      overlaps = std::max({a, b, e}) >= lo[k] && std::min({a, b, e}) <= hi[k];
+    }
+    if (!overlaps) continue;
+    mesh::Triangle n{};
+    for (int i = 0; i < 3; ++i) {
+      std::uint32_t& id = remap[t[std::size_t(i)]];
+      if (id == UINT32_MAX) {
+        id = std::uint32_t(out.positions.size());
+        out.positions.push_back(pos[t[std::size_t(i)]]);
+      }
+      n[std::size_t(i)] = id;
+    }
+    out.triangles.push_back(n);
+  }
+  return out;
+}
+
 struct Job {
   const Net& net;
   const mesh::TriMesh& paper;
@@ -204,6 +267,7 @@ struct Job {
   cv::Size page;
   std::vector<cv::Mat> owner;  // per page CV_32SC1: face + 1 that may paint the pixel, 0 = nobody
   std::vector<LayerRaster> rasters;
+  std::vector<MergedLayer> merged;  // per layer
 
   int page_of(std::uint32_t f) const { return net.pieces[std::size_t(net.face_piece[f])].page; }
   cv::Mat page_rows(const cv::Mat& stacked, int p) const {
@@ -260,7 +324,8 @@ Status paint_face(Job& job, std::size_t layer, std::uint32_t f, const FaceView& 
   ro.supersample = job.options.supersample;
   ro.shading = job.options.shading;
   ro.backend = job.options.backend;
-  auto images = render::render_layers({job.layers[layer]}, view.camera, ro);
+  const mesh::TriMesh visible = cull_to_view(job.merged[layer], view);
+  auto images = render::render_layers({{&visible}}, view.camera, ro);
   if (!images) return images.error().context(fmt::format("failed to render face {} of layer {}", f, layer));
   const render::LayerImage& image = images->front();
   const auto grown = grown_face(job.net.corners[f], job.options.bleed_mm);
@@ -452,26 +517,41 @@ Result<NetTexture> texture_net(const Net& net, const mesh::TriMesh& paper, const
           {int(std::lround(net.sheet.width_mm / kMmPerInch * options.dpi)),
            int(std::lround(net.sheet.height_mm / kMmPerInch * options.dpi))},
           {},
+          {},
           {}};
   claim_pixels(job);
   for (std::size_t l = 0; l < layers.size(); ++l)
     job.rasters.push_back({cv::Mat(job.page.height * net.pages, job.page.width, CV_32FC1, cv::Scalar(0)),
                            cv::Mat(job.page.height * net.pages, job.page.width, CV_8UC1, cv::Scalar(0))});
 
-  std::vector<std::uint32_t> flattened;
+  for (const auto& meshes : layers) job.merged.push_back(merge_layer(meshes));
+
+  // Faces in parallel (each renders serially inside): a face paints only the pixels it owns, so
+  // the workers never write the same pixel.
+  const std::size_t faces = net.corners.size();
+  std::vector<std::uint8_t> fell_back(faces, 0);
   for (std::size_t l = 0; l < layers.size(); ++l)
-    for (std::uint32_t f = 0; f < net.corners.size(); ++f) {
-      bool fallback = false;
-      auto view = face_view(job, l, f, unit_normal(corners3(wrapped[l], f)), &fallback);
-      if (!view) return view.error().context("failed to texture the net");
-      if (fallback) flattened.push_back(f);
-      AE_TRY(paint_face(job, l, f, *view), "failed to texture the net");
-    }
+    AE_TRY(parallel::parallel_for_status(faces,
+                                         [&](std::size_t i) -> Status {
+                                           const auto f = std::uint32_t(i);
+                                           bool fallback = false;
+                                           auto view = face_view(job, l, f, unit_normal(corners3(wrapped[l], f)),
+                                                                 &fallback);
+                                           if (!view) return view.error();
+                                           if (fallback) fell_back[i] = 1;
+                                           return paint_face(job, l, f, *view);
+                                         }),
+           "failed to texture the net");
+  std::vector<std::uint32_t> flattened;
+  for (std::size_t f = 0; f < faces; ++f)
+    if (fell_back[f]) flattened.push_back(std::uint32_t(f));
   if (options.flatten.enabled)
     for (std::size_t l = 0; l < layers.size(); ++l)
       AE_TRY(flatten_layer(job, l, flattened), "failed to texture the net");
   std::sort(flattened.begin(), flattened.end());
   flattened.erase(std::unique(flattened.begin(), flattened.end()), flattened.end());
+
+  job.owner.clear();  // page-sized: gone before the composited pages are made
 
   NetTexture out;
   out.print.dpi = options.dpi;
