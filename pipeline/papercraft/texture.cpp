@@ -405,6 +405,17 @@ Status check_inputs(const Net& net, const mesh::TriMesh& paper, const std::vecto
   if (o.flatten.samples_per_edge < 2 || o.flatten.samples_per_edge > 1000)
     return bad(fmt::format("flatten samples per edge {} is outside 2..1000", o.flatten.samples_per_edge));
 
+  const render::ShadingOptions& sh = o.shading;
+  if (!(sh.opacity >= 0 && sh.opacity <= 1) || !(sh.edge_weight_min >= 0 && sh.edge_weight_min <= 1) ||
+      !(sh.edge_exponent >= 0) || !std::isfinite(sh.edge_exponent))
+    return bad(fmt::format("shading: opacity {} and edge weight minimum {} must be in [0, 1], edge exponent {} >= 0",
+                           sh.opacity, sh.edge_weight_min, sh.edge_exponent));
+  {  // the brightening's own check, before any rendering rather than after all of it
+    render::LayerImage probe{cv::Mat(1, 1, CV_32FC1, cv::Scalar(0)), cv::Mat(1, 1, CV_8UC1, cv::Scalar(0))};
+    if (auto probed = render::brighten(probe, o.brighten); !probed)
+      return probed.error().context("bad brighten options");
+  }
+
   if (layers.empty()) return bad("no layers to texture");
   if (wrapped.size() != layers.size() || inks.size() != layers.size())
     return bad(fmt::format("{} layers, {} wrapped meshes and {} inks: one of each per layer", layers.size(),
@@ -535,8 +546,8 @@ Result<NetTexture> texture_net(const Net& net, const mesh::TriMesh& paper, const
                                          [&](std::size_t i) -> Status {
                                            const auto f = std::uint32_t(i);
                                            bool fallback = false;
-                                           auto view = face_view(job, l, f, unit_normal(corners3(wrapped[l], f)),
-                                                                 &fallback);
+                                           auto view =
+                                               face_view(job, l, f, unit_normal(corners3(wrapped[l], f)), &fallback);
                                            if (!view) return view.error();
                                            if (fallback) fell_back[i] = 1;
                                            return paint_face(job, l, f, *view);

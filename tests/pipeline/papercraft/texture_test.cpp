@@ -375,6 +375,31 @@ TEST(TextureNet, RejectsBadInput) {
     o = small_options();
     o.flatten.max_disagreement = 2;
     expect_error(s.texture(o), "flatten threshold");
+    o = small_options();
+    o.shading.opacity = std::numeric_limits<double>::quiet_NaN();
+    expect_error(s.texture(o), "shading");
+    o = small_options();
+    o.brighten.gamma = 0;
+    expect_error(s.texture(o), "bad brighten options");
+  }
+}
+
+TEST(TextureNet, GlBackendDrawsTheSameDiscs) {
+  if (!render::have_gl_backend()) GTEST_SKIP() << "built without OSMesa: the gl backend is the cpu one";
+  Scene s;
+  s.add(testing::sphere_mesh({0, 0, 0}, 12), optics::Ink::cyan);
+  auto cpu = s.texture();
+  TextureOptions o = small_options();
+  o.backend = render::RenderOptions::Backend::gl;
+  auto gl = s.texture(o);
+  ASSERT_TRUE(cpu.ok()) << cpu.error().message();
+  ASSERT_TRUE(gl.ok()) << gl.error().message();
+  for (std::size_t p = 0; p < cpu->layer_masks[0].size(); ++p) {
+    cv::Mat differ;
+    cv::compare(cpu->layer_masks[0][p], gl->layer_masks[0][p], differ, cv::CMP_NE);
+    const int inked = cv::countNonZero(cpu->layer_masks[0][p]);
+    EXPECT_GT(inked, 1000);
+    EXPECT_LT(cv::countNonZero(differ), inked / 20) << "page " << p + 1;  // edge pixels only
   }
 }
 
