@@ -246,6 +246,48 @@ TEST(TextureNet, BleedExtendsPastTheFaceEdge) {
   EXPECT_EQ(checked, 12);  // one diagonal per triangle
 }
 
+TEST(TextureNet, BleedNeverPaintsOverAnotherFace) {
+  Scene s;
+  s.add(testing::sphere_mesh({12, 0, 0}, 6), optics::Ink::cyan);  // seen by the +x faces only
+  // Put a -x face (blank) against the diagonal of a +x face (inked across its diagonal) on the page.
+  auto hypotenuse = [&](std::uint32_t f) {
+    for (int i = 0; i < 3; ++i) {
+      const Vec3d a = corner3(s.paper, f, i), b = corner3(s.paper, f, (i + 1) % 3);
+      if (std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) > 2 * kHalf * 1.2) return i;
+    }
+    return -1;
+  };
+  std::uint32_t a = 0, b = 0;
+  for (std::uint32_t f = 0; f < s.paper.triangles.size(); ++f) {
+    if (face_normal(s.paper, f)[0] > 0.9) a = f;
+    if (face_normal(s.paper, f)[0] < -0.9) b = f;
+  }
+  s.net.pieces[std::size_t(s.net.face_piece[b])].page = page_of(s.net, a);
+  const int ia = hypotenuse(a), ib = hypotenuse(b);
+  ASSERT_GE(ia, 0);
+  ASSERT_GE(ib, 0);
+  const Vec2d a0 = s.net.corners[a][std::size_t(ia)], a1 = s.net.corners[a][std::size_t((ia + 1) % 3)];
+  const Vec2d a2 = s.net.corners[a][std::size_t((ia + 2) % 3)];
+  // a2 mirrored across the line a0-a1
+  const double dx = a1[0] - a0[0], dy = a1[1] - a0[1], l2 = dx * dx + dy * dy;
+  const double t = ((a2[0] - a0[0]) * dx + (a2[1] - a0[1]) * dy) / l2;
+  const Vec2d foot{a0[0] + t * dx, a0[1] + t * dy};
+  s.net.corners[b][std::size_t(ib)] = a1;
+  s.net.corners[b][std::size_t((ib + 1) % 3)] = a0;
+  s.net.corners[b][std::size_t((ib + 2) % 3)] = {2 * foot[0] - a2[0], 2 * foot[1] - a2[1]};
+  auto tex = s.texture();
+  ASSERT_TRUE(tex.ok()) << tex.error().message();
+  const cv::Mat& mask = tex->layer_masks[0][std::size_t(page_of(s.net, a) - 1)];
+  const Vec2d mid{(a0[0] + a1[0]) / 2, (a0[1] + a1[1]) / 2};
+  const double nx = (a2[0] - foot[0]) / std::hypot(a2[0] - foot[0], a2[1] - foot[1]);
+  const double ny = (a2[1] - foot[1]) / std::hypot(a2[0] - foot[0], a2[1] - foot[1]);
+  for (double d : {0.8, 1.2}) {
+    EXPECT_EQ(mask.at<std::uint8_t>(pixel({mid[0] + d * nx, mid[1] + d * ny})), 255) << "face " << a << " at " << d;
+    EXPECT_EQ(mask.at<std::uint8_t>(pixel({mid[0] - d * nx, mid[1] - d * ny})), 0)
+        << "face " << a << "'s bleed painted over face " << b << " at " << d << " mm";
+  }
+}
+
 TEST(Flatten, FindsADeliberatelyCorruptedFace) {
   Scene s;
   s.add(testing::sphere_mesh({0, 0, 0}, 12), optics::Ink::cyan);
