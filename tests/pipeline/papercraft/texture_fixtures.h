@@ -75,6 +75,42 @@ inline mesh::TriMesh sphere_mesh(const Vec3d& centre, double r, int rings = 16, 
   return m;
 }
 
+/// An icosphere of radius r around the origin: 20 · 4^levels triangles, outward.
+inline mesh::TriMesh icosphere_mesh(double r, int levels) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<Vec3d> v{{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                       {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<mesh::Triangle> f{{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      if (auto it = mid.find(key); it != mid.end()) return it->second;
+      v.push_back({(v[a][0] + v[b][0]) / 2, (v[a][1] + v[b][1]) / 2, (v[a][2] + v[b][2]) / 2});
+      return mid[key] = std::uint32_t(v.size() - 1);
+    };
+    std::vector<mesh::Triangle> next;
+    for (const mesh::Triangle& tri : f) {
+      const std::uint32_t a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+      next.push_back({tri[0], a, c});
+      next.push_back({a, tri[1], b});
+      next.push_back({c, b, tri[2]});
+      next.push_back({a, b, c});
+    }
+    f = std::move(next);
+  }
+  mesh::TriMesh m;
+  for (const Vec3d& p : v) {
+    const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    m.positions.push_back({float(p[0] / l * r), float(p[1] / l * r), float(p[2] / l * r)});
+  }
+  m.triangles = std::move(f);
+  orient_outward(m, {0, 0, 0});
+  return m;
+}
+
 /// Every face of `paper` its own piece, flattened isometrically (corners counter-clockwise to the
 /// reader, y down) into a grid of `slot_mm` cells inside the margins; `per_page` faces per page.
 /// Edges: every 3D edge once, as a cut (no tabs: the texture stage does not need them).
