@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -188,11 +189,12 @@ std::optional<FaceView> make_view(const std::array<Vec3d, 3>& w, const Vec3d& n,
   return view;
 }
 
-/// One layer's raster over all pages, stacked top to bottom (so brighten sees the whole net at
-/// once); page p is rows [p·height, (p+1)·height).
-struct LayerRaster {
-  cv::Mat density;  // CV_32FC1
-  cv::Mat mask;     // CV_8UC1
+/// The pixels a face paints on its page: the bounds of its bleed region, and which of them are its
+/// own (its triangle, and its bleed where no face lies). The same for every layer.
+struct FaceArea {
+  int page = 0;
+  cv::Rect roi;   // page pixels
+  cv::Mat owned;  // CV_8UC1 of roi's size, 255 = this face's pixel
 };
 
 /// A layer's meshes merged into one (indices offset, order kept, so vertex normals come out as the
@@ -265,9 +267,10 @@ struct Job {
   const TextureOptions& options;
   double px_per_mm;
   cv::Size page;
-  std::vector<cv::Mat> owner;  // per page CV_32SC1: face + 1 that may paint the pixel, 0 = nobody
-  std::vector<LayerRaster> rasters;
-  std::vector<MergedLayer> merged;  // per layer
+  std::vector<FaceArea> areas;              // per face
+  std::vector<std::vector<cv::Mat>> tiles;  // [layer][face] CV_32FC1 of the face's roi: density, then coverage
+  std::vector<cv::Mat> masks;               // per layer, the pages stacked top to bottom (CV_8UC1)
+  std::vector<MergedLayer> merged;          // per layer
 
   int page_of(std::uint32_t f) const { return net.pieces[std::size_t(net.face_piece[f])].page; }
   cv::Mat page_rows(const cv::Mat& stacked, int p) const {
@@ -276,27 +279,38 @@ struct Job {
 };
 
 /// Which pixels each face paints: its own triangle (later faces win on shared edges), then its
-/// bleed where no face lies (earlier faces win where bleeds meet).
+/// bleed where no face lies (earlier faces win where bleeds meet). Worked out on one page-sized
+/// label image at a time, kept per face as a small mask.
 void claim_pixels(Job& job) {
-  for (int p = 0; p < job.net.pages; ++p) job.owner.emplace_back(job.page, CV_32SC1, cv::Scalar(0));
   const std::size_t faces = job.net.corners.size();
-  for (std::size_t f = 0; f < faces; ++f) {
-    const auto pts = fixed_points(job.net.corners[f], job.px_per_mm, {0, 0});
-    cv::fillConvexPoly(job.owner[std::size_t(job.page_of(std::uint32_t(f)) - 1)], pts, cv::Scalar(int(f) + 1),
-                       cv::LINE_8, kShift);
-  }
-  if (job.options.bleed_mm <= 0) return;
-  for (std::size_t f = 0; f < faces; ++f) {
-    const auto grown = grown_face(job.net.corners[f], job.options.bleed_mm);
-    cv::Mat& owner = job.owner[std::size_t(job.page_of(std::uint32_t(f)) - 1)];
-    const cv::Rect roi = pixel_bounds(grown, job.px_per_mm, job.page);
-    if (roi.empty()) continue;
-    cv::Mat inside(roi.size(), CV_8UC1, cv::Scalar(0));
-    cv::fillConvexPoly(inside, fixed_points(grown, job.px_per_mm, roi.tl()), cv::Scalar(255), cv::LINE_8, kShift);
-    cv::Mat o = owner(roi);
-    for (int y = 0; y < roi.height; ++y)
-      for (int x = 0; x < roi.width; ++x)
-        if (inside.at<std::uint8_t>(y, x) && o.at<int>(y, x) == 0) o.at<int>(y, x) = int(f) + 1;
+  job.areas.resize(faces);
+  for (int p = 1; p <= job.net.pages; ++p) {
+    cv::Mat owner(job.page, CV_32SC1, cv::Scalar(0));  // face + 1, 0 = nobody
+    std::vector<std::uint32_t> on_page;
+    for (std::uint32_t f = 0; f < faces; ++f)
+      if (job.page_of(f) == p) on_page.push_back(f);
+    for (std::uint32_t f : on_page)
+      cv::fillConvexPoly(owner, fixed_points(job.net.corners[f], job.px_per_mm, {0, 0}), cv::Scalar(int(f) + 1),
+                         cv::LINE_8, kShift);
+    for (std::uint32_t f : on_page) {
+      const auto grown = grown_face(job.net.corners[f], job.options.bleed_mm);
+      FaceArea& area = job.areas[f];
+      area.page = p;
+      area.roi = pixel_bounds(grown, job.px_per_mm, job.page);
+      if (area.roi.empty() || job.options.bleed_mm <= 0) continue;
+      cv::Mat inside(area.roi.size(), CV_8UC1, cv::Scalar(0));
+      cv::fillConvexPoly(inside, fixed_points(grown, job.px_per_mm, area.roi.tl()), cv::Scalar(255), cv::LINE_8,
+                         kShift);
+      cv::Mat o = owner(area.roi);
+      for (int y = 0; y < area.roi.height; ++y)
+        for (int x = 0; x < area.roi.width; ++x)
+          if (inside.at<std::uint8_t>(y, x) && o.at<int>(y, x) == 0) o.at<int>(y, x) = int(f) + 1;
+    }
+    for (std::uint32_t f : on_page) {
+      FaceArea& area = job.areas[f];
+      if (area.roi.empty()) continue;
+      cv::compare(owner(area.roi), cv::Scalar(int(f) + 1), area.owned, cv::CMP_EQ);
+    }
   }
 }
 
@@ -328,24 +342,25 @@ Status paint_face(Job& job, std::size_t layer, std::uint32_t f, const FaceView& 
   auto images = render::render_layers({{&visible}}, view.camera, ro);
   if (!images) return images.error().context(fmt::format("failed to render face {} of layer {}", f, layer));
   const render::LayerImage& image = images->front();
-  const auto grown = grown_face(job.net.corners[f], job.options.bleed_mm);
-  const cv::Rect roi = pixel_bounds(grown, job.px_per_mm, job.page);
+  const FaceArea& area = job.areas[f];
+  const cv::Rect roi = area.roi;
   if (roi.empty()) return {};
-  const int p = job.page_of(f);
   cv::Matx23d m = view.to_page;
   m(0, 2) -= roi.x, m(1, 2) -= roi.y;
   cv::Mat density, mask;
   cv::warpAffine(image.density, density, cv::Mat(m), roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
   cv::warpAffine(image.mask, mask, cv::Mat(m), roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-  const cv::Mat owner = job.owner[std::size_t(p - 1)](roi);
-  cv::Mat out_density = job.page_rows(job.rasters[layer].density, p)(roi);
-  cv::Mat out_mask = job.page_rows(job.rasters[layer].mask, p)(roi);
+  cv::Mat tile(roi.size(), CV_32FC1, cv::Scalar(0));
+  cv::Mat out_mask = job.page_rows(job.masks[layer], area.page)(roi);
   for (int y = 0; y < roi.height; ++y)
     for (int x = 0; x < roi.width; ++x) {
-      if (owner.at<int>(y, x) != int(f) + 1) continue;
-      out_density.at<float>(y, x) = std::clamp(density.at<float>(y, x), 0.0f, 1.0f);
-      out_mask.at<std::uint8_t>(y, x) = mask.at<std::uint8_t>(y, x) >= 128 ? 255 : 0;
+      if (!area.owned.at<std::uint8_t>(y, x)) continue;
+      const bool inked = mask.at<std::uint8_t>(y, x) >= 128;
+      out_mask.at<std::uint8_t>(y, x) = inked ? 255 : 0;
+      // > 0 marks the pixel as inked for brighten_tiles, even where the density is 0
+      if (inked) tile.at<float>(y, x) = std::clamp(density.at<float>(y, x), std::numeric_limits<float>::min(), 1.0f);
     }
+  job.tiles[layer][f] = tile;
   return {};
 }
 
@@ -483,10 +498,9 @@ std::optional<Vec3d> neighbour_normal(const Job& job, std::size_t layer, std::ui
 /// Re-render the faces whose seams disagree along their neighbours' mean normal; keep the new
 /// texture only where it agrees better. Adds the corrected faces to `flattened`.
 Status flatten_layer(Job& job, std::size_t layer, std::vector<std::uint32_t>& flattened) {
-  LayerRaster& raster = job.rasters[layer];
   auto masks = [&] {
     std::vector<cv::Mat> pages;
-    for (int p = 1; p <= job.net.pages; ++p) pages.push_back(job.page_rows(raster.mask, p));
+    for (int p = 1; p <= job.net.pages; ++p) pages.push_back(job.page_rows(job.masks[layer], p));
     return pages;
   };
   const std::vector<double> before = seam_disagreement(job.net, job.paper, masks(), job.px_per_mm, job.options.flatten);
@@ -496,20 +510,43 @@ Status flatten_layer(Job& job, std::size_t layer, std::vector<std::uint32_t>& fl
     bool fallback = false;
     auto view = face_view(job, layer, f, n, &fallback);
     if (!view || fallback) continue;  // the mean direction sees no proper triangle: leave the face
-    const int p = job.page_of(f);
-    const cv::Rect roi = pixel_bounds(grown_face(job.net.corners[f], job.options.bleed_mm), job.px_per_mm, job.page);
-    if (roi.empty()) continue;
-    cv::Mat density_roi = job.page_rows(raster.density, p)(roi), mask_roi = job.page_rows(raster.mask, p)(roi);
-    const cv::Mat old_density = density_roi.clone(), old_mask = mask_roi.clone();
+    const FaceArea& area = job.areas[f];
+    if (area.roi.empty()) continue;
+    cv::Mat mask_roi = job.page_rows(job.masks[layer], area.page)(area.roi);
+    const cv::Mat old_tile = job.tiles[layer][f], old_mask = mask_roi.clone();
     AE_TRY(paint_face(job, layer, f, *view), "failed to flatten");
     const double after = seam_disagreement(job.net, job.paper, masks(), job.px_per_mm, job.options.flatten)[f];
     if (after < before[f]) {
       flattened.push_back(f);
     } else {
-      old_density.copyTo(density_roi);
+      job.tiles[layer][f] = old_tile;
       old_mask.copyTo(mask_roi);
     }
   }
+  return {};
+}
+
+/// render::brighten over every inked pixel of a layer's tiles at once (one tone scale for the whole
+/// net, as for one print): the pixels are gathered into one row, brightened, and put back.
+/// Brightening is a per-pixel function of the density and the quantile over the mask, so this is
+/// brighten over the pages themselves.
+Status brighten_tiles(std::vector<cv::Mat>& tiles, const render::BrightenOptions& options) {
+  std::size_t count = 0;
+  for (const cv::Mat& t : tiles)
+    if (!t.empty()) count += std::size_t(cv::countNonZero(t));
+  if (count == 0) return {};  // nothing inked: nothing to brighten
+  render::LayerImage row{cv::Mat(1, int(count), CV_32FC1), cv::Mat(1, int(count), CV_8UC1, cv::Scalar(255))};
+  float* d = row.density.ptr<float>(0);
+  for (const cv::Mat& t : tiles)
+    for (int y = 0; y < t.rows; ++y)
+      for (const float* v = t.ptr<float>(y); v != t.ptr<float>(y) + t.cols; ++v)
+        if (*v != 0) *d++ = *v;
+  AE_TRY(render::brighten_in_place(row, options), "failed to brighten");
+  const float* c = row.density.ptr<float>(0);
+  for (cv::Mat& t : tiles)
+    for (int y = 0; y < t.rows; ++y)
+      for (float* v = t.ptr<float>(y); v != t.ptr<float>(y) + t.cols; ++v)
+        if (*v != 0) *v = *c++;
   return {};
 }
 
@@ -529,11 +566,13 @@ Result<NetTexture> texture_net(const Net& net, const mesh::TriMesh& paper, const
            int(std::lround(net.sheet.height_mm / kMmPerInch * options.dpi))},
           {},
           {},
+          {},
           {}};
   claim_pixels(job);
-  for (std::size_t l = 0; l < layers.size(); ++l)
-    job.rasters.push_back({cv::Mat(job.page.height * net.pages, job.page.width, CV_32FC1, cv::Scalar(0)),
-                           cv::Mat(job.page.height * net.pages, job.page.width, CV_8UC1, cv::Scalar(0))});
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    job.masks.emplace_back(job.page.height * net.pages, job.page.width, CV_8UC1, cv::Scalar(0));
+    job.tiles.emplace_back(net.corners.size());
+  }
 
   for (const auto& meshes : layers) job.merged.push_back(merge_layer(meshes));
 
@@ -562,29 +601,30 @@ Result<NetTexture> texture_net(const Net& net, const mesh::TriMesh& paper, const
   std::sort(flattened.begin(), flattened.end());
   flattened.erase(std::unique(flattened.begin(), flattened.end()), flattened.end());
 
-  job.owner.clear();  // page-sized: gone before the composited pages are made
-
   NetTexture out;
   out.print.dpi = options.dpi;
   out.flattened_faces = std::move(flattened);
-  std::vector<render::InkedCoverage> inked;
   for (std::size_t l = 0; l < layers.size(); ++l) {
-    render::LayerImage all{job.rasters[l].density, job.rasters[l].mask};
-    // Once over every page: one structure keeps one tone scale across the whole net.
-    AE_TRY(render::brighten_in_place(all, options.brighten),
+    AE_TRY(brighten_tiles(job.tiles[l], options.brighten),
            fmt::format("failed to texture the net: failed to ink layer {}", l));
     out.layer_masks.emplace_back();
-    for (int p = 1; p <= net.pages; ++p) out.layer_masks.back().push_back(job.page_rows(job.rasters[l].mask, p));
+    for (int p = 1; p <= net.pages; ++p) out.layer_masks.back().push_back(job.page_rows(job.masks[l], p));
   }
-  for (int p = 1; p <= net.pages; ++p) {
-    std::vector<cv::Mat> coverages;
-    for (std::size_t l = 0; l < layers.size(); ++l) coverages.push_back(job.page_rows(job.rasters[l].density, p));
-    inked.clear();
-    for (std::size_t l = 0; l < layers.size(); ++l) inked.push_back({&coverages[l], inks[l]});
-    auto cmy = render::composite_cmy(inked);
-    if (!cmy) return cmy.error().context(fmt::format("failed to texture the net: page {}", p));
-    out.print.pages.push_back(std::move(cmy).value());
-  }
+  // Per face: its layers' coverages multiplied over its tile, copied onto its own pixels.
+  for (int p = 1; p <= net.pages; ++p) out.print.pages.emplace_back(job.page, CV_32FC3, cv::Scalar::all(0));
+  AE_TRY(parallel::parallel_for_status(faces,
+                                       [&](std::size_t f) -> Status {
+                                         const FaceArea& area = job.areas[f];
+                                         if (area.roi.empty()) return {};
+                                         std::vector<render::InkedCoverage> inked;
+                                         for (std::size_t l = 0; l < layers.size(); ++l)
+                                           inked.push_back({&job.tiles[l][f], inks[l]});
+                                         auto cmy = render::composite_cmy(inked);
+                                         if (!cmy) return cmy.error().context(fmt::format("face {}", f));
+                                         cmy->copyTo(out.print.pages[std::size_t(area.page - 1)](area.roi), area.owned);
+                                         return {};
+                                       }),
+         "failed to texture the net");
   return out;
 }
 
