@@ -148,7 +148,7 @@ std::optional<FaceView> make_view(const std::array<Vec3d, 3>& w, const Vec3d& n,
   const double sizeQ = Q(0, 0) * Q(0, 0) + Q(1, 0) * Q(1, 0) + Q(0, 1) * Q(0, 1) + Q(1, 1) * Q(1, 1);
   // Seen from outside the corners run counter-clockwise in (right, up); on the page (y down) their
   // determinant is negative. Anything else is a triangle seen edge-on or from behind.
-  if (!(detQ > 1e-6 * sizeQ) || !(detP < 0)) return std::nullopt;
+  if (!(detQ > 1e-3 * sizeQ) || !(detP < 0)) return std::nullopt;  // below ~0.1°: no picture
   const cv::Matx22d L = P * Q.inv();
   const cv::Matx22d Linv = L.inv();
   // The bleed region's preimage bounds the camera image.
@@ -364,8 +364,9 @@ Status paint_face(Job& job, std::size_t layer, std::uint32_t f, const FaceView& 
   return {};
 }
 
-/// Face f of layer L seen along `n` through its wrapped triangle; when that triangle is degenerate
-/// or seen from behind, through the paper face itself along its own normal (flagged in `fallback`).
+/// Face f of layer L seen along `n` through its wrapped triangle; when that triangle is degenerate,
+/// seen from behind or turned away from the paper face, along the paper face's normal, then
+/// through the paper face itself (flagged in `fallback`).
 Result<FaceView> face_view(const Job& job, std::size_t layer, std::uint32_t f, const std::optional<Vec3d>& n,
                            bool* fallback) {
   const mesh::TriMesh& wrapped = job.wrapped[layer];
@@ -374,11 +375,13 @@ Result<FaceView> face_view(const Job& job, std::size_t layer, std::uint32_t f, c
     return make_view(tri, dir, job.net.corners[f], job.options.bleed_mm, job.px_per_mm,
                      view_depth(m, f, tri, dir, job.options), job.options.front_mm);
   };
-  if (n)
+  const auto pc = corners3(job.paper, f);
+  const auto pn = unit_normal(pc);
+  // A wrapped triangle turned away from its paper face (inside out) would look out of the body.
+  if (n && (!pn || dot(*n, *pn) > 0))
     if (auto v = view_of(wrapped, w, *n)) return *v;
   *fallback = true;
-  const auto pc = corners3(job.paper, f);
-  if (const auto pn = unit_normal(pc)) {
+  if (pn) {
     if (auto v = view_of(wrapped, w, *pn)) return *v;     // the wrapped triangle, seen along the paper's normal
     if (auto v = view_of(job.paper, pc, *pn)) return *v;  // the paper's own triangle
   }
@@ -398,6 +401,16 @@ Status check_mesh(const mesh::TriMesh& m, const std::string& what) {
         return fail(ErrorKind::invalid_input,
                     fmt::format("{}: triangle {} uses vertex {} of {}", what, f, v, m.positions.size()));
   return {};
+}
+
+/// Six times the signed volume (> 0 for a closed mesh whose triangles face outward).
+double volume6(const mesh::TriMesh& m) {
+  double v = 0;
+  for (std::uint32_t f = 0; f < m.triangles.size(); ++f) {
+    const auto c = corners3(m, f);
+    v += dot(c[0], cross(c[1], c[2]));
+  }
+  return v;
 }
 
 Status check_inputs(const Net& net, const mesh::TriMesh& paper, const std::vector<mesh::TriMesh>& wrapped,
@@ -437,6 +450,10 @@ Status check_inputs(const Net& net, const mesh::TriMesh& paper, const std::vecto
                            wrapped.size(), inks.size()));
   AE_TRY(check_mesh(paper, "paper mesh"), "bad paper mesh");
   if (paper.triangles.empty()) return bad("the paper mesh has no faces");
+  if (!(volume6(paper) > 0))
+    return bad(
+        "the paper mesh is inside out (its triangles face inward: negative volume); they must run "
+        "counter-clockwise seen from outside");
   for (std::size_t l = 0; l < wrapped.size(); ++l) {
     const mesh::TriMesh& w = wrapped[l];
     if (w.positions.size() != paper.positions.size() || w.triangles != paper.triangles)
@@ -445,6 +462,7 @@ Status check_inputs(const Net& net, const mesh::TriMesh& paper, const std::vecto
                       "connectivity ({} vertices, {} faces, the same triangles)",
                       l, w.positions.size(), w.triangles.size(), paper.positions.size(), paper.triangles.size()));
     AE_TRY(check_mesh(w, fmt::format("wrapped mesh of layer {}", l)), "bad wrapped mesh");
+    if (!(volume6(w) > 0)) return bad(fmt::format("the wrapped mesh of layer {} is inside out (negative volume)", l));
     for (std::size_t i = 0; i < layers[l].size(); ++i)
       if (layers[l][i]) AE_TRY(check_mesh(*layers[l][i], fmt::format("mesh {} of layer {}", i, l)), "bad layer mesh");
   }

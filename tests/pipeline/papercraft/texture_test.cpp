@@ -328,6 +328,23 @@ TEST(TextureNet, DegenerateWrappedTriangleFallsBackAndIsListed) {
     }
   }
   EXPECT_FALSE(t->flattened_faces.empty());
+  // Vertex 0 pulled up through the box: two wrapped triangles around it turn away from their paper
+  // faces (folded over). Those fall back to the paper's own view, are listed, and show the disc.
+  s.wrapped[0] = s.paper;
+  s.wrapped[0].positions[0] = {-20, -20, 30};
+  auto folded = s.texture();
+  ASSERT_TRUE(folded.ok()) << folded.error().message();
+  int turned = 0;
+  for (std::uint32_t f = 0; f < s.paper.triangles.size(); ++f) {
+    const Vec3d np = face_normal(s.paper, f), nw = face_normal(s.wrapped[0], f);
+    if (np[0] * nw[0] + np[1] * nw[1] + np[2] * nw[2] > 0) continue;
+    ++turned;
+    EXPECT_TRUE(std::find(folded->flattened_faces.begin(), folded->flattened_faces.end(), f) !=
+                folded->flattened_faces.end())
+        << "turned face " << f << " not listed";
+    EXPECT_GT(inked_samples(s, *folded, 0, f), 20) << "face " << f;
+  }
+  EXPECT_GT(turned, 0);
 }
 
 TEST(TextureNet, RejectsBadInput) {
@@ -360,6 +377,13 @@ TEST(TextureNet, RejectsBadInput) {
     Scene b = s;
     b.structures[0].positions[7][2] = std::numeric_limits<float>::quiet_NaN();
     expect_error(b.texture(), "mesh 0 of layer 0: vertex 7 is not finite");
+  }
+  {
+    Scene b = s;
+    for (auto& t : b.wrapped[0].triangles) std::swap(t[1], t[2]);
+    b.paper = b.wrapped[0];
+    b.wrapped[0] = b.paper;
+    expect_error(b.texture(), "inside out");
   }
   {
     Scene b = s;
