@@ -137,6 +137,48 @@ TEST(TextureNet, CentredSphereIsADiscOnEveryFaceInCyanOnly) {
   EXPECT_EQ(t->print.pages[0].at<cv::Vec3f>(2, 2), cv::Vec3f(0, 0, 0));
 }
 
+/// On face f, a sphere (centre c, radius r) seen along the face's normal down to the box's
+/// mid-plane (the default depth limit) must show as its disc, or as the disc of the cap the
+/// mid-plane leaves: ink well inside, none well outside (1.5 mm either side of the outline left out).
+void expect_disc(const Scene& s, const NetTexture& t, std::size_t layer, std::uint32_t f, const Vec3d& c,
+                 double sphere_r) {
+  const Vec3d n = face_normal(s.paper, f);
+  const double towards = c[0] * n[0] + c[1] * n[1] + c[2] * n[2];  // the centre's height above the mid-plane
+  const double r = towards >= 0 ? sphere_r : std::sqrt(std::max(0.0, sphere_r * sphere_r - towards * towards));
+  const cv::Mat& mask = t.layer_masks[layer][std::size_t(page_of(s.net, f) - 1)];
+  int inside = 0, outside = 0;
+  for (int i = 1; i < 30; ++i)
+    for (int j = 1; i + j < 30; ++j) {
+      const FacePoint fp = face_point(s, f, i / 30.0, j / 30.0);
+      const Vec3d d{fp.p3[0] - c[0], fp.p3[1] - c[1], fp.p3[2] - c[2]};
+      const double along = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+      const double radial = std::sqrt(std::max(0.0, d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - along * along));
+      const int m = mask.at<std::uint8_t>(pixel(fp.page));
+      if (radial < r - 1.5) {
+        ++inside;
+        EXPECT_EQ(m, 255) << "face " << f << " radial " << radial;
+      } else if (radial > r + 1.5) {
+        ++outside;
+        EXPECT_EQ(m, 0) << "face " << f << " radial " << radial;
+      }
+    }
+  EXPECT_GT(inside + outside, 100) << "face " << f;
+}
+
+TEST(TextureNet, OffCentreStructureLandsWhereItIsNotMirrored) {
+  Scene s;
+  s.add(testing::sphere_mesh({12, 4, -3}, 5), optics::Ink::cyan);  // asymmetric: a mirrored tile would miss it
+  auto t = s.texture();
+  ASSERT_TRUE(t.ok()) << t.error().message();
+  int sides = 0;
+  for (std::uint32_t f = 0; f < s.paper.triangles.size(); ++f) {
+    if (face_normal(s.paper, f)[0] < -0.9) continue;  // beyond the depth limit, tested below
+    expect_disc(s, *t, 0, f, {12, 4, -3}, 5);
+    ++sides;
+  }
+  EXPECT_EQ(sides, 10);
+}
+
 TEST(TextureNet, DepthLimitKeepsAOneSidedStructureOffTheFarSide) {
   Scene s;
   s.add(testing::sphere_mesh({12, 0, 0}, 6), optics::Ink::magenta);
