@@ -88,11 +88,12 @@ std::array<Vec2d, 6> grown_face(const std::array<Vec2d, 3>& c, double bleed) {
     return n;
   };
   std::array<Vec2d, 6> out{};
-  for (int i = 0; i < 3; ++i) {
-    const Vec2d before = outward((i + 2) % 3, i), after = outward(i, (i + 1) % 3);
-    const Vec2d& p = c[std::size_t(i)];
-    out[std::size_t(2 * i)] = {p[0] + bleed * before[0], p[1] + bleed * before[1]};
-    out[std::size_t(2 * i + 1)] = {p[0] + bleed * after[0], p[1] + bleed * after[1]};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int k = int(i);
+    const Vec2d before = outward((k + 2) % 3, k), after = outward(k, (k + 1) % 3);
+    const Vec2d& p = c[i];
+    out[2 * i] = {p[0] + bleed * before[0], p[1] + bleed * before[1]};
+    out[2 * i + 1] = {p[0] + bleed * after[0], p[1] + bleed * after[1]};
   }
   return out;
 }

@@ -129,7 +129,8 @@ inline Net one_piece_per_face(const mesh::TriMesh& paper, double slot_mm, int pe
     const double h = std::sqrt(std::max(0.0, e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2] - x * x));
     const int slot = int(f) % per_page, page = int(f) / per_page + 1;
     const double ox = net.sheet.margin_mm + (slot % columns) * slot_mm + 0.1 * slot_mm;
-    const double oy = net.sheet.margin_mm + (slot / columns) * slot_mm + 0.9 * slot_mm;
+    const int row = slot / columns;
+    const double oy = net.sheet.margin_mm + row * slot_mm + 0.9 * slot_mm;
     net.corners.push_back({Vec2d{ox, oy}, Vec2d{ox + a, oy}, Vec2d{ox + x, oy - h}});  // y down: CCW to the reader
     net.face_piece.push_back(int(f));
     net.pieces.push_back({int(f) + 1, {f}, page});
