@@ -421,6 +421,12 @@ TEST(TextureNet, RejectsBadInput) {
     expect_error(b.texture(), "mesh 0 of layer 0: vertex 7 is not finite");
   }
   {
+    Scene b = s;  // a face degenerate in the paper mesh and its wrap alike: nothing to look through
+    b.paper.positions[1] = b.paper.positions[0];
+    b.wrapped[0] = b.paper;
+    expect_error(b.texture(), "cannot be textured: its triangle is degenerate");
+  }
+  {
     Scene b = s;
     for (auto& t : b.wrapped[0].triangles) std::swap(t[1], t[2]);
     b.paper = b.wrapped[0];
