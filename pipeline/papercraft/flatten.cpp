@@ -87,4 +87,21 @@ std::vector<std::uint32_t> faces_to_flatten(const std::vector<double>& scores, c
   return out;
 }
 
+Result<std::vector<std::uint32_t>> flatten_faces(const Net& net, const mesh::TriMesh& paper,
+                                                 const std::vector<cv::Mat>& page_masks, double px_per_mm,
+                                                 const FlattenOptions& options, const RetryFace& retry) {
+  const std::vector<double> before = seam_disagreement(net, paper, page_masks, px_per_mm, options);
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t f : faces_to_flatten(before, options)) {
+    auto undo = retry(f);
+    if (!undo) return undo.error();
+    if (!*undo) continue;
+    if (seam_disagreement(net, paper, page_masks, px_per_mm, options)[f] < before[f])
+      kept.push_back(f);
+    else
+      (**undo)();
+  }
+  return kept;
+}
+
 }  // namespace ae::papercraft

@@ -9,10 +9,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "firmware_iface/core/result.h"
 #include "pipeline/mesh/tri_mesh.h"
 #include "pipeline/papercraft/net.h"
 
@@ -39,5 +42,16 @@ struct FlattenOptions {
 /// The faces whose score is above options.max_disagreement, ascending.
 [[nodiscard]] std::vector<std::uint32_t> faces_to_flatten(const std::vector<double>& scores,
                                                           const FlattenOptions& options);
+
+/// Paints a new texture for one face into the page masks flatten_faces reads (and wherever else the
+/// caller keeps it); returns how to undo that, nullopt when it has no other texture to offer, or an error.
+using RetryFace = std::function<Result<std::optional<std::function<void()>>>(std::uint32_t face)>;
+
+/// The correction loop: every face above the threshold gets `retry`; the new texture is kept when
+/// the face's score drops, undone otherwise.
+/// @return the faces whose new texture was kept, ascending; retry's first error
+[[nodiscard]] Result<std::vector<std::uint32_t>> flatten_faces(const Net& net, const mesh::TriMesh& paper,
+                                                               const std::vector<cv::Mat>& page_masks, double px_per_mm,
+                                                               const FlattenOptions& options, const RetryFace& retry);
 
 }  // namespace ae::papercraft

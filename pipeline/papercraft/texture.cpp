@@ -517,31 +517,27 @@ std::optional<Vec3d> neighbour_normal(const Job& job, std::size_t layer, std::ui
 /// Re-render the faces whose seams disagree along their neighbours' mean normal; keep the new
 /// texture only where it agrees better. Adds the corrected faces to `flattened`.
 Status flatten_layer(Job& job, std::size_t layer, std::vector<std::uint32_t>& flattened) {
-  auto masks = [&] {
-    std::vector<cv::Mat> pages;
-    for (int p = 1; p <= job.net.pages; ++p) pages.push_back(job.page_rows(job.masks[layer], p));
-    return pages;
-  };
-  const std::vector<double> before = seam_disagreement(job.net, job.paper, masks(), job.px_per_mm, job.options.flatten);
-  for (std::uint32_t f : faces_to_flatten(before, job.options.flatten)) {
+  std::vector<cv::Mat> masks;
+  for (int p = 1; p <= job.net.pages; ++p) masks.push_back(job.page_rows(job.masks[layer], p));
+  const RetryFace retry = [&](std::uint32_t f) -> Result<std::optional<std::function<void()>>> {
+    const FaceArea& area = job.areas[f];
     const auto n = neighbour_normal(job, layer, f);
-    if (!n) continue;
+    if (!n || area.roi.empty()) return std::optional<std::function<void()>>{};
     bool fallback = false;
     auto view = face_view(job, layer, f, n, &fallback);
-    if (!view || fallback) continue;  // the mean direction sees no proper triangle: leave the face
-    const FaceArea& area = job.areas[f];
-    if (area.roi.empty()) continue;
+    if (!view || fallback) return std::optional<std::function<void()>>{};  // the mean direction sees no triangle
     cv::Mat mask_roi = job.page_rows(job.masks[layer], area.page)(area.roi);
-    const cv::Mat old_tile = job.tiles[layer][f], old_mask = mask_roi.clone();
+    std::function<void()> undo = [&job, layer, f, mask_roi, tile = job.tiles[layer][f],
+                                  mask = mask_roi.clone()]() mutable {
+      job.tiles[layer][f] = tile;
+      mask.copyTo(mask_roi);
+    };
     AE_TRY(paint_face(job, layer, f, *view), "failed to flatten");
-    const double after = seam_disagreement(job.net, job.paper, masks(), job.px_per_mm, job.options.flatten)[f];
-    if (after < before[f]) {
-      flattened.push_back(f);
-    } else {
-      job.tiles[layer][f] = old_tile;
-      old_mask.copyTo(mask_roi);
-    }
-  }
+    return std::optional<std::function<void()>>{std::move(undo)};
+  };
+  auto kept = flatten_faces(job.net, job.paper, masks, job.px_per_mm, job.options.flatten, retry);
+  if (!kept) return kept.error();
+  flattened.insert(flattened.end(), kept->begin(), kept->end());
   return {};
 }
 

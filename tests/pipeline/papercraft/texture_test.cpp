@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
@@ -352,6 +354,61 @@ TEST(Flatten, FindsADeliberatelyCorruptedFace) {
   const auto scores = seam_disagreement(s.net, s.paper, masks, kPxPerMm, o.flatten);
   EXPECT_GT(scores[bad], 0.5);
   EXPECT_EQ(faces_to_flatten(scores, o.flatten), std::vector<std::uint32_t>{bad});
+}
+
+TEST(Flatten, KeepsARetryThatHealsTheSeamAndUndoesOneThatDoesNot) {
+  Scene s;
+  s.add(testing::sphere_mesh({0, 0, 0}, 12), optics::Ink::cyan);
+  TextureOptions o = small_options();
+  o.flatten.enabled = false;
+  auto t = s.texture(o);
+  ASSERT_TRUE(t.ok()) << t.error().message();
+  std::vector<cv::Mat> clean, masks;
+  for (const cv::Mat& m : t->layer_masks[0]) clean.push_back(m.clone()), masks.push_back(m.clone());
+  const std::uint32_t bad = 7;
+  const std::size_t page = std::size_t(page_of(s.net, bad) - 1);
+  cv::Mat inside(masks[page].size(), CV_8UC1, cv::Scalar(0));
+  std::vector<cv::Point> pts;
+  for (const Vec2d& c : s.net.corners[bad]) pts.push_back(pixel(c));
+  cv::fillConvexPoly(inside, pts, cv::Scalar(255));
+  const cv::Mat corrupted = masks[page].clone();
+  cv::Mat(255 - clean[page]).copyTo(corrupted, inside);
+  corrupted.copyTo(masks[page]);
+  std::vector<std::uint32_t> tried;
+  auto undo_to = [&](const cv::Mat& before) { return [&masks, page, before] { before.copyTo(masks[page]); }; };
+  // A retry that paints the clean texture back: kept.
+  auto healed = flatten_faces(s.net, s.paper, masks, kPxPerMm, o.flatten,
+                              [&](std::uint32_t f) -> Result<std::optional<std::function<void()>>> {
+                                tried.push_back(f);
+                                const cv::Mat before = masks[page].clone();
+                                clean[page].copyTo(masks[page], inside);
+                                return std::optional<std::function<void()>>{undo_to(before)};
+                              });
+  ASSERT_TRUE(healed.ok()) << healed.error().message();
+  EXPECT_EQ(tried, std::vector<std::uint32_t>{bad});
+  EXPECT_EQ(*healed, std::vector<std::uint32_t>{bad});
+  EXPECT_EQ(cv::countNonZero(masks[page] != clean[page]), 0);
+  // A retry that makes it no better (another corrupted tile, shifted by 1 px): undone, not listed.
+  corrupted.copyTo(masks[page]);
+  auto worse = flatten_faces(s.net, s.paper, masks, kPxPerMm, o.flatten,
+                             [&](std::uint32_t) -> Result<std::optional<std::function<void()>>> {
+                               const cv::Mat before = masks[page].clone();
+                               cv::Mat shifted;
+                               cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 1, 0, 1, 0);
+                               cv::warpAffine(corrupted, shifted, shift, corrupted.size(), cv::INTER_NEAREST);
+                               shifted.copyTo(masks[page], inside);
+                               return std::optional<std::function<void()>>{undo_to(before)};
+                             });
+  ASSERT_TRUE(worse.ok()) << worse.error().message();
+  EXPECT_TRUE(worse->empty());
+  EXPECT_EQ(cv::countNonZero(masks[page] != corrupted), 0) << "the worse try was not undone";
+  // A retry's error comes back.
+  auto failed = flatten_faces(s.net, s.paper, masks, kPxPerMm, o.flatten,
+                              [&](std::uint32_t) -> Result<std::optional<std::function<void()>>> {
+                                return fail(ErrorKind::failed, "renderer gone");
+                              });
+  ASSERT_FALSE(failed.ok());
+  EXPECT_EQ(failed.error().message(), "renderer gone");
 }
 
 TEST(TextureNet, DegenerateWrappedTriangleFallsBackAndIsListed) {
