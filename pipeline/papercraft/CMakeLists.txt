@@ -3,6 +3,16 @@
 # net output (OBJ, SVG, PDF), lit renders of the folded model. See README.md in this folder.
 # One library per stage, so each is readable and testable alone; net.h is the value they share.
 ae_add_module(papercraft_net HEADER_ONLY DEPS)
+# Packing onto pages and the net files (net.obj, paper.obj, SVG, PDF, report.json).
+ae_add_module(papercraft_output
+  SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
+  DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
+
+# Native unfolder (issue 9 §2): topology checks, island growing with exact overlap tests, glue tabs,
+# the single-piece search.
+ae_add_module(papercraft_unfold
+  SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
 
 # Texture: per-face views of each structure, inked and multiplied like the 2D print (texture.h).
 ae_add_module(papercraft_texture
