@@ -19,3 +19,9 @@ ae_add_module(papercraft_mesh
 ae_add_module(papercraft_unfold
   SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
   DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
+
+# Texture: per-face views of each structure, inked and multiplied like the 2D print (texture.h).
+ae_add_module(papercraft_texture
+  SOURCES texture.cpp flatten.cpp
+  DEPS ae::papercraft_net ae::mesh ae::render ae::camera ae::optics ae::common_parallel opencv::opencv
+  PRIVATE_DEPS fmt::fmt)

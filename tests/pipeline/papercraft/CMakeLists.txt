@@ -13,3 +13,12 @@ ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::pape
 ae_add_test(papercraft_unfold_test SOURCES unfold_test.cpp unfold_errors_test.cpp overlap_2d_test.cpp
   DEPS ae::papercraft_unfold clipper::clipper)
 ae_add_test(papercraft_single_piece_test SOURCES single_piece_test.cpp DEPS ae::papercraft_unfold LABELS slow)
+ae_add_test(papercraft_texture_test
+  SOURCES texture_test.cpp
+  DEPS ae::papercraft_texture)
+# On a real net (unfold + pack_pieces), once the unfolder and the packer are in the tree.
+if(TARGET ae::papercraft_unfold AND TARGET ae::papercraft_output)
+  ae_add_test(papercraft_texture_real_net_test
+    SOURCES texture_real_net_test.cpp
+    DEPS ae::papercraft_texture ae::papercraft_unfold ae::papercraft_output)
+endif()
