@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <cstdlib>
 #include <set>
+#include <type_traits>
 
 #include "common/config/config.h"
 
@@ -250,6 +251,35 @@ Status read_verify(Table t, VerifyRecipe& verify) {
   return t.finish();
 }
 
+Status read_papercraft(Table t, PapercraftRecipe& paper) {
+  const auto integer = [&t](std::string_view key, config::Range range, auto& field) -> Status {
+    auto v = t.optional_integer(key, std::int64_t(range.min), std::int64_t(range.max));
+    if (!v) return v.error();
+    if (v->has_value()) field = static_cast<std::remove_reference_t<decltype(field)>>(**v);
+    return ok();
+  };
+  if (auto st = integer("triangles", limits::paper_triangles, paper.triangles); !st) return st;
+  if (auto st = read_number(t, "offset_mm", limits::paper_offset_mm, paper.offset_mm); !st) return st;
+  auto page = t.optional_string("page");
+  if (!page) return page.error();
+  if (page->has_value()) {
+    const auto s = print::parse_paper_size(**page);
+    if (!s) return t.error_at("page", fmt::format("unknown paper size \"{}\" (known: A4, A3, Letter)", **page));
+    paper.page = *s;
+  }
+  if (auto st = read_number(t, "margin_mm", limits::margin_mm, paper.margin_mm); !st) return st;
+  if (auto st = read_number(t, "tab_mm", limits::tab_mm, paper.tab_mm); !st) return st;
+  auto single = t.optional_boolean("single_piece");
+  if (!single) return single.error();
+  if (single->has_value()) paper.single_piece = **single;
+  if (auto st = read_number(t, "time_budget_s", limits::time_budget_s, paper.time_budget_s); !st) return st;
+  if (auto st = integer("seed", limits::seed, paper.seed); !st) return st;
+  if (auto st = integer("dpi", limits::dpi, paper.dpi); !st) return st;
+  if (auto st = read_number(t, "bleed_mm", limits::bleed_mm, paper.bleed_mm); !st) return st;
+  if (auto st = integer("render_height", limits::render_height, paper.render_height); !st) return st;
+  return t.finish();
+}
+
 Status read_separation(Table& t, SeparationRecipe& separation) {
   auto mode = t.optional_string("separation");
   if (!mode) return mode.error();
@@ -300,6 +330,7 @@ Result<Recipe> recipe_from(const config::Document& doc, const std::filesystem::p
       {"page", [](Table s, Recipe& r) { return read_page(std::move(s), r.page); }},
       {"rendering", [](Table s, Recipe& r) { return read_rendering(std::move(s), r); }},
       {"verify", [](Table s, Recipe& r) { return read_verify(std::move(s), r.verify); }},
+      {"papercraft", [](Table s, Recipe& r) { return read_papercraft(std::move(s), r.papercraft); }},
   };
   for (const Section& section : sections) {
     auto sub = t.optional_table(section.key);
@@ -351,6 +382,15 @@ Status validate_settings(const Recipe& r) {
       {"verify.max_leak", r.verify.max_leak, limits::max_leak},
       {"min_contrast", r.separation.min_contrast, limits::min_contrast},
       {"max_pedestal", r.separation.max_pedestal, limits::max_pedestal},
+      {"papercraft.triangles (--triangles)", double(r.papercraft.triangles), limits::paper_triangles},
+      {"papercraft.offset_mm (--offset)", r.papercraft.offset_mm, limits::paper_offset_mm},
+      {"papercraft.margin_mm (--margin)", r.papercraft.margin_mm, limits::margin_mm},
+      {"papercraft.tab_mm (--tab)", r.papercraft.tab_mm, limits::tab_mm},
+      {"papercraft.time_budget_s (--time-budget)", r.papercraft.time_budget_s, limits::time_budget_s},
+      {"papercraft.seed (--seed)", double(r.papercraft.seed), limits::seed},
+      {"papercraft.dpi (--dpi)", double(r.papercraft.dpi), limits::dpi},
+      {"papercraft.bleed_mm", r.papercraft.bleed_mm, limits::bleed_mm},
+      {"papercraft.render_height", double(r.papercraft.render_height), limits::render_height},
   };
   const auto refuse = [](const std::string& key, const std::string& why) {
     return fail(ErrorKind::invalid_input, fmt::format("{}: {}", key, why));

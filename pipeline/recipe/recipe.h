@@ -14,6 +14,7 @@
 // See docs/recipes.md for every key and its default.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -80,6 +81,22 @@ struct SeparationRecipe {
 /// print2d and the ink chooser both separate with these.
 [[nodiscard]] optics::SeparationOptions separation_options(const SeparationRecipe& separation);
 
+/// `[papercraft]`: the 3D foldable model (`edutainer papercraft`, docs/recipes.md "Papercraft").
+/// The page is the net's sheet; its size and margin come from here, not from [page].
+struct PapercraftRecipe {
+  int triangles = 48;                            ///< paper mesh faces (12·4^k are exact subdivisions)
+  double offset_mm = 5;                          ///< paper pushed out from the structures
+  print::PaperSize page = print::PaperSize::a4;  ///< the net's sheet, portrait
+  double margin_mm = 10;                         ///< kept free on every side of the sheet
+  double tab_mm = 5;                             ///< glue tab height
+  bool single_piece = false;                     ///< search towards one piece within time_budget_s
+  double time_budget_s = 10;
+  std::int64_t seed = 1;    ///< same recipe + seed -> the same net
+  int dpi = 300;            ///< texture resolution of the pages
+  double bleed_mm = 1.5;    ///< texture beyond the cut lines and onto tabs
+  int render_height = 800;  ///< pixels of the lit renders (assembled*.png, internal-*.png)
+};
+
 struct Recipe {
   std::string title = "Anatomical Edutainer print";
   std::string attribution;
@@ -97,6 +114,7 @@ struct Recipe {
   /// app::resolve_light_set.
   std::string lights = "led";
   std::vector<std::string> warnings;        // e.g. mixed inks that need two filters
+  PapercraftRecipe papercraft;              // [papercraft]: only `edutainer papercraft` reads it
 };
 
 /// The accepted range of every numeric key (docs/recipes.md lists them). The TOML reader and
@@ -125,6 +143,13 @@ inline constexpr config::Range min_iou{0, 1};
 inline constexpr config::Range max_leak{0, 1};
 inline constexpr config::Range min_contrast{1.05, 100};  // below 1.05 nothing worth printing shows
 inline constexpr config::Range max_pedestal{0, 1};
+inline constexpr config::Range paper_triangles{12, 20000};   // [papercraft] triangles
+inline constexpr config::Range paper_offset_mm{0, 100};      // [papercraft] offset_mm
+inline constexpr config::Range tab_mm{0.5, 50};              // [papercraft] tab_mm
+inline constexpr config::Range time_budget_s{0.1, 3600};     // [papercraft] time_budget_s
+inline constexpr config::Range seed{0, 9007199254740992.0};  // [papercraft] seed, 0..2^53
+inline constexpr config::Range bleed_mm{0, 10};              // [papercraft] bleed_mm
+inline constexpr config::Range render_height{64, 4096};      // [papercraft] render_height, pixels
 }  // namespace limits
 
 /// Parse a recipe from TOML text.

@@ -460,3 +460,128 @@ TEST(RecipeVolumeSource, HostileValuesAreRefusedWithTheLine) {
 
 }  // namespace
 }  // namespace ae::recipe
+
+// [papercraft]: the 3D foldable model's settings.
+namespace ae::recipe {
+namespace {
+
+const std::string kLayer = "[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"a.vtk\"]\n";
+
+TEST(RecipePapercraft, DefaultsWithoutTheTable) {
+  auto r = parse(kLayer);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->papercraft.triangles, 48);
+  EXPECT_EQ(r->papercraft.offset_mm, 5);
+  EXPECT_EQ(r->papercraft.page, print::PaperSize::a4);
+  EXPECT_EQ(r->papercraft.margin_mm, 10);
+  EXPECT_EQ(r->papercraft.tab_mm, 5);
+  EXPECT_FALSE(r->papercraft.single_piece);
+  EXPECT_EQ(r->papercraft.dpi, 300);
+  EXPECT_EQ(r->papercraft.render_height, 800);
+}
+
+TEST(RecipePapercraft, ReadsEveryKey) {
+  auto r = parse(kLayer + R"(
+[papercraft]
+triangles = 192
+offset_mm = 7.5
+page = "A3"
+margin_mm = 8
+tab_mm = 6
+single_piece = true
+time_budget_s = 4
+seed = 42
+dpi = 150
+bleed_mm = 2
+render_height = 400
+)");
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const PapercraftRecipe& p = r->papercraft;
+  EXPECT_EQ(p.triangles, 192);
+  EXPECT_EQ(p.offset_mm, 7.5);
+  EXPECT_EQ(p.page, print::PaperSize::a3);
+  EXPECT_EQ(p.margin_mm, 8);
+  EXPECT_EQ(p.tab_mm, 6);
+  EXPECT_TRUE(p.single_piece);
+  EXPECT_EQ(p.time_budget_s, 4);
+  EXPECT_EQ(p.seed, 42);
+  EXPECT_EQ(p.dpi, 150);
+  EXPECT_EQ(p.bleed_mm, 2);
+  EXPECT_EQ(p.render_height, 400);
+  EXPECT_TRUE(validate_settings(*r).ok());
+}
+
+// Every number a user types: NaN, infinity, negative, huge, the wrong type; each error names the
+// file, the line of the key and the key.
+TEST(RecipePapercraft, HostileNumbersAreRefusedWithTheirLine) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"triangles", "0"},
+      {"triangles", "-48"},
+      {"triangles", "1e9"},
+      {"triangles", "48.5"},
+      {"triangles", "\"48\""},
+      {"offset_mm", "nan"},
+      {"offset_mm", "-1"},
+      {"offset_mm", "inf"},
+      {"offset_mm", "1e6"},
+      {"margin_mm", "-3"},
+      {"margin_mm", "nan"},
+      {"margin_mm", "1000"},
+      {"tab_mm", "0"},
+      {"tab_mm", "-5"},
+      {"tab_mm", "nan"},
+      {"tab_mm", "500"},
+      {"time_budget_s", "0"},
+      {"time_budget_s", "-inf"},
+      {"time_budget_s", "1e9"},
+      {"seed", "-1"},
+      {"seed", "1.5"},
+      {"dpi", "0"},
+      {"dpi", "1e6"},
+      {"dpi", "300.5"},
+      {"bleed_mm", "-0.1"},
+      {"bleed_mm", "nan"},
+      {"render_height", "10"},
+      {"render_height", "100000"},
+      {"single_piece", "1"},
+      {"page", "\"A5\""},
+      {"page", "4"},
+  };
+  for (const auto& [key, value] : bad) {
+    auto r = parse(kLayer + "[papercraft]\n\n" + key + " = " + value + "\n");
+    ASSERT_FALSE(r.ok()) << key << " = " << value;
+    EXPECT_THAT(r.error().message(), HasSubstr("r.toml:7:")) << key << " = " << value;
+    EXPECT_THAT(r.error().message(), HasSubstr(key)) << key << " = " << value;
+  }
+}
+
+TEST(RecipePapercraft, UnknownKeyIsATypo) {
+  auto r = parse(kLayer + "[papercraft]\ntriangle = 48\n");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error().message(), HasSubstr("triangle"));
+  EXPECT_THAT(r.error().message(), HasSubstr("r.toml:6:"));
+}
+
+TEST(RecipePapercraft, ValuesFromFlagsAreCheckedToo) {
+  auto r = parse(kLayer);
+  ASSERT_TRUE(r.ok());
+  const std::vector<std::pair<std::function<void(PapercraftRecipe&)>, std::string>> bad = {
+      {[](PapercraftRecipe& p) { p.triangles = 5; }, "papercraft.triangles (--triangles)"},
+      {[](PapercraftRecipe& p) { p.offset_mm = std::numeric_limits<double>::quiet_NaN(); }, "--offset"},
+      {[](PapercraftRecipe& p) { p.tab_mm = 0; }, "--tab"},
+      {[](PapercraftRecipe& p) { p.tab_mm = std::numeric_limits<double>::infinity(); }, "--tab"},
+      {[](PapercraftRecipe& p) { p.margin_mm = -1; }, "--margin"},
+      {[](PapercraftRecipe& p) { p.time_budget_s = -1; }, "--time-budget"},
+      {[](PapercraftRecipe& p) { p.seed = -2; }, "--seed"},
+  };
+  for (const auto& [change, key] : bad) {
+    Recipe copy = *r;
+    change(copy.papercraft);
+    const Status s = validate_settings(copy);
+    ASSERT_FALSE(s.ok()) << key;
+    EXPECT_THAT(s.error().message(), HasSubstr(key));
+  }
+}
+
+}  // namespace
+}  // namespace ae::recipe
