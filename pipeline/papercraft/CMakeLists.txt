@@ -8,3 +8,9 @@ ae_add_module(papercraft_net HEADER_ONLY DEPS)
 ae_add_module(papercraft_render
   SOURCES lit_render.cpp
   DEPS ae::papercraft_net ae::camera ae::mesh ae::optics fmt::fmt)
+# A. Paper mesh: box -> subdivided/decimated -> shrink-wrapped onto the structures (CGAL AABB tree
+# in closest_point.cpp only) -> offset; plus the per-layer wrapped meshes.
+ae_add_module(papercraft_mesh
+  SOURCES closest_point.cpp shrink_wrap.cpp enclosure.cpp paper_mesh.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_parallel fmt::fmt
+  PRIVATE_DEPS CGAL::CGAL)
