@@ -14,3 +14,8 @@ ae_add_module(papercraft_mesh
   SOURCES closest_point.cpp shrink_wrap.cpp enclosure.cpp paper_mesh.cpp
   DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_parallel fmt::fmt
   PRIVATE_DEPS CGAL::CGAL)
+# Native unfolder (issue 9 §2): topology checks, island growing with exact overlap tests, glue tabs,
+# the single-piece search.
+ae_add_module(papercraft_unfold
+  SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
