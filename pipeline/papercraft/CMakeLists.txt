@@ -19,3 +19,7 @@ ae_add_module(papercraft_mesh
 ae_add_module(papercraft_unfold
   SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
   DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
+# Packing onto pages and the net files (net.obj, paper.obj, SVG, PDF, report.json).
+ae_add_module(papercraft_output
+  SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
+  DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
