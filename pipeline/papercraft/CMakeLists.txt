@@ -23,3 +23,8 @@ ae_add_module(papercraft_unfold
 ae_add_module(papercraft_output
   SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
   DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
+# Texture: per-face views of each structure, inked and multiplied like the 2D print (texture.h).
+ae_add_module(papercraft_texture
+  SOURCES texture.cpp flatten.cpp
+  DEPS ae::papercraft_net ae::mesh ae::render ae::camera ae::optics ae::common_parallel opencv::opencv
+  PRIVATE_DEPS fmt::fmt)

@@ -11,3 +11,6 @@ ae_add_test(papercraft_net_obj_test SOURCES net_obj_test.cpp DEPS ae::papercraft
 ae_add_test(papercraft_net_svg_test SOURCES net_svg_test.cpp DEPS ae::papercraft_output pugixml::pugixml opencv::imgcodecs)
 ae_add_test(papercraft_net_pdf_test SOURCES net_pdf_test.cpp DEPS ae::papercraft_output fmt::fmt)
 ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::papercraft_output)
+ae_add_test(papercraft_texture_test
+  SOURCES texture_test.cpp
+  DEPS ae::papercraft_texture)
