@@ -3,3 +3,8 @@
 # net output (OBJ, SVG, PDF), lit renders of the folded model. See README.md in this folder.
 # One library per stage, so each is readable and testable alone; net.h is the value they share.
 ae_add_module(papercraft_net HEADER_ONLY DEPS)
+# The independent net checker and the reader of net.obj / paper.obj / net-N.svg (issue 9 §6).
+ae_add_module(papercraft_check
+  SOURCES net_check.cpp read_net_obj.cpp
+  DEPS ae::papercraft_net ae::common_files ae::firmware_iface
+  PRIVATE_DEPS clipper::clipper pugixml::pugixml fmt::fmt)
