@@ -28,3 +28,8 @@ ae_add_module(papercraft_texture
   SOURCES texture.cpp flatten.cpp
   DEPS ae::papercraft_net ae::mesh ae::render ae::camera ae::optics ae::common_parallel opencv::opencv
   PRIVATE_DEPS fmt::fmt)
+# The independent net checker and the reader of net.obj / paper.obj / net-N.svg (issue 9 §6).
+ae_add_module(papercraft_check
+  SOURCES net_check.cpp read_net_obj.cpp
+  DEPS ae::papercraft_net ae::common_files ae::firmware_iface
+  PRIVATE_DEPS clipper::clipper pugixml::pugixml fmt::fmt)

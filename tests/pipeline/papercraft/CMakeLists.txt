@@ -14,3 +14,5 @@ ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::pape
 ae_add_test(papercraft_texture_test
   SOURCES texture_test.cpp
   DEPS ae::papercraft_texture)
+# The net checker and reader on hand-made tetrahedron and cube nets (hand_nets.h).
+ae_add_test(papercraft_net_check_test SOURCES net_check_test.cpp DEPS ae::papercraft_check fmt::fmt)
