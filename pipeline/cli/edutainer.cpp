@@ -19,6 +19,7 @@
 #include "pipeline/cli/calibration_commands.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/page_image_heap.h"
+#include "pipeline/cli/papercraft_command.h"
 #include "pipeline/cli/plan_command.h"
 
 namespace {
@@ -73,6 +74,26 @@ int run(int argc, char** argv) {
   print2d->add_flag("--strict", p.strict,
                     "Exit with status 3 when the reveal check (measured model under the lights) fails");
   print2d->add_flag("--quiet,-q", p.quiet, "No progress output");
+
+  cli::PapercraftFlags pc3;  // numbers: recipe::limits, checked with the recipe (named in the errors)
+  auto* papercraft = app.add_subcommand("papercraft", "Make a foldable 3D paper model: net (SVG, PDF, OBJ) and lit renders");
+  papercraft->add_option("recipe", pc3.print.recipe, "Recipe file (TOML); optional when --layer is given")->check(CLI::ExistingFile);
+  papercraft->add_option("--out", pc3.print.out, "Output folder (created; the previous set is replaced only on success)")->required();
+  papercraft->add_option("--layer", pc3.print.layers, "NAME:INK:FILE[,FILE...] as print2d; repeatable");
+  papercraft->add_option("--view", pc3.print.view, help("View of the lit renders", cli::view_choices()))->check(CLI::IsMember(cli::view_choices()));
+  papercraft->add_option("--lights", pc3.print.lights, "Lights the renders are judged under, as print2d's --lights");
+  papercraft->add_option("--title", pc3.print.title, "Title for the report");
+  papercraft->add_option("--triangles", pc3.triangles, "Paper mesh faces (12-20000; default 48)");
+  papercraft->add_option("--offset", pc3.offset_mm, "Paper offset from the structures in mm (0-100; default 5)");
+  papercraft->add_option("--page", pc3.page, help("The net's paper", cli::page_choices()))->check(CLI::IsMember(cli::page_choices(), CLI::ignore_case));
+  papercraft->add_option("--margin", pc3.margin_mm, "Page margin in mm (0-100; default 10)");
+  papercraft->add_option("--tab", pc3.tab_mm, "Glue tab height in mm (0.5-50; default 5)");
+  papercraft->add_flag("--single-piece", pc3.single_piece, "Search towards a single piece within --time-budget");
+  papercraft->add_option("--time-budget", pc3.time_budget_s, "Seconds for the single-piece search (0.1-3600; default 10)");
+  papercraft->add_option("--seed", pc3.seed, "Seed of the unfolder's search (0-2^53; default 1)");
+  papercraft->add_option("--dpi", pc3.dpi, "Texture resolution (72-1200; default 300)");
+  papercraft->add_flag("--strict", pc3.strict, "Exit with status 3 when a structure is not revealed in the lit renders");
+  papercraft->add_flag("--quiet,-q", pc3.print.quiet, "No progress output");
 
   cli::VerifyFlags v;
   auto* verify = app.add_subcommand("verify", "Re-check a print folder: reveal figures, PDF and previews; exit 3 when it fails");
@@ -158,6 +179,10 @@ int run(int argc, char** argv) {
   if (print2d->parsed()) {
     app::StreamProgress progress(stderr, p.quiet);
     return cli::run_print2d_command(p, progress, std::cout, std::cerr);
+  }
+  if (papercraft->parsed()) {
+    app::StreamProgress progress(stderr, pc3.print.quiet);
+    return cli::run_papercraft_command(pc3, progress, std::cout, std::cerr);
   }
   if (plan->parsed()) {
     app::StreamProgress progress(stderr, pl.quiet);
