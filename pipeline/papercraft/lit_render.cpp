@@ -380,7 +380,11 @@ Result<RevealFigures> reveal_figures(const RevealInput& input, const RevealThres
     const std::vector<std::string> primaries = optics::revealing_primaries(layer.ink);
     std::vector<RevealRow> rows;
     cv::Mat dark_all(size, CV_8UC1, cv::Scalar(255));
-    const bool empty = cv::countNonZero(masks[i]) == 0;
+    const int covered = cv::countNonZero(masks[i]);
+    const bool empty = covered == 0;
+    const int model_pixels = cv::countNonZero(model);
+    const double area_fraction = model_pixels > 0 ? double(covered) / model_pixels : 0.0;
+    const bool everywhere = area_fraction >= kWholeModel;
     for (const std::string& p : primaries) {
       const cv::Mat& l = input.luminance.at(p);
       RevealRow row;
@@ -423,8 +427,14 @@ Result<RevealFigures> reveal_figures(const RevealInput& input, const RevealThres
     for (RevealRow& row : rows) {
       row.iou = iou;
       row.iou_wrapped = iou_wrapped;
-      row.revealed = std::isfinite(iou) && iou >= thresholds.min_iou;
-      if (empty)
+      row.area_fraction = area_fraction;
+      row.revealed = std::isfinite(iou) && iou >= thresholds.min_iou && !everywhere;
+      if (everywhere)
+        out.failures.push_back(
+            fmt::format("{}'s ink covers {:.1f} % of the model ({} lighting): nothing to reveal it "
+                        "against",
+                        row.layer, 100.0 * area_fraction, lighting));
+      else if (empty)
         out.failures.push_back(
             fmt::format("{} is not seen in the view ({} lighting): its projected mask is empty", row.layer, lighting));
       else if (!row.revealed)

@@ -102,14 +102,18 @@ struct RevealRow {
   std::string lighting;                    // "external" or "internal"
   double background = 1;                   // median L of the model outside every layer's ±1 px mask (1: none)
   double structure = 1;                    // median L inside this layer's projected mask
-  double threshold = 0;     // dark = L < sqrt(background × max(structure, background / 1000)); 0 when not darker
-  double contrast = 1;      // background / structure
-  double iou = 0;           // dark under every light of the ink vs the projected mask, ±1 px (decides revealed)
-  double iou_single = 0;    // dark under this light alone vs the projected mask
-  double iou_wrapped = -1;  // the same dark region vs the wrapped mesh's silhouette, ±1 px; −1: not given
+  double threshold = 0;      // dark = L < sqrt(background × max(structure, background / 1000)); 0 when not darker
+  double contrast = 1;       // background / structure
+  double iou = 0;            // dark under every light of the ink vs the projected mask, ±1 px (decides revealed)
+  double iou_single = 0;     // dark under this light alone vs the projected mask
+  double iou_wrapped = -1;   // the same dark region vs the wrapped mesh's silhouette, ±1 px; −1: not given
+  double area_fraction = 0;  // of the model covered by the projected mask; ≥ kWholeModel: nothing to reveal against
   std::map<std::string, double> leak_by_layer;  // other layers' ghost: |1 − mean L(inside it) / background|
   bool revealed = false, leak_ok = true;
 };
+
+/// A structure whose ink covers this much of the model has no background to show against: not revealed.
+inline constexpr double kWholeModel = 0.99;
 
 struct RevealThresholds {
   double min_iou = 0.9, max_leak = 0.15;
@@ -134,8 +138,8 @@ struct RevealInput {
   std::vector<cv::Mat> wrapped;  // per layer or empty
 };
 
-/// The reveal figures of one lighting. An empty mask (the structure is not seen) and a figure that
-/// is not finite are failures, never a pass.
+/// The reveal figures of one lighting. An empty mask (the structure is not seen), a mask over the
+/// whole model (kWholeModel: its ink everywhere) and a figure that is not finite are failures, never a pass.
 /// @return the figures, or invalid_input for missing lights, mismatched sizes or types
 [[nodiscard]] Result<RevealFigures> reveal_figures(const RevealInput& input, const RevealThresholds& thresholds);
 

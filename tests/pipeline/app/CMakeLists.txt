@@ -5,3 +5,7 @@ ae_add_test(app_plan_test SOURCES plan_test.cpp DEPS ae::app)
 # The light-log reader and step splitter (pure), and verify --light-log on a hand-made print folder.
 ae_add_test(app_light_log_test SOURCES light_log_test.cpp DEPS ae::app fmt::fmt)
 ae_add_test(app_verify_light_log_test SOURCES verify_light_log_test.cpp DEPS ae::app fmt::fmt nlohmann_json::nlohmann_json opencv::opencv opencv::imgcodecs)
+# `edutainer papercraft` end to end on two spheres at 72 dpi, and verify_papercraft on its folder broken every way.
+ae_add_test(app_papercraft_test SOURCES papercraft_test.cpp DEPS ae::app_papercraft ae::common_files LABELS slow)
+# The same on the pelvis example (real data).
+ae_add_test(app_papercraft_pelvis_test SOURCES papercraft_pelvis_test.cpp DEPS ae::app_papercraft LABELS shared_data slow)

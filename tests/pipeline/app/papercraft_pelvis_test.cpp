@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `edutainer papercraft` on the pelvis example (configs/examples/pelvis-papercraft.toml, real data
+// from ../shared/data) at 72 dpi, then verify_papercraft on its folder.
+#include "pipeline/app/papercraft.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "pipeline/app/verify_papercraft.h"
+#include "pipeline/recipe/recipe.h"
+#include "tests/support/shared_data.h"
+
+namespace ae::app {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+TEST(PapercraftPelvis, EndToEndWithRealData) {
+  AE_SKIP_UNLESS_EXISTS(test::shared_data("spl-abdominal-atlas/Data"));
+  auto recipe = recipe::read_recipe(test::source_dir() / "configs/examples/pelvis-papercraft.toml");
+  ASSERT_TRUE(recipe.ok()) << recipe.error().message();
+  recipe->papercraft.dpi = 72;
+  recipe->papercraft.render_height = 300;
+  test::TempDir tmp;
+  NullProgress progress;
+  auto run = run_papercraft(*recipe, tmp.path() / "out", progress);
+  ASSERT_TRUE(run.ok()) << run.error().message();
+  for (const char* f : {"paper.obj", "net.obj", "net-1.svg", "net.pdf", "assembled.png", "assembled-red.png",
+                        "assembled-green.png", "assembled-blue.png", "internal-red.png", "internal-green.png",
+                        "internal-blue.png", "mask-bones.png", "mask-muscles.png", "mask-vessels.png", "report.json"})
+    EXPECT_TRUE(fs::is_regular_file(tmp.path() / "out" / f)) << f;
+  ASSERT_EQ(run->external.rows.size(), 3u);
+  // Bones under red and muscles under green show outside and inside; the vessels' yellow under blue
+  // is crossed by the other inks' blue absorption (direct texture, no compensation): reported.
+  for (const auto* figures : {&run->external, &run->internal}) {
+    EXPECT_TRUE(figures->rows[0].revealed) << figures->rows[0].iou;
+    EXPECT_TRUE(figures->rows[1].revealed) << figures->rows[1].iou;
+  }
+  auto v = verify_papercraft_dir(tmp.path() / "out", {});
+  ASSERT_TRUE(v.ok()) << v.error().message();
+  for (const std::string& f : v->failures) EXPECT_THAT(f, ::testing::Not(HasSubstr("report.json")));
+}
+
+}  // namespace
+}  // namespace ae::app
