@@ -148,7 +148,7 @@ inline constexpr config::Range paper_offset_mm{0, 100};      // [papercraft] off
 inline constexpr config::Range tab_mm{0.5, 50};              // [papercraft] tab_mm
 inline constexpr config::Range time_budget_s{0.1, 3600};     // [papercraft] time_budget_s
 inline constexpr config::Range seed{0, 9007199254740992.0};  // [papercraft] seed, 0..2^53
-inline constexpr config::Range bleed_mm{0, 10};              // [papercraft] bleed_mm
+inline constexpr config::Range bleed_mm{0, 5};               // [papercraft] bleed_mm (texture_net: 0-5)
 inline constexpr config::Range render_height{64, 4096};      // [papercraft] render_height, pixels
 }  // namespace limits
 

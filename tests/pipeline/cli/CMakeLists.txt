@@ -11,3 +11,5 @@ ae_add_test(cli_plan_command_test SOURCES plan_command_test.cpp DEPS ae::edutain
 # verify --light-log on a real edutainer-sim log (driven by mbpoll) and on hostile logs.
 ae_add_test(cli_verify_light_log_test SOURCES verify_light_log_cli_test.cpp TIMEOUT 120 LABELS slow)
 add_dependencies(cli_verify_light_log_test edutainer edutainer-sim)
+# `edutainer papercraft`'s flags as functions: hostile numbers named by their flag, exit 2, nothing written.
+ae_add_test(cli_papercraft_command_test SOURCES papercraft_command_test.cpp DEPS ae::edutainer_cli)

@@ -541,6 +541,7 @@ TEST(RecipePapercraft, HostileNumbersAreRefusedWithTheirLine) {
       {"dpi", "300.5"},
       {"bleed_mm", "-0.1"},
       {"bleed_mm", "nan"},
+      {"bleed_mm", "5.5"},
       {"render_height", "10"},
       {"render_height", "100000"},
       {"single_piece", "1"},
