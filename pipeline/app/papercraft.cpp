@@ -7,9 +7,11 @@
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "optics/ink_model.h"
 #include "optics/light_set.h"
+#include "optics/separation.h"
 #include "pipeline/app/layer_loader.h"
 #include "pipeline/app/light_sets.h"
 #include "pipeline/app/print2d.h"
@@ -66,6 +68,49 @@ Status check_papercraft_recipe(const recipe::Recipe& recipe) {
                   fmt::format("failed to check the recipe: layer \"{}\" has ink = \"auto\", which papercraft does "
                               "not choose yet: give its ink",
                               layer.name));
+  return ok();
+}
+
+// The pixels of each page that faces cover, with `bleed_mm` around them (CV_8UC1 0 / 255).
+cv::Mat face_region(const papercraft::Net& net, int page, cv::Size size, int dpi, double bleed_mm) {
+  cv::Mat region(size, CV_8UC1, cv::Scalar(0));
+  const double px_per_mm = dpi / 25.4;
+  for (std::size_t f = 0; f < net.corners.size(); ++f) {
+    if (net.pieces[std::size_t(net.face_piece[f])].page != page) continue;
+    std::vector<cv::Point> poly;
+    for (const papercraft::Vec2d& c : net.corners[f])
+      poly.emplace_back(int(std::lround(c[0] * px_per_mm)), int(std::lround(c[1] * px_per_mm)));
+    cv::fillConvexPoly(region, poly, cv::Scalar(255));
+  }
+  const int grow = int(std::ceil(bleed_mm * px_per_mm)) + 1;
+  cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow + 1, 2 * grow + 1}));
+  return region;
+}
+
+// The texture compensated for the lights as print2d compensates its page (recipe `separation`):
+// under each light only its structure differs from a light pedestal tint over the faces; the
+// paper outside the faces (and their bleed) stays bare.
+Status compensate_pages(const recipe::Recipe& recipe, const optics::LightSet& lights, const papercraft::Net& net,
+                        papercraft::NetTextures& pages, double bleed_mm, WarningLog& progress) {
+  optics::SeparationOptions options = recipe::separation_options(recipe.separation);
+  options.grid = 33;
+  auto separation =
+      optics::build_separation(lights, optics::InkModelKind::measured, optics::sheet_model(lights), options, nullptr);
+  if (!separation) return separation.error().context("failed to separate the texture");
+  if (!separation->meets_request())
+    progress.warn(
+        fmt::format("the compensated separation for {} reaches contrast {:.2f} / {:.2f} / {:.2f}, short of "
+                    "the {:.2f} asked",
+                    lights.name, separation->contrast[0], separation->contrast[1], separation->contrast[2],
+                    recipe.separation.min_contrast));
+  for (std::size_t i = 0; i < pages.pages.size(); ++i) {
+    cv::Mat& page = pages.pages[i];
+    if (page.empty()) continue;
+    auto applied = optics::apply_separation(*separation, page);
+    if (!applied) return applied.error().context(fmt::format("failed to separate page {}", i + 1));
+    const cv::Mat outside = ~face_region(net, int(i) + 1, page.size(), pages.dpi, bleed_mm);
+    page.setTo(cv::Scalar::all(0), outside);
+  }
   return ok();
 }
 
@@ -150,6 +195,9 @@ Result<PapercraftResult> run_papercraft(const recipe::Recipe& recipe, const std:
   texture_options.brighten = recipe.brighten;
   auto texture = papercraft::texture_net(net, meshes->paper, meshes->wrapped, geometry, inks, texture_options);
   if (!texture) return texture.error().context("failed to texture the net");
+  if (recipe.separation.mode == recipe::SeparationMode::compensated)
+    AE_TRY(compensate_pages(recipe, lights, net, texture->print, settings.bleed_mm, progress),
+           "failed to texture the net");
   progress.end();
 
   progress.begin("rendering the folded model");
@@ -235,6 +283,7 @@ Result<PapercraftResult> run_papercraft(const recipe::Recipe& recipe, const std:
   counts.seconds = result.seconds;
   nlohmann::json report = papercraft::net_report_json(counts);
   report["title"] = recipe.title;
+  report["separation"] = recipe::name(recipe.separation.mode);
   report["paper_mesh"] = {{"triangles", meshes->paper.triangles.size()},
                           {"offset_mm", settings.offset_mm},
                           {"min_angle_deg", meshes->min_angle_deg}};

@@ -13,7 +13,6 @@
 namespace ae::app {
 namespace {
 
-using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 TEST(PapercraftPelvis, EndToEndWithRealData) {
@@ -31,15 +30,19 @@ TEST(PapercraftPelvis, EndToEndWithRealData) {
                         "internal-blue.png", "mask-bones.png", "mask-muscles.png", "mask-vessels.png", "report.json"})
     EXPECT_TRUE(fs::is_regular_file(tmp.path() / "out" / f)) << f;
   ASSERT_EQ(run->external.rows.size(), 3u);
-  // Bones under red and muscles under green show outside and inside; the vessels' yellow under blue
-  // is crossed by the other inks' blue absorption (direct texture, no compensation): reported.
+  // Compensated for the LEDs (the recipe's default separation): each structure shows under its
+  // light alone, outside and inside.
   for (const auto* figures : {&run->external, &run->internal}) {
-    EXPECT_TRUE(figures->rows[0].revealed) << figures->rows[0].iou;
-    EXPECT_TRUE(figures->rows[1].revealed) << figures->rows[1].iou;
+    for (const papercraft::RevealRow& row : figures->rows) {
+      EXPECT_TRUE(row.revealed) << row.layer << " " << row.lighting << " IoU " << row.iou;
+      EXPECT_TRUE(row.leak_ok) << row.layer << " " << row.lighting;
+      EXPECT_LT(row.area_fraction, 0.9) << row.layer;
+    }
   }
+  EXPECT_TRUE(run->revealed);
   auto v = verify_papercraft_dir(tmp.path() / "out", {});
   ASSERT_TRUE(v.ok()) << v.error().message();
-  for (const std::string& f : v->failures) EXPECT_THAT(f, ::testing::Not(HasSubstr("report.json")));
+  EXPECT_TRUE(v->pass) << (v->failures.empty() ? "" : v->failures[0]);
 }
 
 }  // namespace

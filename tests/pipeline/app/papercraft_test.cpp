@@ -45,7 +45,7 @@ const std::vector<std::string> kExpected = {"paper.obj",           "net.obj",
                                             "wrapped-bones.png",   "wrapped-muscles.png",
                                             "report.json"};
 
-// Bones (cyan) on the left, muscles (magenta) on the right, judged by the ideal model so that
+// Printed direct (no compensation) and judged by the ideal model, so that
 // each ink shows under its light alone.
 class PapercraftSpheres : public ::testing::Test {
  protected:
@@ -59,7 +59,7 @@ class PapercraftSpheres : public ::testing::Test {
       write_obj(root_ / ("bone" + std::to_string(i) + ".obj"),
                 test::icosphere(3, 10.0, {(i & 1) ? 25.f : -25.f, 0, (i & 2) ? 25.f : -25.f}));
     write_obj(root_ / "muscles.obj", test::icosphere(3, 12.0, {0, 0, 0}));
-    std::ofstream(root_ / "spheres.toml") << "title = \"spheres\"\n"
+    std::ofstream(root_ / "spheres.toml") << "title = \"spheres\"\nseparation = \"direct\"\n"
                                           << "[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"bone*.obj\"]\n"
                                           << "[[layers]]\nname = \"muscles\"\nink = \"magenta\"\nfiles = "
                                              "[\"muscles.obj\"]\n"
