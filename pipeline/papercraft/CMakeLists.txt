@@ -8,6 +8,10 @@ ae_add_module(papercraft_output
   SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
   DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
 
+# Lit renders of the folded model and their reveal figures (lit_render.h).
+ae_add_module(papercraft_render
+  SOURCES lit_render.cpp
+  DEPS ae::papercraft_net ae::camera ae::mesh ae::optics fmt::fmt)
 # A. Paper mesh: box -> subdivided/decimated -> shrink-wrapped onto the structures (CGAL AABB tree
 # in closest_point.cpp only) -> offset; plus the per-layer wrapped meshes.
 ae_add_module(papercraft_mesh
@@ -25,3 +29,8 @@ ae_add_module(papercraft_texture
   SOURCES texture.cpp flatten.cpp
   DEPS ae::papercraft_net ae::mesh ae::render ae::camera ae::optics ae::common_parallel opencv::opencv
   PRIVATE_DEPS fmt::fmt)
+# The independent net checker and the reader of net.obj / paper.obj / net-N.svg (issue 9 §6).
+ae_add_module(papercraft_check
+  SOURCES net_check.cpp read_net_obj.cpp
+  DEPS ae::papercraft_net ae::common_files ae::firmware_iface
+  PRIVATE_DEPS clipper::clipper pugixml::pugixml fmt::fmt)

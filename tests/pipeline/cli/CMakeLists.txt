@@ -15,3 +15,5 @@ add_dependencies(cli_verify_light_log_test edutainer edutainer-sim)
 # paths, exit 2 before any work (some 25 runs of the binary).
 ae_add_test(cli_unfold_test SOURCES unfold_cli_test.cpp DEPS nlohmann_json::nlohmann_json TIMEOUT 120 LABELS slow)
 add_dependencies(cli_unfold_test edutainer)
+# `edutainer papercraft`'s flags as functions: hostile numbers named by their flag, exit 2, nothing written.
+ae_add_test(cli_papercraft_command_test SOURCES papercraft_command_test.cpp DEPS ae::edutainer_cli)

@@ -22,3 +22,6 @@ if(TARGET ae::papercraft_unfold AND TARGET ae::papercraft_output)
     SOURCES texture_real_net_test.cpp
     DEPS ae::papercraft_texture ae::papercraft_unfold ae::papercraft_output)
 endif()
+ae_add_test(lit_render_test SOURCES lit_render_test.cpp DEPS ae::papercraft_render)
+# The net checker and reader on hand-made tetrahedron and cube nets (hand_nets.h).
+ae_add_test(papercraft_net_check_test SOURCES net_check_test.cpp DEPS ae::papercraft_check fmt::fmt)
