@@ -13,6 +13,7 @@ ae_add_module(app
     verification.cpp
     verify_dir.cpp
     verify_light_log.cpp
-  DEPS ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics ae::common_parallel ae::device_configs ae::common_config nlohmann_json::nlohmann_json fmt::fmt)
+    verify_net_dir.cpp
+  DEPS ae::papercraft_check ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics ae::common_parallel ae::device_configs ae::common_config nlohmann_json::nlohmann_json fmt::fmt)
 # Where a light's spectrum finds the ink spectra when $AE_SHARED_DATA is unset (light_sets.cpp).
 target_compile_definitions(ae_app PRIVATE AE_BUILD_SHARED_DATA="${AE_SHARED_DATA}")

@@ -16,6 +16,7 @@
 #include "pipeline/app/light_sets.h"
 #include "pipeline/app/print_outputs.h"
 #include "pipeline/app/verification.h"
+#include "pipeline/app/verify_net_dir.h"
 #include "pipeline/print/markers.h"
 #include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/read_png.h"
@@ -274,6 +275,16 @@ optics::Thresholds judging_thresholds(const VerifyOverrides& overrides) {
 }
 
 Result<VerifyOutcome> verify_print_dir(const fs::path& dir, const VerifyOverrides& overrides) {
+  if (std::error_code ec; fs::exists(dir / kNetObjFile, ec)) {
+    auto net = verify_net_dir(dir);
+    if (!net) return net.error();
+    VerifyOutcome outcome;
+    outcome.judged_under = "net check";
+    outcome.net_summary = std::move(net->summary);
+    outcome.verdict.failures = std::move(net->failures);
+    outcome.verdict.pass = net->pass;
+    return outcome;
+  }
   auto folder = read_print_folder(dir);
   if (!folder) return folder.error();
   std::vector<std::string> problems = std::move(folder->problems);

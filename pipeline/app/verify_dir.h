@@ -43,6 +43,9 @@ struct VerifyOutcome {
   /// The reveal verdict, with a failure added for each output that is missing, unreadable or does
   /// not match the page ("print.pdf does not match print.png: ..."); pass only when none.
   optics::Verdict verdict;
+  /// A net folder (one with net.obj, see verify_net_dir.h): the net check's figures, printed
+  /// instead of the reveal table; the verdict then holds only its pass and failures. Empty for a print.
+  std::string net_summary;
 };
 
 /// A print folder's page and layers as verify reads them, nothing judged yet: report.json (its
@@ -73,6 +76,7 @@ struct PrintFolder {
 /// @return the outcome (a failed check is an outcome, not an error), or an invalid_input /
 ///         not_found error when `dir` is not a print folder: no or bad report.json, no print.png,
 ///         a mask path outside the folder, thresholds outside [0, 1], lights that do not resolve
+/// A folder with net.obj is an unfold or papercraft folder: it goes to verify_net_dir instead.
 [[nodiscard]] Result<VerifyOutcome> verify_print_dir(const std::filesystem::path& dir, const VerifyOverrides& overrides);
 
 }  // namespace ae::app

@@ -238,10 +238,21 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
     err << "edutainer verify: " << outcome.error().message() << "\n";
     return exit_code_for(outcome.error());
   }
-  print_verdict(out, outcome->verdict, outcome->judged_under);
+  if (!outcome->net_summary.empty()) {
+    out << outcome->net_summary;
+    for (const std::string& failure : outcome->verdict.failures) out << "  failed: " << failure << "\n";
+  } else {
+    print_verdict(out, outcome->verdict, outcome->judged_under);
+  }
   if (!outcome->verdict.pass) {
     err << fmt::format("edutainer verify: {} does not pass: {} problem(s)\n", flags.dir, outcome->verdict.failures.size());
     return kExitCheckFailed;
+  }
+  if (!outcome->net_summary.empty()) {
+    out << flags.dir << " passes: the net's faces are its paper faces, nothing overlaps or leaves the margins, every "
+                        "cut edge has one tab and matching labels, gluing gives the paper mesh back, and report.json "
+                        "and net.pdf agree\n";
+    return kExitOk;
   }
   out << flags.dir << " passes: every layer is revealed by its light, no other layer leaks beyond the budget, and "
                       "every output matches the page\n";

@@ -5,3 +5,5 @@ ae_add_test(app_plan_test SOURCES plan_test.cpp DEPS ae::app)
 # The light-log reader and step splitter (pure), and verify --light-log on a hand-made print folder.
 ae_add_test(app_light_log_test SOURCES light_log_test.cpp DEPS ae::app fmt::fmt)
 ae_add_test(app_verify_light_log_test SOURCES verify_light_log_test.cpp DEPS ae::app fmt::fmt nlohmann_json::nlohmann_json opencv::opencv opencv::imgcodecs)
+# verify on hand-written net folders (the hand-made cube net of tests/pipeline/papercraft/hand_nets.h).
+ae_add_test(app_verify_net_dir_test SOURCES verify_net_dir_test.cpp DEPS ae::app fmt::fmt nlohmann_json::nlohmann_json)
