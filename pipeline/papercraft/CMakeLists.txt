@@ -8,3 +8,9 @@ ae_add_module(papercraft_check
   SOURCES net_check.cpp read_net_obj.cpp
   DEPS ae::papercraft_net ae::common_files ae::firmware_iface
   PRIVATE_DEPS clipper::clipper pugixml::pugixml fmt::fmt)
+
+# Native unfolder (issue 9 §2): topology checks, island growing with exact overlap tests, glue tabs,
+# the single-piece search.
+ae_add_module(papercraft_unfold
+  SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
