@@ -8,6 +8,10 @@ ae_add_module(papercraft_check
   SOURCES net_check.cpp read_net_obj.cpp
   DEPS ae::papercraft_net ae::common_files ae::firmware_iface
   PRIVATE_DEPS clipper::clipper pugixml::pugixml fmt::fmt)
+# Packing onto pages and the net files (net.obj, paper.obj, SVG, PDF, report.json).
+ae_add_module(papercraft_output
+  SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
+  DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
 
 # Native unfolder (issue 9 §2): topology checks, island growing with exact overlap tests, glue tabs,
 # the single-piece search.

@@ -15,6 +15,7 @@
 #include <zlib.h>
 #include <opencv2/core.hpp>
 
+#include "pipeline/print/cmyk_pdf_parts.h"
 #include "pipeline/print/hpdf_doc.h"
 #include "pipeline/print/output_set.h"
 #include "pipeline/print/winansi.h"
@@ -367,6 +368,8 @@ HPDF_STATUS write_flate_filter(HPDF_Dict, HPDF_Stream stream) {
   return HPDF_Stream_WriteStr(stream, "/Filter [ /FlateDecode ]\012");
 }
 
+}  // namespace
+
 /// The page's image as an XObject of `doc`, its stream deflated here. libharu 2.3.0 offers no
 /// level and no way to hand it compressed data: an image made from raw bytes is deflated at
 /// write time, and a stream marked unfiltered loses any /Filter entry. So a 1 x 1 raw image is
@@ -394,6 +397,8 @@ Result<HPDF_Image> add_cmyk_image(const HpdfDoc& doc, const cv::Mat& cmy) {
   return image;
 }
 
+namespace {
+
 // A new page of `doc` with the layout's geometry (fonts not loaded yet).
 Canvas page_canvas(const HpdfDoc& doc, const PageLayout& layout, const PageSpec& spec) {
   Canvas c;
@@ -404,6 +409,8 @@ Canvas page_canvas(const HpdfDoc& doc, const PageLayout& layout, const PageSpec&
   c.page = HPDF_AddPage(doc.get());
   return c;
 }
+
+}  // namespace
 
 Result<std::string> read_document(const HpdfDoc& doc) {
   HPDF_SaveToStream(doc.get());
@@ -422,8 +429,6 @@ Result<std::string> read_document(const HpdfDoc& doc) {
     return fail(fmt::format("failed to render pdf: read {} of {} bytes from libharu", done, bytes.size()));
   return bytes;
 }
-
-}  // namespace
 
 Result<std::string> render_cmyk_pdf(const cv::Mat& cmy, const PageLayout& layout, const PageSpec& spec,
                                     const Legend& legend) {

@@ -1,5 +1,4 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-<<<<<<< HEAD
 # The unfold benchmark needs the unfolder, the packer and the paper mesh (branches unfold, netout,
 # papermesh); until they are all in the tree it is not built.
 if(TARGET ae::papercraft_unfold AND TARGET ae::papercraft_output AND TARGET ae::papercraft_mesh)
@@ -8,6 +7,4 @@ if(TARGET ae::papercraft_unfold AND TARGET ae::papercraft_output AND TARGET ae::
 else()
   message(STATUS "bench_unfold: not built (needs papercraft_unfold, papercraft_output and papercraft_mesh)")
 endif()
-=======
 ae_add_bench(bench_unfold_core SOURCES bench_unfold_core.cpp DEPS ae::papercraft_unfold fmt::fmt)
->>>>>>> unfold

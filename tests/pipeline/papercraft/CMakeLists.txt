@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # The net checker and reader on hand-made tetrahedron and cube nets (hand_nets.h).
 ae_add_test(papercraft_net_check_test SOURCES net_check_test.cpp DEPS ae::papercraft_check fmt::fmt)
+# Packing and the net files, on hand-made nets (net_fixtures.h), independent of the unfolder.
+ae_add_test(papercraft_pack_test SOURCES pack_test.cpp DEPS ae::papercraft_output)
+ae_add_test(papercraft_net_obj_test SOURCES net_obj_test.cpp DEPS ae::papercraft_output)
+ae_add_test(papercraft_net_svg_test SOURCES net_svg_test.cpp DEPS ae::papercraft_output pugixml::pugixml opencv::imgcodecs)
+ae_add_test(papercraft_net_pdf_test SOURCES net_pdf_test.cpp DEPS ae::papercraft_output fmt::fmt)
+ae_add_test(papercraft_net_report_test SOURCES net_report_test.cpp DEPS ae::papercraft_output)
 ae_add_test(papercraft_unfold_test SOURCES unfold_test.cpp unfold_errors_test.cpp overlap_2d_test.cpp
   DEPS ae::papercraft_unfold clipper::clipper)
 ae_add_test(papercraft_single_piece_test SOURCES single_piece_test.cpp DEPS ae::papercraft_unfold LABELS slow)
