@@ -18,3 +18,10 @@ ae_add_module(papercraft_output
 ae_add_module(papercraft_unfold
   SOURCES topology.cpp overlap_2d.cpp tabs.cpp island_growth.cpp single_piece.cpp unfold.cpp
   DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_clock fmt::fmt)
+
+# A. Paper mesh: box -> subdivided/decimated -> shrink-wrapped onto the structures (CGAL AABB tree
+# in closest_point.cpp only) -> offset; plus the per-layer wrapped meshes.
+ae_add_module(papercraft_mesh
+  SOURCES closest_point.cpp shrink_wrap.cpp enclosure.cpp paper_mesh.cpp
+  DEPS ae::papercraft_net ae::mesh ae::firmware_iface ae::common_parallel fmt::fmt
+  PRIVATE_DEPS CGAL::CGAL)
