@@ -8,6 +8,7 @@
 
 #include "common/clock/clock.h"
 #include "pipeline/mesh/load_meshes.h"
+#include "pipeline/papercraft/net_check.h"
 #include "pipeline/papercraft/net_obj.h"
 #include "pipeline/papercraft/net_pdf.h"
 #include "pipeline/papercraft/net_svg.h"
@@ -125,8 +126,10 @@ Result<UnfoldResult> run_unfold(const UnfoldRun& run, const Unfolder& unfolder, 
   result.report.tab_mm = run.tab_mm;
   result.report.scale = run.scale;
   result.report.max_edge_length_error = max_edge_length_error(*paper, *net);
-  // SEAM: tab_collisions and overlap_area_mm2 come from the net checker (papercraft::check_net,
-  // branch netcheck); until it is wired they stay null ("not measured") rather than a claimed 0.
+  // The independent checker's figures (verify measures them again from the files).
+  const papercraft::NetCheck check = papercraft::check_net(*paper, *net);
+  result.report.tab_collisions = check.tab_collisions;
+  result.report.overlap_area_mm2 = check.overlap_area_mm2;
   result.report.seconds = std::chrono::duration<double>(clock.now() - started).count();
   files.emplace_back("report.json", papercraft::net_report_json(result.report).dump(2) + "\n");
   for (const auto& f : files) result.files.push_back(f.first);

@@ -115,8 +115,13 @@ class PointIds {
   }
 
  private:
-  static std::string key(int page, std::int64_t x, std::int64_t y) { return fmt::format("{}:{}:{}", page, x, y); }
-  std::unordered_map<std::string, std::vector<int>> cells_;
+  // Page and cell packed into one word: pages below 2^12, cells within ±2^25 (33 m at 1 µm);
+  // beyond, cells alias, which costs only a distance test.
+  static std::uint64_t key(int page, std::int64_t x, std::int64_t y) {
+    const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (std::int64_t{1} << 25)) & 0x3FFFFFFU; };
+    return (static_cast<std::uint64_t>(page & 0xFFF) << 52) | (u(x) << 26) | u(y);
+  }
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
   std::vector<Vec2d> points_;
 };
 

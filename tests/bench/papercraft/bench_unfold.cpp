@@ -81,13 +81,15 @@ bool pelvis_cases(int triangles, double scale, std::vector<Case>& cases) {
   options.target_triangles = triangles;
   const auto t0 = Clock::now();
   auto paper = pc::make_paper_meshes(layers, options);
-  if (!paper) return std::fprintf(stderr, "bench_unfold: pelvis %d: %s\n", triangles, paper.error().message().c_str()), false;
-  std::printf("bench_unfold paper_mesh=pelvis-%d triangles=%zu seconds=%.3f\n", triangles, paper->paper.triangles.size(),
-              seconds_since(t0));
+  if (!paper)
+    return std::fprintf(stderr, "bench_unfold: pelvis %d: %s\n", triangles, paper.error().message().c_str()), false;
+  std::printf("bench_unfold paper_mesh=pelvis-%d triangles=%zu seconds=%.3f\n", triangles,
+              paper->paper.triangles.size(), seconds_since(t0));
   ae::mesh::TriMesh m = std::move(paper->paper);
   const ae::mesh::Box3 box = ae::mesh::bounds(m);
   for (auto& p : m.positions)
-    for (int i = 0; i < 3; ++i) p[i] = static_cast<float>((box.min[i] + box.max[i]) / 2 + scale * (p[i] - (box.min[i] + box.max[i]) / 2));
+    for (int i = 0; i < 3; ++i)
+      p[i] = static_cast<float>((box.min[i] + box.max[i]) / 2 + scale * (p[i] - (box.min[i] + box.max[i]) / 2));
   cases.push_back({fmt::format("pelvis-{}", triangles), std::move(m)});
   return true;
 }
@@ -102,13 +104,20 @@ int main(int argc, char** argv) {
   std::filesystem::path obj_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::stoi(argv[++i]));
-    else if (arg == "--page" && i + 1 < argc) page = argv[++i];
-    else if (arg == "--pelvis-scale" && i + 1 < argc) pelvis_scale = std::stod(argv[++i]);
-    else if (arg == "--write-obj" && i + 1 < argc) obj_dir = argv[++i];
-    else if (arg == "--no-pelvis") pelvis = false;
+    if (arg == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::stoi(argv[++i]));
+    else if (arg == "--page" && i + 1 < argc)
+      page = argv[++i];
+    else if (arg == "--pelvis-scale" && i + 1 < argc)
+      pelvis_scale = std::stod(argv[++i]);
+    else if (arg == "--write-obj" && i + 1 < argc)
+      obj_dir = argv[++i];
+    else if (arg == "--no-pelvis")
+      pelvis = false;
     else {
-      std::fprintf(stderr, "usage: bench_unfold [--repeat N] [--page A4|A3] [--pelvis-scale S] [--write-obj DIR] [--no-pelvis]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_unfold [--repeat N] [--page A4|A3] [--pelvis-scale S] [--write-obj DIR] [--no-pelvis]\n");
       return 2;
     }
   }
@@ -153,18 +162,18 @@ int main(int argc, char** argv) {
     }
     if (!error.empty()) {
       ++failures;
-      std::printf("bench_unfold mesh=%s faces=%zu status=failed error=\"%s\"\n", c.name.c_str(), c.paper.triangles.size(),
-                  error.c_str());
+      std::printf("bench_unfold mesh=%s faces=%zu status=failed error=\"%s\"\n", c.name.c_str(),
+                  c.paper.triangles.size(), error.c_str());
       continue;
     }
     const auto t2 = Clock::now();
     const pc::NetCheck check = pc::check_net(c.paper, net);
     const double check_s = seconds_since(t2);
-    std::printf("bench_unfold mesh=%s faces=%zu unfold_s=%.4f pack_s=%.4f total_s=%.4f cpu_s=%.4f check_s=%.4f pieces=%zu "
-                "pages=%d overlap_mm2=%.3g max_edge_error=%.2g check=%s\n",
-                c.name.c_str(), c.paper.triangles.size(), best_unfold, best_pack, best_total, cpu, check_s,
-                net.pieces.size(), net.pages, check.overlap_area_mm2, check.max_edge_length_error,
-                pc::passes(check) ? "pass" : "FAIL");
+    std::printf(
+        "bench_unfold mesh=%s faces=%zu unfold_s=%.4f pack_s=%.4f total_s=%.4f cpu_s=%.4f check_s=%.4f pieces=%zu "
+        "pages=%d overlap_mm2=%.3g max_edge_error=%.2g check=%s\n",
+        c.name.c_str(), c.paper.triangles.size(), best_unfold, best_pack, best_total, cpu, check_s, net.pieces.size(),
+        net.pages, check.overlap_area_mm2, check.max_edge_length_error, pc::passes(check) ? "pass" : "FAIL");
     if (!pc::passes(check)) {
       ++failures;
       for (std::size_t i = 0; i < std::min<std::size_t>(5, check.problems.size()); ++i)

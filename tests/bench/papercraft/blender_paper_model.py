@@ -3,7 +3,7 @@
 # add-on's unfold + SVG export (bpy.ops.export_mesh.paper_model, A4, 10 mm margin, 5 mm tabs, no
 # texture, true size: automatic scaling off, islands limited to the printable area) and count its
 # islands. One line per file on stdout:
-#   blender_paper_model file=NAME faces=F seconds=S islands=N pages=P status=ok|failed error="..."
+#   blender_paper_model file=NAME faces=F seconds=S cpu_s=C islands=N pages=P status=ok|failed error="..."
 # Usage: blender -b --factory-startup --python-exit-code 1 --python blender_paper_model.py -- OUT_DIR OBJ...
 import glob
 import os
@@ -69,21 +69,21 @@ def main():
         svg = os.path.join(out_dir, name + ".svg")
         faces = len(ob.data.polygons)
         status, error = "ok", ""
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         try:
             bpy.ops.export_mesh.paper_model(
                 filepath=svg, file_format='SVG', page_size_preset='A4', output_margin=0.010,
                 sticker_width=0.005, output_type='NONE', scale=1, do_create_stickers=True, do_create_numbers=True)
         except RuntimeError as e:  # the operator's ERROR report, e.g. "An island is too big to fit onto page"
             status, error = "failed", str(e).strip().replace('"', "'").replace("\n", " ")
-        seconds = time.perf_counter() - t0
+        seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
         try:
             islands = island_count(mod, ob)
         except Exception as e:  # noqa: BLE001 - reported, not fatal
             islands, error = -1, error + " (island count: {})".format(e)
         pages = len(glob.glob(os.path.join(out_dir, name + "*.svg")))
-        print('blender_paper_model file={} faces={} seconds={:.3f} islands={} pages={} status={} error="{}"'.format(
-            name, faces, seconds, islands, pages if status == "ok" else 0, status, error), flush=True)
+        print('blender_paper_model file={} faces={} seconds={:.3f} cpu_s={:.3f} islands={} pages={} status={} error="{}"'.format(
+            name, faces, seconds, cpu, islands, pages if status == "ok" else 0, status, error), flush=True)
 
 
 main()
