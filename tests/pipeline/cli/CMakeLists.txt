@@ -15,3 +15,5 @@ add_dependencies(cli_verify_light_log_test edutainer edutainer-sim)
 # paths, exit 2 before any work (some 25 runs of the binary).
 ae_add_test(cli_unfold_test SOURCES unfold_cli_test.cpp DEPS nlohmann_json::nlohmann_json TIMEOUT 120 LABELS slow)
 add_dependencies(cli_unfold_test edutainer)
+# verify on a folder edutainer unfold wrote, then with its files made to lie.
+ae_add_test(cli_verify_net_test SOURCES verify_net_cli_test.cpp TIMEOUT 120 LABELS slow)
