@@ -15,7 +15,8 @@ ae_add_module(app
     verification.cpp
     verify_dir.cpp
     verify_light_log.cpp
-  DEPS ae::papercraft_output ae::papercraft_unfold ae::common_clock ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics ae::common_parallel ae::device_configs ae::common_config nlohmann_json::nlohmann_json fmt::fmt)
+    verify_net_dir.cpp
+  DEPS ae::papercraft_check ae::papercraft_output ae::papercraft_unfold ae::common_clock ae::recipe ae::mesh ae::volume ae::render ae::print ae::optics ae::common_parallel ae::device_configs ae::common_config nlohmann_json::nlohmann_json fmt::fmt)
 # Where a light's spectrum finds the ink spectra when $AE_SHARED_DATA is unset (light_sets.cpp).
 target_compile_definitions(ae_app PRIVATE AE_BUILD_SHARED_DATA="${AE_SHARED_DATA}")
 # `edutainer papercraft` and the check of its folders: apart from ae_app, so print2d does not link

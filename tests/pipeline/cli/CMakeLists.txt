@@ -17,3 +17,5 @@ ae_add_test(cli_unfold_test SOURCES unfold_cli_test.cpp DEPS nlohmann_json::nloh
 add_dependencies(cli_unfold_test edutainer)
 # `edutainer papercraft`'s flags as functions: hostile numbers named by their flag, exit 2, nothing written.
 ae_add_test(cli_papercraft_command_test SOURCES papercraft_command_test.cpp DEPS ae::edutainer_cli)
+# verify on a folder edutainer unfold wrote, then with its files made to lie.
+ae_add_test(cli_verify_net_test SOURCES verify_net_cli_test.cpp TIMEOUT 120 LABELS slow)
