@@ -13,6 +13,7 @@
 #include "pipeline/app/print2d.h"
 #include "pipeline/app/verify_dir.h"
 #include "pipeline/app/verify_light_log.h"
+#include "pipeline/app/verify_papercraft.h"
 #include "pipeline/camera/camera.h"
 #include "pipeline/print/page.h"
 
@@ -238,6 +239,19 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
     err << "edutainer verify: " << outcome.error().message() << "\n";
     return exit_code_for(outcome.error());
   }
+  const bool papercraft = !outcome->net_summary.empty() && app::is_papercraft_dir(flags.dir);
+  if (papercraft) {  // the net, then the lit renders against the projected masks, both from the files
+    papercraft::RevealThresholds thresholds;
+    thresholds.min_iou = flags.min_iou.value_or(thresholds.min_iou);
+    thresholds.max_leak = flags.max_leak.value_or(thresholds.max_leak);
+    auto lit = app::verify_papercraft_dir(flags.dir, thresholds);
+    if (!lit) {
+      err << "edutainer verify: " << lit.error().message() << "\n";
+      return exit_code_for(lit.error());
+    }
+    for (std::string& failure : lit->failures) outcome->verdict.failures.push_back(std::move(failure));
+    outcome->verdict.pass = outcome->verdict.pass && lit->pass;
+  }
   if (!outcome->net_summary.empty()) {
     out << outcome->net_summary;
     for (const std::string& failure : outcome->verdict.failures) out << "  failed: " << failure << "\n";
@@ -251,7 +265,9 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
   if (!outcome->net_summary.empty()) {
     out << flags.dir << " passes: the net's faces are its paper faces, nothing overlaps or leaves the margins, every "
                         "cut edge has one tab and matching labels, gluing gives the paper mesh back, and report.json "
-                        "and net.pdf agree\n";
+                        "and net.pdf agree"
+        << (papercraft ? "; every structure is revealed by its light in the lit renders, outside and inside" : "")
+        << "\n";
     return kExitOk;
   }
   out << flags.dir << " passes: every layer is revealed by its light, no other layer leaks beyond the budget, and "

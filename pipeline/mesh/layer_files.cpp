@@ -30,7 +30,8 @@ Result<std::vector<std::filesystem::path>> expand_layer_files(const std::vector<
     const fs::path entry{pattern};
     const fs::path full = (entry.is_absolute() ? entry : base_dir / entry).lexically_normal();
     const std::string name = full.filename().string();
-    const fs::path dir = full.parent_path();
+    // A recipe in the working folder has an empty base: its files' folder is ".", not "".
+    const fs::path dir = full.has_parent_path() ? full.parent_path() : fs::path{"."};
     if (has_wildcard(dir.string()) && has_wildcard(entry.parent_path().string()))
       return fail(fmt::format("failed to expand \"{}\": wildcards are only supported in the file name", pattern));
     std::error_code ec;

@@ -19,3 +19,7 @@ add_dependencies(cli_unfold_test edutainer)
 ae_add_test(cli_papercraft_command_test SOURCES papercraft_command_test.cpp DEPS ae::edutainer_cli)
 # verify on a folder edutainer unfold wrote, then with its files made to lie.
 ae_add_test(cli_verify_net_test SOURCES verify_net_cli_test.cpp TIMEOUT 120 LABELS slow)
+add_dependencies(cli_verify_net_test edutainer)
+# `edutainer papercraft` on spheres, then `edutainer verify` on the folder: net and lit renders.
+ae_add_test(cli_papercraft_test SOURCES papercraft_cli_test.cpp TIMEOUT 120 LABELS slow)
+add_dependencies(cli_papercraft_test edutainer)

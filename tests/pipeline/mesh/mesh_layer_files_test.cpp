@@ -27,6 +27,23 @@ TEST(MeshGlob, Patterns) {
   EXPECT_TRUE(glob_match("exact.vtk", "exact.vtk"));
 }
 
+// A recipe named without a folder ("edutainer print2d pelvis.toml" run where it lies) has an empty
+// base folder: its wildcards expand in the working folder (they once failed: no such folder "").
+TEST(MeshLayerFilesRelative, AnEmptyBaseIsTheWorkingFolder) {
+  ae::test::TempDir dir;
+  test::write_file(dir.path() / "bone1.obj", "x");
+  test::write_file(dir.path() / "bone2.obj", "x");
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  const auto empty_base = expand_layer_files({"bone*.obj"}, "");
+  const auto dot_slash = expand_layer_files({"./bone*.obj", "bone1.obj"}, "");
+  std::filesystem::current_path(before);
+  ASSERT_TRUE(empty_base.ok()) << empty_base.error().message();
+  EXPECT_EQ(empty_base->size(), 2u);
+  ASSERT_TRUE(dot_slash.ok()) << dot_slash.error().message();
+  EXPECT_EQ(dot_slash->size(), 2u);  // bone1.obj once: sorted and deduplicated
+}
+
 class MeshLayerFiles : public ::testing::Test {
  protected:
   void SetUp() override {
