@@ -263,9 +263,10 @@ int run_verify_command(const VerifyFlags& flags, std::ostream& out, std::ostream
     return kExitCheckFailed;
   }
   if (!outcome->net_summary.empty()) {
-    out << flags.dir << " passes: the net's faces are its paper faces, nothing overlaps or leaves the margins, every "
-                        "cut edge has one tab and matching labels, gluing gives the paper mesh back, and report.json "
-                        "and net.pdf agree"
+    out << flags.dir
+        << " passes: the net's faces are its paper faces, nothing overlaps or leaves the margins, every "
+           "cut edge has one tab and matching labels, gluing gives the paper mesh back, and report.json "
+           "and net.pdf agree"
         << (papercraft ? "; every structure is revealed by its light in the lit renders, outside and inside" : "")
         << "\n";
     return kExitOk;

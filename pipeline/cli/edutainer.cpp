@@ -77,23 +77,31 @@ int run(int argc, char** argv) {
   print2d->add_flag("--quiet,-q", p.quiet, "No progress output");
 
   cli::PapercraftFlags pc3;  // numbers: recipe::limits, checked with the recipe (named in the errors)
-  auto* papercraft = app.add_subcommand("papercraft", "Make a foldable 3D paper model: net (SVG, PDF, OBJ) and lit renders");
-  papercraft->add_option("recipe", pc3.print.recipe, "Recipe file (TOML); optional when --layer is given")->check(CLI::ExistingFile);
-  papercraft->add_option("--out", pc3.print.out, "Output folder (created; the previous set is replaced only on success)")->required();
+  auto* papercraft =
+      app.add_subcommand("papercraft", "Make a foldable 3D paper model: net (SVG, PDF, OBJ) and lit renders");
+  papercraft->add_option("recipe", pc3.print.recipe, "Recipe file (TOML); optional when --layer is given")
+      ->check(CLI::ExistingFile);
+  papercraft
+      ->add_option("--out", pc3.print.out, "Output folder (created; the previous set is replaced only on success)")
+      ->required();
   papercraft->add_option("--layer", pc3.print.layers, "NAME:INK:FILE[,FILE...] as print2d; repeatable");
-  papercraft->add_option("--view", pc3.print.view, help("View of the lit renders", cli::view_choices()))->check(CLI::IsMember(cli::view_choices()));
+  papercraft->add_option("--view", pc3.print.view, help("View of the lit renders", cli::view_choices()))
+      ->check(CLI::IsMember(cli::view_choices()));
   papercraft->add_option("--lights", pc3.print.lights, "Lights the renders are judged under, as print2d's --lights");
   papercraft->add_option("--title", pc3.print.title, "Title for the report");
   papercraft->add_option("--triangles", pc3.triangles, "Paper mesh faces (12-20000; default 48)");
   papercraft->add_option("--offset", pc3.offset_mm, "Paper offset from the structures in mm (0-100; default 5)");
-  papercraft->add_option("--page", pc3.page, help("The net's paper", cli::page_choices()))->check(CLI::IsMember(cli::page_choices(), CLI::ignore_case));
+  papercraft->add_option("--page", pc3.page, help("The net's paper", cli::page_choices()))
+      ->check(CLI::IsMember(cli::page_choices(), CLI::ignore_case));
   papercraft->add_option("--margin", pc3.margin_mm, "Page margin in mm (0-100; default 10)");
   papercraft->add_option("--tab", pc3.tab_mm, "Glue tab height in mm (0.5-50; default 5)");
   papercraft->add_flag("--single-piece", pc3.single_piece, "Search towards a single piece within --time-budget");
-  papercraft->add_option("--time-budget", pc3.time_budget_s, "Seconds for the single-piece search (0.1-3600; default 10)");
+  papercraft->add_option("--time-budget", pc3.time_budget_s,
+                         "Seconds for the single-piece search (0.1-3600; default 10)");
   papercraft->add_option("--seed", pc3.seed, "Seed of the unfolder's search (0-2^53; default 1)");
   papercraft->add_option("--dpi", pc3.dpi, "Texture resolution (72-1200; default 300)");
-  papercraft->add_flag("--strict", pc3.strict, "Exit with status 3 when a structure is not revealed in the lit renders");
+  papercraft->add_flag("--strict", pc3.strict,
+                       "Exit with status 3 when a structure is not revealed in the lit renders");
   papercraft->add_flag("--quiet,-q", pc3.print.quiet, "No progress output");
 
   cli::VerifyFlags v;
@@ -172,9 +180,11 @@ int run(int argc, char** argv) {
   plan->add_flag("--quiet,-q", pl.quiet, "No progress output");
 
   cli::UnfoldFlags u;
-  auto* unfold = app.add_subcommand("unfold", "Unfold a closed mesh into a papercraft net: paper.obj, net.obj, net-N.svg, net.pdf, report.json");
+  auto* unfold = app.add_subcommand(
+      "unfold", "Unfold a closed mesh into a papercraft net: paper.obj, net.obj, net-N.svg, net.pdf, report.json");
   unfold->add_option("mesh", u.mesh, "Mesh file (OBJ, STL, PLY, OFF, VTK, VTP): closed, manifold, genus 0")->required();
-  unfold->add_option("--out", u.out, "Output folder (created; the previous set is replaced only on success)")->required();
+  unfold->add_option("--out", u.out, "Output folder (created; the previous set is replaced only on success)")
+      ->required();
   unfold->add_option("--page", u.page, help("Paper (default A4)", cli::page_choices()));
   unfold->add_option("--margin", u.margin_mm, "Page margin in mm (0-100, default 10)");
   unfold->add_option("--tab", u.tab_mm, "Glue tab height in mm (up to 50, default 5)");

@@ -6,7 +6,7 @@ ae_add_module(papercraft_net HEADER_ONLY DEPS)
 # Packing onto pages and the net files (net.obj, paper.obj, SVG, PDF, report.json).
 ae_add_module(papercraft_output
   SOURCES pack.cpp net_drawing.cpp net_obj.cpp net_svg.cpp net_pdf.cpp net_report.cpp
-  DEPS ae::papercraft_net ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS ae::papercraft_net ae::papercraft_unfold ae::mesh ae::print opencv::opencv nlohmann_json::nlohmann_json fmt::fmt)
 
 # Lit renders of the folded model and their reveal figures (lit_render.h).
 ae_add_module(papercraft_render

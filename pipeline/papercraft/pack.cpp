@@ -11,34 +11,13 @@
 
 #include <fmt/format.h>
 
+#include "pipeline/papercraft/overlap_2d.h"  // convex_hull: the unfolder's, one hull in the tree
+
 namespace ae::papercraft {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFitSlackMm = 1e-9;
-
-double cross(const Vec2d& o, const Vec2d& a, const Vec2d& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-// Andrew's monotone chain; collinear points dropped.
-std::vector<Vec2d> convex_hull(std::vector<Vec2d> p) {
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Vec2d> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 Vec2d rotated(const Vec2d& p, double c, double s) { return {c * p[0] - s * p[1], s * p[0] + c * p[1]}; }
 

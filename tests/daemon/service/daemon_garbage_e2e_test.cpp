@@ -158,7 +158,10 @@ TEST_P(DaemonGarbageE2e, TheDeviceIsMarkedUnhealthyTheOtherStationRunsOnAndItRec
                    hand_edges.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(hand_before, 1) - 1));
   for (std::size_t i = 0; i + 1 < hand_edges.size(); ++i) {
     EXPECT_EQ(hand_edges[i + 1].second, (hand_edges[i].second + 1) % 3);
-    EXPECT_NEAR(hand_edges[i + 1].first - hand_edges[i].first, kDwellMs / 1000.0, 0.020)
+    // A hand stalled behind the knee's broken unit would lose a whole response timeout (0.5 s and
+    // more); the emulator's own observation of each write jitters by tens of ms on a loaded machine
+    // (seen: 0.422 then 0.378 s, the grid kept), so the bar is a quarter of a step.
+    EXPECT_NEAR(hand_edges[i + 1].first - hand_edges[i].first, kDwellMs / 1000.0, kDwellMs / 4000.0)
         << "the hand's step timing while the knee's unit answers garbage";
   }
 

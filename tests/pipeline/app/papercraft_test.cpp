@@ -14,6 +14,7 @@
 #include "common/files/read_file.h"
 #include "pipeline/app/verify_papercraft.h"
 #include "pipeline/recipe/recipe.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
 #include "tests/support/shared_data.h"
 
@@ -22,12 +23,7 @@ namespace {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
-
-void write_obj(const fs::path& file, const mesh::TriMesh& m) {
-  std::ofstream out(file);
-  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
-}
+using test::write_obj;
 
 nlohmann::json read_json(const fs::path& file) {
   auto text = files::read_file(file);

@@ -19,6 +19,7 @@
 #include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/read_png.h"
 #include "pipeline/render/composite.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
 #include "tests/support/shared_data.h"
 
@@ -34,13 +35,8 @@ VerifyFlags measured_flags(const std::filesystem::path& dir) {
 }
 
 namespace fs = std::filesystem;
+using test::write_obj;
 using ::testing::HasSubstr;
-
-void write_obj(const fs::path& file, const mesh::TriMesh& m) {
-  std::ofstream out(file);
-  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
-}
 
 TEST(ChartCommand, WritesAPdfWithoutBlackAPngAndTheLayout) {
   const test::TempDir dir;

@@ -7,6 +7,7 @@
 
 #include <fstream>
 
+#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
@@ -19,23 +20,20 @@ namespace fs = std::filesystem;
 
 std::string edutainer() { return quote((bin_dir() / "edutainer").string()); }
 
-void write_obj(const fs::path& file, const mesh::TriMesh& m) {
-  std::ofstream out(file);
-  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
-}
-
 TEST(PapercraftCli, VerifyChecksTheNetAndTheLitRendersFromTheFiles) {
   TempDir tmp;
-  // Four small cyan spheres at the corners of a square seen from the front, one magenta in the middle.
+  // Four small cyan spheres at the corners of a square seen from the front, two magenta ones above
+  // and below its middle. (One blob alone would be seen through every wrapped triangle, its ink
+  // everywhere: nothing to reveal it against.)
   for (int i = 0; i < 4; ++i)
     write_obj(tmp / ("bone" + std::to_string(i) + ".obj"),
               icosphere(3, 10.0, {(i & 1) ? 25.f : -25.f, 0, (i & 2) ? 25.f : -25.f}));
-  write_obj(tmp / "muscles.obj", icosphere(3, 12.0, {0, 0, 0}));
+  write_obj(tmp / "muscle0.obj", icosphere(3, 8.0, {0, 0, 32}));
+  write_obj(tmp / "muscle1.obj", icosphere(3, 8.0, {0, 0, -32}));
   std::ofstream(tmp / "spheres.toml")
       << "title = \"spheres\"\nseparation = \"direct\"\n"
       << "[[layers]]\nname = \"bones\"\nink = \"cyan\"\nfiles = [\"bone*.obj\"]\n"
-      << "[[layers]]\nname = \"muscles\"\nink = \"magenta\"\nfiles = [\"muscles.obj\"]\n"
+      << "[[layers]]\nname = \"muscles\"\nink = \"magenta\"\nfiles = [\"muscle*.obj\"]\n"
       << "[verify]\nmodel = \"ideal\"\n"
       << "[papercraft]\ntriangles = 48\ndpi = 72\nrender_height = 300\n";
   const fs::path dir = tmp / "out";

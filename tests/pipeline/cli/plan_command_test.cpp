@@ -13,6 +13,7 @@
 #include "pipeline/app/progress.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/plan_command.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
 #include "tests/support/shared_data.h"
 
@@ -21,12 +22,7 @@ namespace {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
-
-void write_obj(const fs::path& file, const mesh::TriMesh& m) {
-  std::ofstream out(file);
-  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
-}
+using test::write_obj;
 
 // A recipe of the three spheres at 72 dpi on the CPU renderer, on a small image area (wide margins); `inks` for bones,
 // skin, airways.

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
@@ -26,12 +27,6 @@ fs::path write_tetrahedron(const TempDir& tmp) {
   const fs::path file = tmp / "tetra.obj";
   std::ofstream(file) << "v 0 0 0\nv 60 0 0\nv 24 54 0\nv 18 21 48\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
   return file;
-}
-
-void write_obj(const fs::path& file, const mesh::TriMesh& m) {
-  std::ofstream out(file);
-  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
 }
 
 TEST(UnfoldCli, AnIcosphereBecomesANetOnItsPages) {
