@@ -14,8 +14,8 @@
 #include "common/files/read_file.h"
 #include "pipeline/app/verify_papercraft.h"
 #include "pipeline/recipe/recipe.h"
-#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::app {

@@ -19,8 +19,8 @@
 #include "pipeline/print/read_cmyk_pdf.h"
 #include "pipeline/print/read_png.h"
 #include "pipeline/render/composite.h"
-#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::cli {

@@ -7,8 +7,8 @@
 
 #include <fstream>
 
-#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 

@@ -13,8 +13,8 @@
 #include "pipeline/app/progress.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/plan_command.h"
-#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/shared_data.h"
 
 namespace ae::cli {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/support/mesh_obj.h"
 #include "tests/support/icosphere.h"
+#include "tests/support/mesh_obj.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
