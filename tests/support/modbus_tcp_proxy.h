@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/net.h"
+
 namespace ae::test {
 
 /// How the proxy breaks the unit's answers.
@@ -93,10 +95,10 @@ class ModbusTcpProxy {
     listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
     int one = 1;
     ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-    sockaddr_in a = loopback(0);
+    sockaddr_in a = detail::loopback(0);
     socklen_t len = sizeof a;
-    if (::bind(listen_fd_, as_sockaddr(a), sizeof a) == 0 && ::getsockname(listen_fd_, as_sockaddr(a), &len) == 0 &&
-        ::listen(listen_fd_, 8) == 0)
+    if (::bind(listen_fd_, detail::as_sockaddr(a), sizeof a) == 0 &&
+        ::getsockname(listen_fd_, detail::as_sockaddr(a), &len) == 0 && ::listen(listen_fd_, 8) == 0)
       port_ = ntohs(a.sin_port);
     accept_thread_ = std::thread([this] { accept_loop(); });
   }
@@ -121,15 +123,6 @@ class ModbusTcpProxy {
   [[nodiscard]] int accepted() const { return accepted_; }
 
  private:
-  static sockaddr_in loopback(int port) {
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(static_cast<std::uint16_t>(port));
-    return a;
-  }
-  static sockaddr* as_sockaddr(sockaddr_in& a) { return static_cast<sockaddr*>(static_cast<void*>(&a)); }
-
   /// Read exactly n bytes (false on close, error, or stop).
   bool read_exact(int fd, std::uint8_t* out, std::size_t n) {
     std::size_t got = 0;
@@ -168,8 +161,8 @@ class ModbusTcpProxy {
 
   void serve(int client) {
     const int upstream = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_in a = loopback(upstream_port_);
-    if (upstream >= 0 && ::connect(upstream, as_sockaddr(a), sizeof a) == 0) {
+    sockaddr_in a = detail::loopback(upstream_port_);
+    if (upstream >= 0 && ::connect(upstream, detail::as_sockaddr(a), sizeof a) == 0) {
       for (int nth = 0; !stop_; ++nth) {
         const auto request = read_frame(client);
         if (!request) break;

@@ -18,21 +18,13 @@
 #include "pipeline/mesh/decimate.h"
 #include "pipeline/mesh/layer_files.h"
 #include "pipeline/mesh/load_meshes.h"
+#include "tests/bench/bench_clock.h"
 #include "tests/support/paths.h"
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-/// CPU seconds of all threads of this process (the machine may be shared, so wall time alone misleads).
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
-}
+using ae::bench::cpu_seconds;
+using ae::bench::seconds_since;
 
 std::size_t triangle_count(const std::vector<ae::mesh::TriMesh>& meshes) {
   std::size_t n = 0;
@@ -48,9 +40,12 @@ int main(int argc, char** argv) {
   std::filesystem::path atlas = ae::test::shared_data("spl-abdominal-atlas/Data");
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--threads" && i + 1 < argc) threads = static_cast<unsigned>(std::stoul(argv[++i]));
-    else if (arg == "--atlas" && i + 1 < argc) atlas = argv[++i];
-    else if (arg == "--load-only") load_only = true;
+    if (arg == "--threads" && i + 1 < argc)
+      threads = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (arg == "--atlas" && i + 1 < argc)
+      atlas = argv[++i];
+    else if (arg == "--load-only")
+      load_only = true;
     else {
       std::fprintf(stderr, "usage: bench_mesh [--threads N] [--atlas DIR] [--load-only]\n");
       return 2;
@@ -77,7 +72,8 @@ int main(int argc, char** argv) {
   for (const auto& m : *meshes) closed += ae::mesh::check(m).closed ? 1 : 0;
   std::puts(fmt::format("files={} threads={}", files->size(), threads).c_str());
   std::puts(fmt::format("load_atlas_s={:.3f} triangles={} closed={} cpu_s={:.3f}", load_s, triangle_count(*meshes),
-                        closed, load_cpu).c_str());
+                        closed, load_cpu)
+                .c_str());
 
   if (load_only) return 0;
 
@@ -93,6 +89,7 @@ int main(int argc, char** argv) {
   std::size_t still_closed = 0;
   for (const auto& m : *decimated) still_closed += ae::mesh::check(m).closed ? 1 : 0;
   std::puts(fmt::format("decimate_atlas_10pct_s={:.3f} triangles={} closed={} cpu_s={:.3f}", dec_s,
-                        triangle_count(*decimated), still_closed, dec_cpu).c_str());
+                        triangle_count(*decimated), still_closed, dec_cpu)
+                .c_str());
   return 0;
 }

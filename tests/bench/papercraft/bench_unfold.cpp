@@ -25,23 +25,17 @@
 #include "pipeline/papercraft/pack.h"
 #include "pipeline/papercraft/paper_mesh.h"
 #include "pipeline/papercraft/unfold.h"
+#include "tests/bench/bench_clock.h"
 #include "tests/support/icosphere.h"
 #include "tests/support/paths.h"
 
 namespace {
 
+using ae::bench::Clock;
+using ae::bench::cpu_seconds;
+using ae::bench::seconds_since;
+
 namespace pc = ae::papercraft;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
-}
-
 struct Case {
   std::string name;
   ae::mesh::TriMesh paper;
