@@ -183,7 +183,6 @@ Result<PapercraftResult> run_papercraft(const recipe::Recipe& recipe, const std:
   auto unfolded = papercraft::unfold(meshes->paper, unfold_options);
   if (!unfolded) return unfolded.error().context("failed to unfold the paper mesh");
   papercraft::Net net = std::move(unfolded).value();
-  if (net.face_vertices.empty()) net.face_vertices = meshes->paper.triangles;
   AE_TRY(papercraft::pack_pieces(net), "failed to pack the pieces onto pages");
   progress.end();
 

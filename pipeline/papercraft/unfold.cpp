@@ -262,7 +262,9 @@ Result<Net> unfold(const mesh::TriMesh& paper, const UnfoldOptions& options) {
     }
     growth = search_single_piece(input, order, search);
   }
-  return make_net(growth, *topo, options);
+  auto net = make_net(growth, *topo, options);
+  if (net) net->face_vertices = paper.triangles;  // the writers tell each face's sides apart by them
+  return net;
 }
 
 }  // namespace ae::papercraft
