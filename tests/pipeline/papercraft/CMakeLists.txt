@@ -16,12 +16,10 @@ ae_add_test(papercraft_single_piece_test SOURCES single_piece_test.cpp DEPS ae::
 ae_add_test(papercraft_texture_test
   SOURCES texture_test.cpp
   DEPS ae::papercraft_texture)
-# On a real net (unfold + pack_pieces), once the unfolder and the packer are in the tree.
-if(TARGET ae::papercraft_unfold AND TARGET ae::papercraft_output)
-  ae_add_test(papercraft_texture_real_net_test
-    SOURCES texture_real_net_test.cpp
-    DEPS ae::papercraft_texture ae::papercraft_unfold ae::papercraft_output)
-endif()
+# On a real net (unfold + pack_pieces).
+ae_add_test(papercraft_texture_real_net_test
+  SOURCES texture_real_net_test.cpp
+  DEPS ae::papercraft_texture ae::papercraft_unfold ae::papercraft_output)
 ae_add_test(lit_render_test SOURCES lit_render_test.cpp DEPS ae::papercraft_render)
 # The net checker and reader on hand-made tetrahedron and cube nets (hand_nets.h).
 ae_add_test(papercraft_net_check_test SOURCES net_check_test.cpp DEPS ae::papercraft_check fmt::fmt)
